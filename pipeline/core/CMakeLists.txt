@@ -1,0 +1,6 @@
+add_library(aff_core
+  error.cpp
+  hash.cpp
+  types.cpp)
+target_include_directories(aff_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(aff_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::XXHASH)

@@ -1,0 +1,294 @@
+#include "pipeline/engine/options.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace aff {
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+std::string quote(const ConfigNode& n) { return n.isScalar() ? "'" + n.scalar + "'" : n.describe(); }
+
+std::optional<std::string> parseBool(const ConfigNode& n, bool& out) {
+  if (!n.isScalar()) return n.describe() + " is " + n.kindName() + ", not a boolean";
+  std::string v = n.scalar;
+  std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (!n.quoted && (v == "true" || v == "yes" || v == "on")) return out = true, std::nullopt;
+  if (!n.quoted && (v == "false" || v == "no" || v == "off")) return out = false, std::nullopt;
+  return quote(n) + " is not a boolean";
+}
+
+std::optional<std::string> parseInt(const ConfigNode& n, std::int64_t& out) {
+  if (!n.isScalar()) return n.describe() + " is " + n.kindName() + ", not an integer";
+  const std::string& s = n.scalar;
+  const char* begin = s.data() + (s.size() > 1 && s[0] == '+' ? 1 : 0);
+  auto [ptr, ec] = std::from_chars(begin, s.data() + s.size(), out);
+  if (ec == std::errc::result_out_of_range) return quote(n) + " is too large";
+  if (ec != std::errc() || ptr != s.data() + s.size() || s.empty()) return quote(n) + " is not an integer";
+  return std::nullopt;
+}
+
+std::optional<std::string> parseDouble(const ConfigNode& n, double& out) {
+  if (!n.isScalar()) return n.describe() + " is " + n.kindName() + ", not a number";
+  const std::string& s = n.scalar;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size()) return quote(n) + " is not a number";
+  if (!std::isfinite(out)) return quote(n) + " is not a finite number";
+  return std::nullopt;
+}
+
+std::optional<std::string> parseString(const ConfigNode& n, std::string& out) {
+  if (!n.isScalar()) return n.describe() + " is " + n.kindName() + ", not a string";
+  out = n.scalar;
+  return std::nullopt;
+}
+
+// A list option also takes a single scalar, as a list of one (as PDAL does).
+template <class T, class Parse>
+std::optional<std::string> parseList(const ConfigNode& n, std::vector<T>& out, Parse parse) {
+  out.clear();
+  if (n.isScalar()) {
+    T v{};
+    if (auto e = parse(n, v)) return e;
+    out.push_back(v);
+    return std::nullopt;
+  }
+  if (!n.isSequence()) return n.describe() + " is " + n.kindName() + ", not a list";
+  for (std::size_t i = 0; i < n.items.size(); ++i) {
+    T v{};
+    if (auto e = parse(n.items[i], v)) return "item " + std::to_string(i) + ": " + *e;
+    out.push_back(v);
+  }
+  return std::nullopt;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+OptionSpec::OptionSpec(std::string name, Target target, std::string help)
+    : name_(std::move(name)), target_(target), help_(std::move(help)) {}
+
+OptionSpec& OptionSpec::atLeast(double v) { return min_ = v, minExclusive_ = false, *this; }
+OptionSpec& OptionSpec::greaterThan(double v) { return min_ = v, minExclusive_ = true, *this; }
+OptionSpec& OptionSpec::atMost(double v) { return max_ = v, maxExclusive_ = false, *this; }
+OptionSpec& OptionSpec::lessThan(double v) { return max_ = v, maxExclusive_ = true, *this; }
+OptionSpec& OptionSpec::oneOf(std::vector<std::string> choices) { return choices_ = std::move(choices), *this; }
+OptionSpec& OptionSpec::required() { return required_ = true, *this; }
+OptionSpec& OptionSpec::nonEmpty() { return nonEmpty_ = true, *this; }
+
+OptionType OptionSpec::type() const { return static_cast<OptionType>(target_.index()); }
+
+std::string OptionSpec::allowed() const {
+  std::string bounds;
+  if (min_) bounds += (minExclusive_ ? " > " : " >= ") + formatNumber(*min_);
+  if (max_) bounds += std::string(min_ ? " and" : "") + (maxExclusive_ ? " < " : " <= ") + formatNumber(*max_);
+  const std::string choices = choices_.empty() ? "" : joinList(choices_);
+  switch (type()) {
+    case OptionType::Bool: return "true or false";
+    case OptionType::Int: return "an integer" + bounds;
+    case OptionType::Double: return "a number" + bounds;
+    case OptionType::String:
+      return choices.empty() ? (nonEmpty_ ? "a non-empty string" : "a string") : "one of: " + choices;
+    case OptionType::StringList:
+      return std::string(nonEmpty_ ? "a non-empty " : "a ") + (choices.empty() ? "list of strings" : "list of: " + choices);
+    case OptionType::DoubleList:
+      return std::string(nonEmpty_ ? "a non-empty " : "a ") + "list of numbers" + (bounds.empty() ? "" : ", each" + bounds);
+  }
+  return {};
+}
+
+std::optional<std::string> OptionSpec::checkNumber(double v) const {
+  const bool low = min_ && (minExclusive_ ? !(v > *min_) : !(v >= *min_));
+  const bool high = max_ && (maxExclusive_ ? !(v < *max_) : !(v <= *max_));
+  if (low || high) return formatNumber(v) + " is out of range";
+  return std::nullopt;
+}
+
+std::optional<std::string> OptionSpec::checkChoice(const std::string& v) const {
+  if (choices_.empty() || std::find(choices_.begin(), choices_.end(), v) != choices_.end()) return std::nullopt;
+  return "'" + v + "' is not allowed";
+}
+
+std::string OptionSpec::hint(const ConfigNode& node) const {
+  if (choices_.empty()) return {};
+  if (node.isScalar()) return closestMatch(node.scalar, choices_);
+  for (const auto& item : node.items)
+    if (item.isScalar() && std::find(choices_.begin(), choices_.end(), item.scalar) == choices_.end())
+      return closestMatch(item.scalar, choices_);
+  return {};
+}
+
+std::optional<std::string> OptionSpec::assign(const ConfigNode& node) const {
+  return std::visit(
+      Overloaded{
+          [&](bool* t) { return parseBool(node, *t); },
+          [&](std::int64_t* t) -> std::optional<std::string> {
+            if (auto e = parseInt(node, *t)) return e;
+            return checkNumber(double(*t));
+          },
+          [&](double* t) -> std::optional<std::string> {
+            if (auto e = parseDouble(node, *t)) return e;
+            return checkNumber(*t);
+          },
+          [&](std::string* t) -> std::optional<std::string> {
+            if (auto e = parseString(node, *t)) return e;
+            if (nonEmpty_ && t->empty()) return std::string("an empty string is not allowed");
+            return checkChoice(*t);
+          },
+          [&](std::vector<std::string>* t) -> std::optional<std::string> {
+            if (auto e = parseList(node, *t, parseString)) return e;
+            if (nonEmpty_ && t->empty()) return std::string("an empty list is not allowed");
+            for (const auto& v : *t)
+              if (auto e = checkChoice(v)) return e;
+            return std::nullopt;
+          },
+          [&](std::vector<double>* t) -> std::optional<std::string> {
+            if (auto e = parseList(node, *t, parseDouble)) return e;
+            if (nonEmpty_ && t->empty()) return std::string("an empty list is not allowed");
+            for (double v : *t)
+              if (auto e = checkNumber(v)) return e;
+            return std::nullopt;
+          }},
+      target_);
+}
+
+void OptionSpec::captureDefault() {
+  std::visit([&](auto* t) { default_ = *t; }, target_);
+}
+
+void OptionSpec::resetToDefault() const {
+  std::visit([&](auto* t) { *t = std::get<std::decay_t<decltype(*t)>>(default_); }, target_);
+}
+
+std::string OptionSpec::valueJson() const {
+  return std::visit([](auto* t) { return nlohmann::json(*t).dump(); }, target_);
+}
+
+OptionSpec& OptionTable::push(OptionSpec spec, std::string defaultText) {
+  spec.captureDefault();
+  spec.setDefaultText(std::move(defaultText));
+  specs_.push_back(std::move(spec));
+  return specs_.back();
+}
+
+OptionSpec& OptionTable::add(const std::string& name, bool* target, bool def, const std::string& help) {
+  *target = def;
+  return push(OptionSpec(name, target, help), def ? "true" : "false");
+}
+OptionSpec& OptionTable::add(const std::string& name, std::int64_t* target, std::int64_t def, const std::string& help) {
+  *target = def;
+  return push(OptionSpec(name, target, help), std::to_string(def));
+}
+OptionSpec& OptionTable::add(const std::string& name, double* target, double def, const std::string& help) {
+  *target = def;
+  return push(OptionSpec(name, target, help), formatNumber(def));
+}
+OptionSpec& OptionTable::add(const std::string& name, std::string* target, const std::string& def,
+                             const std::string& help) {
+  *target = def;
+  return push(OptionSpec(name, target, help), def.empty() ? "''" : def);
+}
+OptionSpec& OptionTable::add(const std::string& name, std::vector<std::string>* target, std::vector<std::string> def,
+                             const std::string& help) {
+  const std::string text = "[" + joinList(def) + "]";
+  *target = std::move(def);
+  return push(OptionSpec(name, target, help), text);
+}
+OptionSpec& OptionTable::add(const std::string& name, std::vector<double>* target, std::vector<double> def,
+                             const std::string& help) {
+  std::vector<std::string> parts;
+  for (double d : def) parts.push_back(formatNumber(d));
+  *target = std::move(def);
+  return push(OptionSpec(name, target, help), "[" + joinList(parts) + "]");
+}
+
+void OptionTable::apply(const ConfigNode& options, const SourceLoc& mapLoc, const std::string& context,
+                        Diagnostics& diag) {
+  origins_.clear();
+  for (const auto& spec : specs_) {
+    spec.resetToDefault();
+    origins_.push_back({spec.name(), mapLoc, false});
+  }
+  if (!options.isNull() && !options.isMap()) {
+    diag.error(options.loc, context + ": options: " + options.describe() + " is " + options.kindName() +
+                                ", not a map (allowed: a map of option names to values)");
+    return;
+  }
+  std::vector<std::string> names;
+  for (const auto& s : specs_) names.push_back(s.name());
+  for (const auto& entry : options.entries) {
+    auto it = std::find_if(specs_.begin(), specs_.end(), [&](const OptionSpec& s) { return s.name() == entry.key; });
+    if (it == specs_.end()) {
+      const std::string near = closestMatch(entry.key, names);
+      diag.error(entry.keyLoc, context + ": options." + entry.key + ": unknown option '" + entry.key +
+                                   "' (allowed: " + (names.empty() ? "none" : joinList(names)) + ")" +
+                                   (near.empty() ? "" : "; did you mean '" + near + "'?"));
+      continue;
+    }
+    auto& origin = origins_[std::size_t(it - specs_.begin())];
+    origin = {entry.key, entry.node.loc.line > 0 ? entry.node.loc : entry.keyLoc, true};
+    if (auto problem = it->assign(entry.node)) {
+      const std::string near = it->hint(entry.node);
+      diag.error(origin.loc, context + ": options." + entry.key + ": " + *problem + " (allowed: " + it->allowed() + ")" +
+                                 (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    }
+  }
+  for (std::size_t i = 0; i < specs_.size(); ++i)
+    if (specs_[i].isRequired() && !origins_[i].given)
+      diag.error(mapLoc, context + ": options." + specs_[i].name() + ": required option is missing (allowed: " +
+                             specs_[i].allowed() + ")");
+}
+
+const OptionSpec* OptionTable::find(const std::string& name) const {
+  for (const auto& s : specs_)
+    if (s.name() == name) return &s;
+  return nullptr;
+}
+
+SourceLoc OptionTable::locationOf(const std::string& name) const {
+  for (const auto& o : origins_)
+    if (o.name == name) return o.loc;
+  return {};
+}
+
+bool OptionTable::given(const std::string& name) const {
+  for (const auto& o : origins_)
+    if (o.name == name) return o.given;
+  return false;
+}
+
+std::string OptionTable::resolvedJson() const {
+  nlohmann::json out = nlohmann::json::object();  // std::map-backed: keys sorted
+  for (const auto& s : specs_) out[s.name()] = nlohmann::json::parse(s.valueJson());
+  return out.dump();
+}
+
+std::string OptionTable::helpText() const {
+  static const char* typeNames[] = {"boolean", "integer", "number", "string", "list of strings", "list of numbers"};
+  std::ostringstream out;
+  for (const auto& s : specs_) {
+    out << "  " << s.name() << " (" << typeNames[int(s.type())] << ", "
+        << (s.isRequired() ? std::string("required") : "default " + s.defaultText()) << ")\n"
+        << "      " << s.help() << "\n"
+        << "      allowed: " << s.allowed() << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace aff

@@ -1,0 +1,302 @@
+#include "pipeline/engine/runner.h"
+
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <chrono>
+#include <ctime>
+#include <map>
+#include <sstream>
+
+#include "pipeline/engine/log.h"
+#include "pipeline/io/atomic_file.h"
+
+namespace aff {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const PlannedStage* Plan::find(const std::string& tag) const {
+  for (const auto& s : stages)
+    if (s.stage->tag() == tag) return &s;
+  return nullptr;
+}
+
+Plan makePlan(PipelineConfig config, const StageRegistry& registry) {
+  Diagnostics diag;
+  std::map<std::string, std::string> typeOf;
+  for (const auto& e : config.stages) typeOf[e.tag] = e.type;
+  std::vector<PlannedStage> planned;
+  for (const auto& entry : config.stages) {
+    const StageInfo* info = registry.find(entry.type);
+    if (!info) {
+      const std::string near = closestMatch(entry.type, registry.names());
+      diag.error(entry.typeLoc, "stage '" + entry.tag + "': type: '" + entry.type + "' is not a stage type (allowed: " +
+                                    joinList(registry.names()) + ")" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
+      continue;
+    }
+    PlannedStage p;
+    p.info = info;
+    p.inputs = entry.inputs;
+    p.stage = info->create();
+    p.stage->bind(entry.tag, entry.type);
+    p.stage->declare();
+    const std::size_t before = diag.size();
+    p.stage->options().apply(entry.options, entry.optionsLoc, p.stage->context(), diag);
+    if (diag.size() == before) {
+      std::vector<std::string> inputTypes;
+      for (const auto& t : entry.inputs) inputTypes.push_back(typeOf[t]);
+      const std::string context = p.stage->context();
+      StageCheck check(context, p.stage->options(), entry.loc, inputTypes, diag);
+      p.stage->check(check);
+    }
+    p.stageKey = Hasher()
+                     .text(info->type)
+                     .u64(std::uint64_t(info->version))
+                     .text(p.stage->options().resolvedJson())
+                     .u64(config.run.seed)
+                     .hex();
+    planned.push_back(std::move(p));
+  }
+  diag.throwIfAny();
+
+  // Kahn's algorithm; among ready stages the earliest in the config goes first.
+  Plan plan;
+  std::vector<bool> placed(planned.size(), false);
+  std::set<std::string> done;
+  while (plan.stages.size() < planned.size()) {
+    bool progressed = false;
+    for (std::size_t i = 0; i < planned.size(); ++i) {
+      if (placed[i]) continue;
+      bool ready = true;
+      for (const auto& in : planned[i].inputs) ready = ready && done.count(in);
+      if (!ready) continue;
+      placed[i] = true;
+      done.insert(planned[i].stage->tag());
+      plan.stages.push_back(std::move(planned[i]));
+      progressed = true;
+      break;
+    }
+    if (!progressed) throw Error("internal error: stage graph has a cycle that the config checks missed");
+  }
+  plan.config = std::move(config);
+  return plan;
+}
+
+std::string describePlan(const Plan& plan) {
+  std::ostringstream out;
+  const auto& run = plan.config.run;
+  out << "Plan for " << plan.config.file << ": output " << run.output << ", seed " << run.seed << ", threads "
+      << run.threads << (run.threads == 0 ? " (all cores)" : "") << "\n";
+  int n = 0;
+  for (const auto& p : plan.stages) {
+    out << "  " << ++n << ". " << p.stage->tag() << " (" << p.stage->type() << ")";
+    if (!p.inputs.empty()) out << " <- " << joinList(p.inputs);
+    out << "\n";
+    for (const auto& spec : p.stage->options().specs())
+      out << "       " << spec.name() << " = " << spec.valueJson()
+          << (p.stage->options().given(spec.name()) ? "" : "  (default)") << "\n";
+  }
+  return out.str();
+}
+
+void checkRunOptions(const Plan& plan, const RunOptions& options) {
+  Diagnostics diag;
+  std::vector<std::string> tags;
+  for (const auto& s : plan.stages) tags.push_back(s.stage->tag());
+  auto check = [&](const std::set<std::string>& set, const std::string& flag) {
+    for (const auto& t : set)
+      if (!plan.find(t)) {
+        const std::string near = closestMatch(t, tags);
+        diag.error({flag, 0, 0}, "'" + t + "' is not a stage tag (allowed: " + joinList(tags) + ")" +
+                                     (near.empty() ? "" : "; did you mean '" + near + "'?"));
+      }
+  };
+  check(options.only, "--only");
+  check(options.force, "--force");
+  if (options.shard.count < 1 || options.shard.index < 0 || options.shard.index >= options.shard.count)
+    diag.error({"--shard", 0, 0}, std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count) +
+                                      " is not allowed (allowed: I/N with N >= 1 and 0 <= I < N)");
+  diag.throwIfAny();
+}
+
+namespace {
+
+std::string isoNow() {
+  const std::time_t t = std::time(nullptr);
+  char out[32];
+  std::strftime(out, sizeof out, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return out;
+}
+
+std::string shardSuffix(const Shard& shard) {
+  return shard.count > 1 ? "-shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) : "";
+}
+
+json resolvedConfig(const Plan& plan) {
+  json stages = json::array();
+  for (const auto& p : plan.stages)
+    stages.push_back({{"tag", p.stage->tag()},
+                      {"type", p.stage->type()},
+                      {"inputs", p.inputs},
+                      {"options", json::parse(p.stage->options().resolvedJson())}});
+  const auto& run = plan.config.run;
+  return {{"version", 1}, {"run", {{"output", run.output}, {"seed", run.seed}, {"threads", run.threads}}}, {"stages", stages}};
+}
+
+struct StageOutcome {
+  std::string status = "not run";  // ok, partial, failed, skipped, not run, from manifest
+  double seconds = 0;
+  std::size_t done = 0, reused = 0, failed = 0;
+  std::string error;
+};
+
+}  // namespace
+
+int runPlan(Plan& plan, const RunOptions& options) {
+  const auto& run = plan.config.run;
+  const int threads = options.threads >= 0 ? options.threads : run.threads;
+  const int workers = threads > 0 ? threads : tbb::info::default_concurrency();
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(workers));
+
+  const fs::path runDir = run.output;
+  std::error_code ec;
+  fs::create_directories(runDir, ec);
+  if (ec) {
+    log::error(runDir.string() + ": cannot create the output folder: " + ec.message());
+    return kExitStageFailed;
+  }
+  const std::string suffix = shardSuffix(options.shard);
+  log::openFile((runDir / ("run" + suffix + ".log")).string());
+  Manifest manifest(runDir / ("manifest" + suffix + ".json"));
+
+  // --only: every input outside the selection must already have results.
+  for (const auto& tag : options.only)
+    for (const auto& input : plan.find(tag)->inputs)
+      if (!options.only.count(input) && !manifest.stage(input)) {
+        log::error("--only " + tag + ": its input '" + input + "' has no results in " + manifest.path().string() +
+                   "; run the pipeline without --only first");
+        log::closeFile();
+        return kExitConfigError;
+      }
+
+  const auto started = std::chrono::steady_clock::now();
+  const std::string startedIso = isoNow();
+  std::map<std::string, StageResult> results;
+  std::map<std::string, StageOutcome> outcomes;
+  int exitStatus = kExitOk;
+
+  for (auto& p : plan.stages) {
+    Stage& stage = *p.stage;
+    StageOutcome& outcome = outcomes[stage.tag()];
+    if (!options.only.empty() && !options.only.count(stage.tag())) {
+      if (auto old = manifest.stage(stage.tag())) {
+        results[stage.tag()] = *old;
+        outcome.status = "from manifest";
+      }
+      continue;
+    }
+    std::vector<StageResult> inputs;
+    std::string blocked;
+    for (const auto& in : p.inputs) {
+      auto it = results.find(in);
+      if (it == results.end()) blocked = in;
+      else inputs.push_back(it->second);
+    }
+    if (!blocked.empty()) {
+      outcome.status = "skipped";
+      outcome.error = "input '" + blocked + "' failed";
+      log::warn("[" + stage.tag() + "] skipped: its input '" + blocked + "' failed");
+      continue;
+    }
+    StageContext::Settings settings;
+    settings.tag = stage.tag();
+    settings.type = stage.type();
+    settings.runDir = runDir;
+    settings.seed = run.seed;
+    settings.threads = workers;
+    settings.shard = options.shard;
+    settings.force = options.forceAll || options.force.count(stage.tag());
+    settings.stageKey = p.stageKey;
+    settings.inputs = std::move(inputs);
+    StageContext ctx(std::move(settings), manifest);
+    fs::create_directories(ctx.dir(), ec);
+    if (const int stale = removeStaleTemporaries(ctx.dir()))
+      log::info("[" + stage.tag() + "] removed " + std::to_string(stale) + " temporary files left by an interrupted run");
+    log::info("[" + stage.tag() + "] " + stage.type() + " starting");
+    const auto t0 = std::chrono::steady_clock::now();
+    bool ok = true;
+    try {
+      stage.execute(ctx);
+    } catch (const Error& e) {
+      ok = false;
+      outcome.error = e.what();
+    } catch (const std::exception& e) {
+      ok = false;
+      outcome.error = std::string("stage '") + stage.tag() + "': internal error: " + e.what();
+    }
+    outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    outcome.done = ctx.countWith(ItemStatus::Done);
+    outcome.reused = ctx.countWith(ItemStatus::Reused);
+    outcome.failed = ctx.countWith(ItemStatus::Failed);
+    char summary[200];
+    std::snprintf(summary, sizeof summary, "%.2f s: %zu done, %zu unchanged, %zu failed", outcome.seconds, outcome.done,
+                  outcome.reused, outcome.failed);
+    if (!ok) {
+      outcome.status = "failed";
+      log::error(outcome.error);
+      log::error("[" + stage.tag() + "] failed after " + summary);
+      exitStatus = kExitStageFailed;
+      continue;
+    }
+    StageResult result;
+    result.tag = stage.tag();
+    result.type = stage.type();
+    result.dir = ctx.dir();
+    result.items = ctx.items();
+    std::vector<std::string> names;
+    for (const auto& i : result.items) names.push_back(i.name);
+    manifest.retainItems(stage.tag(), names);
+    outcome.status = outcome.failed ? "partial" : "ok";
+    if (outcome.failed && exitStatus == kExitOk) exitStatus = kExitItemsFailed;
+    (outcome.failed ? log::warn : log::info)("[" + stage.tag() + "] finished in " + summary);
+    results[stage.tag()] = std::move(result);
+  }
+
+  json stages = json::array();
+  for (const auto& p : plan.stages) {
+    const auto& o = outcomes[p.stage->tag()];
+    json s = {{"tag", p.stage->tag()},
+              {"type", p.stage->type()},
+              {"status", o.status},
+              {"seconds", o.seconds},
+              {"items", {{"done", o.done}, {"unchanged", o.reused}, {"failed", o.failed}}}};
+    if (!o.error.empty()) s["error"] = o.error;
+    stages.push_back(s);
+  }
+  json libraries = json::object();
+  for (const auto& [name, version] : options.libraries) libraries[name] = version;
+  const json record = {
+      {"config_file", plan.config.file},
+      {"command", options.commandLine},
+      {"git_revision", options.gitRevision},
+      {"started", startedIso},
+      {"finished", isoNow()},
+      {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()},
+      {"threads", workers},
+      {"shard", options.shard.str()},
+      {"resolved_config", resolvedConfig(plan)},
+      {"libraries", libraries},
+      {"stages", stages},
+      {"exit_status", exitStatus}};
+  try {
+    writeFileAtomic(runDir / ("run" + suffix + ".json"), record.dump(2) + "\n");
+  } catch (const Error& e) {
+    log::error(e.what());
+    exitStatus = kExitStageFailed;
+  }
+  log::closeFile();
+  return exitStatus;
+}
+
+}  // namespace aff

@@ -1,0 +1,108 @@
+#include "pipeline/engine/stage.h"
+
+#include "pipeline/engine/log.h"
+
+namespace aff {
+namespace fs = std::filesystem;
+
+void StageCheck::error(const std::string& option, const std::string& message) {
+  SourceLoc loc = options_.locationOf(option);
+  if (loc.file.empty()) loc = stageLoc_;
+  diag_.error(loc, context_ + ": options." + option + ": " + message);
+}
+
+void StageCheck::inputError(const std::string& message) { diag_.error(stageLoc_, context_ + ": inputs: " + message); }
+
+StageContext::StageContext(Settings settings, Manifest& manifest) : s_(std::move(settings)), manifest_(manifest) {}
+
+Hasher StageContext::keyFor(const std::string& item) const {
+  Hasher h;
+  h.text(s_.stageKey).text(item);
+  return h;
+}
+
+bool StageContext::reuse(const std::string& item, const std::string& key) {
+  if (s_.force) return false;
+  const auto old = manifest_.item(s_.tag, item);
+  if (!old || !old->ok() || old->key != key) return false;
+  for (const auto& f : old->files) {
+    std::error_code ec;
+    const auto size = fs::file_size(s_.runDir / f.path, ec);
+    if (ec || size != f.bytes) return false;
+  }
+  ItemRecord r = *old;
+  r.status = ItemStatus::Reused;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    items_[item] = r;
+  }
+  log::info("[" + s_.tag + "] " + item + ": unchanged, skipped");
+  return true;
+}
+
+void StageContext::done(const std::string& item, const std::string& key,
+                        const std::vector<std::pair<std::string, fs::path>>& files) {
+  ItemRecord r;
+  r.name = item;
+  r.key = key;
+  r.status = ItemStatus::Done;
+  for (const auto& [role, path] : files) {
+    FileRecord f;
+    f.role = role;
+    f.path = fs::relative(path, s_.runDir).generic_string();
+    f.hash = hashFile(path);
+    f.bytes = fs::file_size(path);
+    r.files.push_back(std::move(f));
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    items_[item] = r;
+  }
+  manifest_.putItem(s_.tag, s_.type, r);
+}
+
+void StageContext::fail(const std::string& item, const std::string& message) {
+  ItemRecord r;
+  r.name = item;
+  r.status = ItemStatus::Failed;
+  r.message = message;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    items_[item] = r;
+  }
+  manifest_.putItem(s_.tag, s_.type, r);
+  log::error("[" + s_.tag + "] " + item + ": " + message);
+}
+
+std::vector<ItemRecord> StageContext::items() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<ItemRecord> out;
+  for (const auto& [name, r] : items_) out.push_back(r);
+  return out;
+}
+
+std::size_t StageContext::countWith(ItemStatus status) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::size_t n = 0;
+  for (const auto& [name, r] : items_) n += r.status == status;
+  return n;
+}
+
+void Stage::bind(std::string tag, std::string type) {
+  tag_ = std::move(tag);
+  type_ = std::move(type);
+}
+
+void Stage::execute(StageContext& ctx) {
+  try {
+    process(ctx);
+  } catch (const Error& e) {
+    throw Error(withContext("stage '" + tag_ + "'", e.what()));
+  }
+}
+
+void Stage::info(const std::string& m) const { log::info("[" + tag_ + "] " + m); }
+void Stage::warn(const std::string& m) const { log::warn("[" + tag_ + "] " + m); }
+void Stage::debug(const std::string& m) const { log::debug("[" + tag_ + "] " + m); }
+
+}  // namespace aff

@@ -1,0 +1,89 @@
+#include "pipeline/io/atomic_file.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <sstream>
+
+#include "pipeline/core/error.h"
+
+namespace aff {
+namespace fs = std::filesystem;
+
+namespace {
+constexpr std::string_view kTempMarker = ".partial-";
+
+fs::path makeTempPath(const fs::path& finalPath) {
+  static std::atomic<unsigned> counter{0};
+  std::ostringstream name;
+  name << "." << finalPath.filename().string() << kTempMarker << ::getpid() << "-" << counter++;
+  return finalPath.parent_path() / name.str();
+}
+}  // namespace
+
+AtomicFile::AtomicFile(fs::path finalPath) : final_(std::move(finalPath)), temp_(makeTempPath(final_)) {
+  if (!final_.parent_path().empty()) {
+    std::error_code ec;
+    fs::create_directories(final_.parent_path(), ec);
+    if (ec) throw Error(final_.parent_path().string() + ": cannot create folder: " + ec.message());
+  }
+  out_.open(temp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw Error(final_.string() + ": cannot open for writing: " + std::strerror(errno));
+}
+
+AtomicFile::~AtomicFile() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ec;
+  fs::remove(temp_, ec);
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  if (!out_) throw Error(final_.string() + ": write failed (disk full?)");
+  out_.close();
+  if (out_.fail()) throw Error(final_.string() + ": closing the file failed");
+  std::error_code ec;
+  fs::rename(temp_, final_, ec);
+  if (ec) throw Error(final_.string() + ": cannot rename temporary into place: " + ec.message());
+  committed_ = true;
+}
+
+void writeFileAtomic(const fs::path& path, const std::function<void(std::ostream&)>& writer) {
+  AtomicFile file(path);
+  writer(file.stream());
+  file.commit();
+}
+
+void writeFileAtomic(const fs::path& path, std::string_view contents) {
+  writeFileAtomic(path, [&](std::ostream& out) { out.write(contents.data(), static_cast<std::streamsize>(contents.size())); });
+}
+
+bool isAtomicTempName(const std::string& filename) {
+  return !filename.empty() && filename[0] == '.' && filename.find(kTempMarker) != std::string::npos;
+}
+
+int removeStaleTemporaries(const fs::path& folder) {
+  int removed = 0;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return 0;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    if (entry.is_regular_file() && isAtomicTempName(entry.path().filename().string())) {
+      if (fs::remove(entry.path(), ec)) ++removed;
+    }
+  }
+  return removed;
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string() + ": cannot open file: " + std::strerror(errno));
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) throw Error(path.string() + ": read error");
+  return s.str();
+}
+
+}  // namespace aff

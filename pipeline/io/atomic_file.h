@@ -1,0 +1,48 @@
+// Atomic file output: everything the pipeline writes goes to a temporary name in the destination
+// folder and is renamed into place only once complete, so a killed or failing run never leaves a
+// half-written file under a final name.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace aff {
+
+/// A file being written. The final path appears only after commit(); destroying an uncommitted
+/// AtomicFile (an exception, an early return) removes the temporary.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path finalPath);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::ostream& stream() { return out_; }
+  const std::filesystem::path& tempPath() const { return temp_; }
+  /// Flushes, checks for write errors and renames to the final path. Throws aff::Error on failure.
+  void commit();
+
+ private:
+  std::filesystem::path final_;
+  std::filesystem::path temp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+/// Writes a whole file atomically through `writer`.
+void writeFileAtomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& writer);
+/// Writes `contents` atomically.
+void writeFileAtomic(const std::filesystem::path& path, std::string_view contents);
+
+/// True for the temporary names AtomicFile uses (left behind only by a killed process).
+bool isAtomicTempName(const std::string& filename);
+/// Removes stale temporaries in `folder` (not recursive); returns how many were removed.
+int removeStaleTemporaries(const std::filesystem::path& folder);
+
+/// Reads a whole file. Throws aff::Error naming the file if it cannot be read.
+std::string readFile(const std::filesystem::path& path);
+
+}  // namespace aff

@@ -1,0 +1,165 @@
+#include "stages/readers/scannet_reader.h"
+
+#include <fnmatch.h>
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/core/error.h"
+#include "pipeline/engine/progress.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/io/ply.h"
+#include "pipeline/io/scannet.h"
+#include "pipeline/io/vdb_store.h"
+#include "pipeline/spatial/voxel_downsample.h"
+
+namespace aff {
+namespace fs = std::filesystem;
+
+namespace {
+// Upstream stage types whose items are ScanNet scene folders.
+const std::vector<std::string> kSceneSources = {"synthesize.scenes"};
+}  // namespace
+
+struct ScanNetReader::Source {
+  std::string scene;
+  fs::path mesh;
+  std::optional<fs::path> meta;  // <scene>.txt, when present
+  std::string key;
+};
+
+StageInfo ScanNetReader::registration() {
+  return {"readers.scannet",
+          "Reads ScanNet scene folders and stores each scene as an OpenVDB points grid plus its mesh",
+          true,
+          1,
+          [] { return std::make_unique<ScanNetReader>(); }};
+}
+
+void ScanNetReader::declareOptions(OptionTable& o) {
+  o.add("root", &root_, "",
+        "Folder holding ScanNet scene folders (sceneXXXX_YY/). Leave empty when the stage reads the scenes of an "
+        "input stage such as synthesize.scenes.");
+  o.add("scenes", &scenes_, {}, "Scene names or shell globs (scene00*_00); empty: every sceneXXXX_YY folder.");
+  o.add("mesh", &mesh_, "clean_2", "Which mesh to read: clean_2 (the decimated _vh_clean_2.ply) or clean (_vh_clean.ply).")
+      .oneOf({"clean_2", "clean"});
+  o.add("align", &align_, true, "Apply axisAlignment from <scene>.txt (scenes without one are read as they are).");
+  o.add("voxel_size", &voxelSize_, 0.01,
+        "Voxel size in metres of the stored point set: one point per voxel, the points in a voxel merged.")
+      .greaterThan(0)
+      .atMost(1);
+}
+
+void ScanNetReader::checkOptions(StageCheck& check) {
+  const bool hasInput = !check.inputTypes().empty();
+  if (!hasInput && root_.empty())
+    check.error("root", "required when the stage has no input (allowed: a folder holding ScanNet scene folders)");
+  if (hasInput && !root_.empty())
+    check.error("root", "'" + root_ + "' is given but the stage also reads its input stage's scenes; give one or the other");
+  for (const auto& t : check.inputTypes())
+    if (std::find(kSceneSources.begin(), kSceneSources.end(), t) == kSceneSources.end())
+      check.inputError("a " + t + " stage does not produce scene folders (allowed: " + joinList(kSceneSources) + ")");
+}
+
+void ScanNetReader::process(StageContext& ctx) {
+  const ScanNetMesh which = mesh_ == "clean" ? ScanNetMesh::Clean : ScanNetMesh::Clean2;
+  std::vector<Source> sources;
+  if (ctx.inputs().empty()) {
+    for (const auto& scene : findScenes(root_, scenes_)) {
+      Source s;
+      s.scene = scene;
+      const fs::path folder = fs::path(root_) / scene;
+      s.mesh = scanNetMeshPath(folder, scene, which);
+      if (fs::exists(folder / (scene + ".txt"))) s.meta = folder / (scene + ".txt");
+      sources.push_back(std::move(s));
+    }
+  } else {
+    const std::string role = mesh_ == "clean" ? "mesh_clean" : "mesh";
+    for (const auto& input : ctx.inputs())
+      for (const auto& item : input.items) {
+        if (!item.ok()) continue;
+        if (!scenes_.empty() && std::none_of(scenes_.begin(), scenes_.end(), [&](const std::string& p) {
+              return ::fnmatch(p.c_str(), item.name.c_str(), 0) == 0;
+            }))
+          continue;
+        const FileRecord* mesh = item.file(role);
+        if (!mesh) throw Error("input '" + input.tag + "' scene " + item.name + " has no " + role + " file");
+        Source s;
+        s.scene = item.name;
+        s.mesh = ctx.resolve(*mesh);
+        Hasher h = ctx.keyFor(s.scene);
+        h.text(mesh->hash);
+        if (const FileRecord* meta = item.file("meta")) {
+          s.meta = ctx.resolve(*meta);
+          h.text(meta->hash);
+        }
+        s.key = h.hex();
+        sources.push_back(std::move(s));
+      }
+  }
+  std::vector<Source> mine;
+  for (std::size_t i = 0; i < sources.size(); ++i)
+    if (ctx.shard().includes(i)) mine.push_back(std::move(sources[i]));
+  info(std::to_string(mine.size()) + " scenes" + (ctx.shard().count > 1 ? " in shard " + ctx.shard().str() : ""));
+  Progress progress("[" + tag() + "] scenes", mine.size());
+  for (const auto& source : mine) {
+    try {
+      readScene(ctx, source);
+    } catch (const Error& e) {
+      ctx.fail(source.scene, e.what());
+    }
+    progress.advance();
+  }
+}
+
+void ScanNetReader::readScene(StageContext& ctx, const Source& source) {
+  std::string key = source.key;
+  if (key.empty()) {
+    if (!fs::exists(source.mesh)) throw Error(source.mesh.string() + ": mesh file does not exist");
+    Hasher h = ctx.keyFor(source.scene);
+    h.file(source.mesh);
+    if (source.meta) h.file(*source.meta);
+    key = h.hex();
+  }
+  if (ctx.reuse(source.scene, key)) return;
+
+  Mesh mesh = readPly(source.mesh);
+  if (mesh.positions.empty()) throw Error(source.mesh.string() + ": the mesh has no vertices");
+  SceneMeta meta;
+  if (source.meta) meta = readSceneMeta(*source.meta);
+  const bool aligned = align_ && meta.axisAlignment.has_value();
+  if (aligned) transform(mesh, *meta.axisAlignment);
+  if (align_ && !meta.axisAlignment)
+    warn(source.scene + ": no axisAlignment in " + (source.meta ? source.meta->string() : "(no .txt file)") +
+         "; the mesh is used as it is");
+
+  const PointCloud points = voxelDownsample(mesh, voxelSize_);
+  const Aabb box = boundsOf(mesh);
+  const fs::path vdbPath = ctx.dir() / (source.scene + ".vdb");
+  const fs::path meshPath = ctx.dir() / (source.scene + "_mesh.ply");
+  const fs::path summaryPath = ctx.dir() / (source.scene + ".json");
+  writeScenePoints(vdbPath, points, voxelSize_);
+  writePly(meshPath, mesh);
+
+  nlohmann::json summary = {{"scene", source.scene},
+                            {"source_mesh", source.mesh.filename().string()},
+                            {"vertices", mesh.positions.size()},
+                            {"faces", mesh.faces.size()},
+                            {"stored_points", points.size()},
+                            {"voxel_size", voxelSize_},
+                            {"bbox_min", {box.min.x(), box.min.y(), box.min.z()}},
+                            {"bbox_max", {box.max.x(), box.max.y(), box.max.z()}},
+                            {"aligned", aligned},
+                            {"scene_type", meta.sceneType}};
+  if (meta.axisAlignment) {
+    std::vector<double> m;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) m.push_back((*meta.axisAlignment)(r, c));
+    summary["axis_alignment"] = m;
+  }
+  writeFileAtomic(summaryPath, summary.dump(2) + "\n");
+  ctx.done(source.scene, key, {{"points", vdbPath}, {"mesh", meshPath}, {"summary", summaryPath}});
+  info(source.scene + ": " + std::to_string(mesh.positions.size()) + " vertices, " + std::to_string(mesh.faces.size()) +
+       " faces, " + std::to_string(points.size()) + " stored points, bbox " + formatBox(box));
+}
+
+}  // namespace aff

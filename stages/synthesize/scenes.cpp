@@ -1,0 +1,269 @@
+#include "stages/synthesize/scenes.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "pipeline/core/error.h"
+#include "pipeline/engine/progress.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/io/ply.h"
+#include "pipeline/io/scannet.h"
+
+namespace aff {
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kKinds = {"kitchen", "office", "living_room", "bedroom"};
+
+struct Box {
+  std::string name;
+  Vec3d min, max;
+  Rgba8 color;
+};
+
+// An afforded surface: the top face of a box, and what it affords.
+struct Surface {
+  std::string object;
+  std::string affordance;
+  double height;
+  Vec3d min, max;
+};
+
+struct Room {
+  std::string kind;
+  double width = 0, depth = 0, height = 0;
+  std::vector<Box> boxes;      // furniture (walls and floor excluded)
+  std::vector<Box> structure;  // floor and walls
+  std::vector<Surface> surfaces;
+};
+
+bool overlaps(const Box& a, const Box& b, double gap) {
+  for (int k = 0; k < 2; ++k)
+    if (a.max[k] + gap <= b.min[k] || b.max[k] + gap <= a.min[k]) return false;
+  return true;
+}
+
+// Four legs and a top; `top` is the height of the top surface.
+void addTable(std::vector<Box>& out, const std::string& name, const Vec3d& lo, const Vec3d& size, double top,
+              double thickness, Rgba8 color) {
+  out.push_back({name, Vec3d(lo.x(), lo.y(), top - thickness), Vec3d(lo.x() + size.x(), lo.y() + size.y(), top), color});
+  const double leg = 0.05;
+  for (int i = 0; i < 4; ++i) {
+    const double x = (i & 1) ? lo.x() + size.x() - leg - 0.02 : lo.x() + 0.02;
+    const double y = (i & 2) ? lo.y() + size.y() - leg - 0.02 : lo.y() + 0.02;
+    out.push_back({name + "-leg", Vec3d(x, y, 0), Vec3d(x + leg, y + leg, top - thickness), color});
+  }
+}
+
+Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, double minSize, double maxSize) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
+  Room room;
+  room.kind = kinds[std::size_t(unit(rng) * double(kinds.size())) % kinds.size()];
+  room.width = uniform(minSize, maxSize);
+  room.depth = uniform(minSize, maxSize);
+  room.height = uniform(2.5, 3.0);
+  const Rgba8 floorColor{150, 120, 90, 255}, wallColor{220, 215, 205, 255};
+  const double t = 0.1;
+  room.structure.push_back({"floor", Vec3d(-t, -t, -0.05), Vec3d(room.width + t, room.depth + t, 0), floorColor});
+  room.structure.push_back({"wall", Vec3d(-t, -t, 0), Vec3d(room.width + t, 0, room.height), wallColor});
+  room.structure.push_back({"wall", Vec3d(-t, room.depth, 0), Vec3d(room.width + t, room.depth + t, room.height), wallColor});
+  room.structure.push_back({"wall", Vec3d(-t, 0, 0), Vec3d(0, room.depth, room.height), wallColor});
+  room.structure.push_back({"wall", Vec3d(room.width, 0, 0), Vec3d(room.width + t, room.depth, room.height), wallColor});
+
+  // Furniture as (name, footprint, top height, affordance of its top); placed by rejection sampling.
+  struct Piece {
+    std::string name;
+    double sx, sy, top;
+    std::string affordance;
+    bool table;
+    Rgba8 color;
+  };
+  std::vector<Piece> pieces;
+  if (room.kind == "kitchen")
+    pieces = {{"counter", 1.8, 0.6, 0.9, "Place", false, {200, 200, 195, 255}},
+              {"table", 1.2, 0.8, 0.75, "Place", true, {140, 90, 50, 255}},
+              {"stool", 0.35, 0.35, 0.65, "Sit", false, {60, 60, 70, 255}}};
+  else if (room.kind == "office")
+    pieces = {{"desk", 1.4, 0.7, 0.74, "Place", true, {170, 130, 90, 255}},
+              {"chair", 0.5, 0.5, 0.46, "Sit", false, {40, 40, 50, 255}},
+              {"shelf", 0.9, 0.35, 1.8, "Place", false, {120, 80, 50, 255}}};
+  else if (room.kind == "living_room")
+    pieces = {{"sofa", 2.0, 0.9, 0.45, "Sit", false, {90, 110, 150, 255}},
+              {"coffee-table", 1.0, 0.6, 0.45, "Place", true, {110, 70, 40, 255}},
+              {"shelf", 1.2, 0.35, 1.6, "Place", false, {130, 90, 60, 255}}};
+  else
+    pieces = {{"bed", 1.6, 2.0, 0.5, "Sit", false, {200, 180, 170, 255}},
+              {"nightstand", 0.45, 0.4, 0.55, "Place", false, {120, 80, 50, 255}},
+              {"desk", 1.2, 0.6, 0.74, "Place", true, {170, 130, 90, 255}}};
+  std::vector<Box> footprints;
+  for (const auto& piece : pieces) {
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      const bool rotate = unit(rng) < 0.5;
+      const double sx = rotate ? piece.sy : piece.sx, sy = rotate ? piece.sx : piece.sy;
+      if (sx > room.width - 0.4 || sy > room.depth - 0.4) continue;
+      const Vec3d lo(uniform(0.2, room.width - sx - 0.2), uniform(0.2, room.depth - sy - 0.2), 0);
+      const Box footprint{piece.name, lo, Vec3d(lo.x() + sx, lo.y() + sy, piece.top), piece.color};
+      if (std::any_of(footprints.begin(), footprints.end(), [&](const Box& b) { return overlaps(b, footprint, 0.3); }))
+        continue;
+      footprints.push_back(footprint);
+      if (piece.table) addTable(room.boxes, piece.name, lo, Vec3d(sx, sy, 0), piece.top, 0.04, piece.color);
+      else room.boxes.push_back(footprint);
+      room.surfaces.push_back({piece.name, piece.affordance, piece.top, Vec3d(lo.x(), lo.y(), piece.top),
+                               Vec3d(lo.x() + sx, lo.y() + sy, piece.top)});
+      break;
+    }
+  }
+  return room;
+}
+
+// Adds the six faces of a box, each a grid of quads no larger than `step`, with outward normals.
+void tessellateBox(Mesh& mesh, const Box& box, double step, std::mt19937_64& rng, double noise) {
+  std::normal_distribution<double> jitter(0.0, 1.0);
+  std::uniform_int_distribution<int> shade(-12, 12);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int side = 0; side < 2; ++side) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const int nu = std::max(1, int(std::ceil((box.max[u] - box.min[u]) / step)));
+      const int nv = std::max(1, int(std::ceil((box.max[v] - box.min[v]) / step)));
+      const auto base = std::uint32_t(mesh.positions.size());
+      Vec3d normal = Vec3d::Zero();
+      normal[axis] = side ? 1.0 : -1.0;
+      for (int j = 0; j <= nv; ++j)
+        for (int i = 0; i <= nu; ++i) {
+          Vec3d p;
+          p[axis] = side ? box.max[axis] : box.min[axis];
+          p[u] = box.min[u] + (box.max[u] - box.min[u]) * double(i) / nu;
+          p[v] = box.min[v] + (box.max[v] - box.min[v]) * double(j) / nv;
+          if (noise > 0) p += normal * (noise * jitter(rng));
+          mesh.positions.push_back(p.cast<float>());
+          const int s = shade(rng);
+          auto channel = [&](std::uint8_t c) { return std::uint8_t(std::clamp(int(c) + s, 0, 255)); };
+          mesh.colors.push_back({channel(box.color.r), channel(box.color.g), channel(box.color.b), 255});
+        }
+      // Counter-clockwise seen from outside.
+      const bool flip = (side == 0);
+      for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+          const std::uint32_t a = base + std::uint32_t(j * (nu + 1) + i), b = a + 1;
+          const std::uint32_t c = a + std::uint32_t(nu + 1), d = c + 1;
+          if (flip) {
+            mesh.faces.push_back({a, c, b});
+            mesh.faces.push_back({b, c, d});
+          } else {
+            mesh.faces.push_back({a, b, c});
+            mesh.faces.push_back({b, d, c});
+          }
+        }
+    }
+  }
+}
+
+nlohmann::json boxJson(const Box& b) {
+  return {{"name", b.name}, {"min", {b.min.x(), b.min.y(), b.min.z()}}, {"max", {b.max.x(), b.max.y(), b.max.z()}}};
+}
+
+}  // namespace
+
+StageInfo SyntheticScenes::registration() {
+  return {"synthesize.scenes",
+          "Writes ScanNet-format scene folders (scene9000_00 up) of furnished rooms, with ground truth",
+          false,
+          1,
+          [] { return std::make_unique<SyntheticScenes>(); }};
+}
+
+void SyntheticScenes::declareOptions(OptionTable& o) {
+  o.add("count", &count_, 2, "Number of scenes to write.").atLeast(1).atMost(1000);
+  o.add("first_id", &firstId_, 9000, "Scene number of the first scene (scene9000_00); 9000 and up never clash with ScanNet.")
+      .atLeast(9000)
+      .atMost(9999);
+  o.add("room_kinds", &kinds_, kKinds, "Room kinds to draw from.").oneOf(kKinds).nonEmpty();
+  o.add("room_size", &roomSize_, {3.0, 8.0}, "Smallest and largest room side in metres, [min, max].")
+      .atLeast(2.0)
+      .atMost(20.0);
+  o.add("resolution", &resolution_, 0.05, "Largest edge of the surface tessellation in metres (vertex density).")
+      .atLeast(0.005)
+      .atMost(0.5);
+  o.add("noise", &noise_, 0.002, "Standard deviation in metres of the vertex jitter along the surface normal; 0 for exact surfaces.")
+      .atLeast(0)
+      .atMost(0.05);
+}
+
+void SyntheticScenes::checkOptions(StageCheck& check) {
+  if (roomSize_.size() != 2 || roomSize_[0] > roomSize_[1])
+    check.error("room_size", "expected [min, max] with min <= max, got " + std::to_string(roomSize_.size()) +
+                                 " values (allowed: two numbers, each >= 2 and <= 20)");
+  if (firstId_ + count_ - 1 > 9999)
+    check.error("count", std::to_string(count_) + " scenes from first_id " + std::to_string(firstId_) +
+                             " go past scene9999 (allowed: first_id + count - 1 <= 9999)");
+}
+
+void SyntheticScenes::process(StageContext& ctx) {
+  const auto n = std::size_t(count_);
+  Progress progress("[" + tag() + "] scenes", n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      char id[32];
+      std::snprintf(id, sizeof id, "scene%04d_00", int(firstId_ + std::int64_t(i)));
+      const std::string scene = id;
+      try {
+        const std::string key = ctx.keyFor(scene).hex();
+        if (!ctx.reuse(scene, key)) {
+          // Each scene has its own generator, seeded from the run seed and the scene id only, so the
+          // bytes do not depend on the thread count or on which scenes run together.
+          std::mt19937_64 rng(std::stoull(Hasher().u64(ctx.seed()).text(scene).hex().substr(0, 16), nullptr, 16));
+          const Room room = makeRoom(rng, kinds_, roomSize_[0], roomSize_[1]);
+          Mesh mesh;
+          for (const auto& b : room.structure) tessellateBox(mesh, b, resolution_, rng, noise_);
+          for (const auto& b : room.boxes) tessellateBox(mesh, b, resolution_, rng, noise_);
+          // ScanNet's meshes come unaligned; axisAlignment maps them back to the room axes.
+          std::uniform_real_distribution<double> unit(0.0, 1.0);
+          const double yaw = 2 * M_PI * unit(rng);
+          Eigen::Affine3d raw = Eigen::Translation3d(4 * unit(rng) - 2, 4 * unit(rng) - 2, 0) *
+                                Eigen::AngleAxisd(yaw, Vec3d::UnitZ());
+          transform(mesh, raw.matrix());
+          SceneMeta meta;
+          meta.axisAlignment = raw.inverse().matrix();
+          meta.values["sceneType"] = room.kind;
+          meta.values["numColorFrames"] = "0";
+          meta.values["numDepthFrames"] = "0";
+
+          const fs::path folder = ctx.dir() / scene;
+          const fs::path meshPath = scanNetMeshPath(folder, scene, ScanNetMesh::Clean2);
+          const fs::path metaPath = folder / (scene + ".txt");
+          const fs::path truthPath = folder / (scene + "_groundtruth.json");
+          writePly(meshPath, mesh);
+          writeFileAtomic(metaPath, formatSceneMeta(meta));
+          nlohmann::json objects = nlohmann::json::array(), surfaces = nlohmann::json::array();
+          for (const auto& b : room.boxes) objects.push_back(boxJson(b));
+          for (const auto& s : room.surfaces)
+            surfaces.push_back({{"object", s.object},
+                                {"affordance", s.affordance},
+                                {"height", s.height},
+                                {"min", {s.min.x(), s.min.y()}},
+                                {"max", {s.max.x(), s.max.y()}}});
+          const nlohmann::json truth = {{"scene", scene},
+                                        {"scene_type", room.kind},
+                                        {"frame", "aligned (after axisAlignment)"},
+                                        {"room", {{"width", room.width}, {"depth", room.depth}, {"height", room.height}}},
+                                        {"objects", objects},
+                                        {"surfaces", surfaces}};
+          writeFileAtomic(truthPath, truth.dump(2) + "\n");
+          ctx.done(scene, key, {{"mesh", meshPath}, {"meta", metaPath}, {"groundtruth", truthPath}});
+        }
+      } catch (const Error& e) {
+        ctx.fail(scene, e.what());
+      }
+      progress.advance();
+    }
+  });
+}
+
+}  // namespace aff

@@ -1,0 +1,36 @@
+// synthesize.scenes: writes ScanNet-format scene folders (ids from scene9000_00 up) built from
+// furniture boxes in a walled room, so that the whole pipeline runs without ScanNet itself. Each
+// folder holds `<id>_vh_clean_2.ply` (ScanNet's binary layout, vertex colours), `<id>.txt` (a random
+// rigid axisAlignment, as ScanNet's raw meshes are unaligned) and `<id>_groundtruth.json` (placed
+// objects and the surfaces they afford). Deterministic for a seed at any thread count.
+//
+// This is the geometric generator only; simulated RGB-D scanning (ray casting, depth noise, TSDF
+// fusion) is a later refinement of the same stage.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pipeline/engine/stage.h"
+
+namespace aff {
+
+class SyntheticScenes : public Stage {
+ public:
+  static StageInfo registration();
+
+ private:
+  void declareOptions(OptionTable& options) override;
+  void checkOptions(StageCheck& check) override;
+  void process(StageContext& ctx) override;
+
+  std::int64_t count_ = 2;                 // number of scenes
+  std::int64_t firstId_ = 9000;            // scene id of the first scene
+  std::vector<std::string> kinds_;         // room kinds to draw from
+  std::vector<double> roomSize_;           // [min, max] room side in metres
+  double resolution_ = 0.05;               // tessellation step of every surface, metres
+  double noise_ = 0.002;                   // vertex jitter (standard deviation), metres
+};
+
+}  // namespace aff

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable (links once; ctest runs each test case on its own, in parallel).
+add_executable(unit_tests
+  core/hash_test.cpp
+  io/atomic_file_test.cpp
+  io/ply_test.cpp
+  io/scannet_test.cpp
+  io/vdb_store_test.cpp
+  spatial/voxel_downsample_test.cpp
+  engine/config_test.cpp
+  engine/options_test.cpp
+  engine/runner_test.cpp
+  stages/scannet_reader_test.cpp
+  stages/synthesize_test.cpp)
+target_link_libraries(unit_tests PRIVATE aff_stages GTest::gtest_main nlohmann_json::nlohmann_json)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+
+# The command line as users call it: flags, config errors, exit statuses, the demo.
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:run_pipeline>
+                          ${CMAKE_SOURCE_DIR})

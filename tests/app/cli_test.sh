@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# The command line as a user calls it: --version, --list-stages, --help-stage, --dry-run, --set,
+# config errors (message, file:line:col, exit status 1, nothing written), bad flags, and a small
+# pipeline run twice (the second run skips everything).
+#   tests/app/cli_test.sh BUILD/bin/run_pipeline SOURCE_DIR
+set -uo pipefail
+bin=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+failures=0
+passes=0
+
+check() {  # check NAME EXPECTED_STATUS EXPECTED_TEXT -- command...
+  local name=$1 want=$2 text=$3
+  shift 4
+  "$@" >out.txt 2>&1
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL $name: exit $got, expected $want"; cat out.txt; failures=$((failures + 1)); return
+  fi
+  if [ -n "$text" ] && ! grep -qF -- "$text" out.txt; then
+    echo "FAIL $name: output lacks: $text"; cat out.txt; failures=$((failures + 1)); return
+  fi
+  passes=$((passes + 1))
+}
+
+check version 0 "openvdb 10.0.1" -- "$bin" --version
+check list-stages 0 "readers.scannet  Reads ScanNet scene folders" -- "$bin" --list-stages
+check help-stage 0 "  voxel_size (number, default 0.01)" -- "$bin" --help-stage readers.scannet
+check help-stage-unknown 1 "error: --help-stage: 'readers.scannet2' is not a stage type (allowed: readers.scannet, synthesize.scenes)" -- "$bin" --help-stage readers.scannet2
+check no-config 1 "error: no config given" -- "$bin"
+check missing-config 1 "nope.yaml: error: cannot read the config file" -- "$bin" nope.yaml
+check bad-flag 109 "--frobnicate" -- "$bin" --frobnicate x.yaml
+
+cat >good.yaml <<'YAML'
+version: 1
+run: {output: run1, seed: 3}
+stages:
+  - tag: scenes
+    type: synthesize.scenes
+    options: {count: 2, room_size: [3, 3.5], resolution: 0.1}
+  - tag: read
+    type: readers.scannet
+    options: {voxel_size: 0.05}
+YAML
+check dry-run 0 "  2. read (readers.scannet) <- scenes" -- "$bin" good.yaml --dry-run
+check dry-run-set 0 "       voxel_size = 0.08" -- "$bin" good.yaml --dry-run --set stages.read.options.voxel_size=0.08
+[ -e run1 ] && { echo "FAIL dry-run wrote run1/"; failures=$((failures + 1)); }
+check set-error 1 "--set stages.read.options.voxel_size: error: stage 'read' (readers.scannet): options.voxel_size: 5 is out of range (allowed: a number > 0 and <= 1)" -- "$bin" good.yaml --set stages.read.options.voxel_size=5
+check only-unknown 1 "--only: error: 'raed' is not a stage tag (allowed: scenes, read); did you mean 'read'?" -- "$bin" good.yaml --only raed
+check shard-bad 1 "error: --shard: '3/2' is not allowed (allowed: I/N with N >= 1 and 0 <= I < N, e.g. 0/4)" -- "$bin" good.yaml --shard 3/2
+
+cat >bad.yaml <<'YAML'
+version: 1
+run: {output: badrun}
+stages:
+  - tag: read
+    type: readers.scannet
+    options:
+      root: scans
+      voxel_size: -1
+YAML
+check config-error 1 "bad.yaml:8:19: error: stage 'read' (readers.scannet): options.voxel_size: -1 is out of range (allowed: a number > 0 and <= 1)" -- "$bin" bad.yaml
+grep -q "terminate\|Aborted\|what()" out.txt && { echo "FAIL config-error printed a crash"; failures=$((failures + 1)); }
+[ -e badrun ] && { echo "FAIL config error wrote badrun/"; failures=$((failures + 1)); }
+
+check run-first 0 "[read] finished in" -- "$bin" good.yaml --threads 2
+check run-second 0 "[read] scene9001_00: unchanged, skipped" -- "$bin" good.yaml
+check run-force 0 "[read] finished in" -- "$bin" --force read good.yaml
+grep -q "2 done, 0 unchanged" out.txt || { echo "FAIL --force read did not redo read"; cat out.txt; failures=$((failures + 1)); }
+check force-config-first 0 "[scenes] finished in" -- "$bin" --force good.yaml
+for f in run1/manifest.json run1/run.json run1/read/scene9000_00.vdb run1/read/scene9000_00_mesh.ply \
+         run1/scenes/scene9000_00/scene9000_00_vh_clean_2.ply run1/scenes/scene9000_00/scene9000_00.txt; do
+  [ -s "$f" ] || { echo "FAIL missing output $f"; failures=$((failures + 1)); }
+done
+grep -q '"git_revision"' run1/run.json || { echo "FAIL run.json lacks git_revision"; failures=$((failures + 1)); }
+
+# The shipped demo config validates.
+check demo-dry-run 0 "Plan for $src/configs/demo.yaml" -- "$bin" "$src/configs/demo.yaml" --dry-run
+
+echo "cli: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]

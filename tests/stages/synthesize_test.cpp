@@ -1,0 +1,132 @@
+// synthesize.scenes: ScanNet-format folders that readers.scannet reads like real ones, the exact
+// header layout, ground truth that matches the mesh, exact surfaces when noise-free, and identical
+// bytes at any thread count.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/core/hash.h"
+#include "pipeline/engine/runner.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/io/ply.h"
+#include "pipeline/io/scannet.h"
+#include "pipeline/io/vdb_store.h"
+#include "stages/builtin.h"
+#include "tests/test_util.h"
+
+namespace aff {
+namespace {
+namespace fs = std::filesystem;
+
+class Synthesize : public ::testing::Test {
+ protected:
+  Synthesize() {
+    registerBuiltinStages(registry_);
+    initializeVdb();
+  }
+  int run(const std::string& out, int threads, const std::string& extra = "") {
+    const std::string text = "version: 1\nrun: {output: '" + (dir_ / out).string() +
+                             "', seed: 11}\nstages:\n  - tag: scenes\n    type: synthesize.scenes\n    options: {count: 3, "
+                             "room_size: [3, 4], resolution: 0.1" + extra + "}\n  - tag: read\n    type: readers.scannet\n"
+                             "    options: {voxel_size: 0.05}\n";
+    Plan plan = makePlan(parseConfig(text, "t.yaml"), registry_);
+    RunOptions options;
+    options.threads = threads;
+    return runPlan(plan, options);
+  }
+  // Every file of a run with its content hash.
+  std::map<std::string, std::string> hashes(const std::string& out) {
+    std::map<std::string, std::string> h;
+    for (const auto& e : fs::recursive_directory_iterator(dir_ / out)) {
+      const std::string name = fs::relative(e.path(), dir_ / out).string();
+      if (e.is_regular_file() && name.rfind("run", 0) != 0) h[name] = hashFile(e.path());
+    }
+    return h;
+  }
+  test::TempDir dir_;
+  StageRegistry registry_;
+};
+
+TEST_F(Synthesize, WritesScanNetFoldersThatTheReaderReads) {
+  ASSERT_EQ(run("out", 0), kExitOk);
+  const fs::path folder = dir_ / "out/scenes/scene9001_00";
+  const std::string ply = readFile(folder / "scene9001_00_vh_clean_2.ply");
+  const auto vertexLine = ply.find("element vertex ");
+  const auto faceLine = ply.find("element face ");
+  ASSERT_NE(vertexLine, std::string::npos);
+  EXPECT_EQ(ply.substr(0, vertexLine), "ply\nformat binary_little_endian 1.0\ncomment VCGLIB generated\n");
+  const auto afterVertex = ply.find('\n', vertexLine) + 1;
+  EXPECT_EQ(ply.substr(afterVertex, faceLine - afterVertex),
+            "property float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
+            "property uchar blue\nproperty uchar alpha\n");
+  EXPECT_EQ(ply.substr(ply.find('\n', faceLine) + 1, 52), "property list uchar int vertex_indices\nend_header\n");
+
+  const SceneMeta meta = readSceneMeta(folder / "scene9001_00.txt");
+  ASSERT_TRUE(meta.axisAlignment);
+  EXPECT_FALSE(meta.sceneType.empty());
+  // After alignment the room's floor is at z = 0 and the room starts at the origin (walls 10 cm thick).
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "out/read/scene9001_00.json"));
+  EXPECT_EQ(summary["aligned"], true);
+  EXPECT_NEAR(summary["bbox_min"][0].get<double>(), -0.1, 0.01);
+  EXPECT_NEAR(summary["bbox_min"][1].get<double>(), -0.1, 0.01);
+  EXPECT_NEAR(summary["bbox_min"][2].get<double>(), -0.05, 0.01);
+  EXPECT_GT(summary["stored_points"].get<int>(), 1000);
+}
+
+TEST_F(Synthesize, GroundTruthSurfacesHaveMeshVerticesOnThem) {
+  ASSERT_EQ(run("out", 0), kExitOk);
+  for (int id = 9000; id < 9003; ++id) {
+    const std::string scene = "scene" + std::to_string(id) + "_00";
+    const auto truth = nlohmann::json::parse(readFile(dir_ / ("out/scenes/" + scene + "/" + scene + "_groundtruth.json")));
+    Mesh mesh = readPly(dir_ / ("out/read/" + scene + "_mesh.ply"));
+    ASSERT_FALSE(truth["surfaces"].empty()) << scene;
+    for (const auto& s : truth["surfaces"]) {
+      const double h = s["height"];
+      int near = 0;
+      for (const auto& p : mesh.positions)
+        near += std::abs(p.z() - h) < 0.01 && p.x() >= s["min"][0].get<double>() && p.x() <= s["max"][0].get<double>() &&
+                p.y() >= s["min"][1].get<double>() && p.y() <= s["max"][1].get<double>();
+      EXPECT_GT(near, 4) << scene << " " << s["object"];
+    }
+  }
+}
+
+TEST_F(Synthesize, NoiseFreeModeReproducesTheBoxesExactly) {
+  ASSERT_EQ(run("out", 0, ", noise: 0"), kExitOk);
+  const auto truth = nlohmann::json::parse(readFile(dir_ / "out/scenes/scene9000_00/scene9000_00_groundtruth.json"));
+  const Mesh mesh = readPly(dir_ / "out/read/scene9000_00_mesh.ply");
+  // Every vertex lies on the surface of the floor, a wall or a listed object, within float precision
+  // after the round trip through the raw (unaligned) frame.
+  const double w = truth["room"]["width"], d = truth["room"]["depth"], hgt = truth["room"]["height"];
+  std::vector<std::pair<Vec3d, Vec3d>> boxes = {{Vec3d(-0.1, -0.1, -0.05), Vec3d(w + 0.1, d + 0.1, 0)},
+                                                {Vec3d(-0.1, -0.1, 0), Vec3d(w + 0.1, 0, hgt)},
+                                                {Vec3d(-0.1, d, 0), Vec3d(w + 0.1, d + 0.1, hgt)},
+                                                {Vec3d(-0.1, 0, 0), Vec3d(0, d, hgt)},
+                                                {Vec3d(w, 0, 0), Vec3d(w + 0.1, d, hgt)}};
+  auto vec = [](const nlohmann::json& a) { return Vec3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>()); };
+  for (const auto& o : truth["objects"]) boxes.emplace_back(vec(o["min"]), vec(o["max"]));
+  double worst = 0;
+  for (const auto& p : mesh.positions) {
+    double best = 1e9;
+    for (const auto& [lo, hi] : boxes) {
+      const Vec3d q = p.cast<double>();
+      const Vec3d clamped = q.cwiseMax(lo).cwiseMin(hi);
+      const double outside = (q - clamped).norm();
+      const double inside = std::min((q - lo).cwiseAbs().minCoeff(), (hi - q).cwiseAbs().minCoeff());
+      best = std::min(best, outside > 0 ? outside : inside);
+    }
+    worst = std::max(worst, best);
+  }
+  EXPECT_LT(worst, 1e-4);
+}
+
+TEST_F(Synthesize, SameSeedSameBytesAtAnyThreadCount) {
+  ASSERT_EQ(run("one", 1), kExitOk);
+  ASSERT_EQ(run("two", 2), kExitOk);
+  const auto a = hashes("one"), b = hashes("two");
+  EXPECT_GT(a.size(), 10u);
+  EXPECT_EQ(a, b);
+}
+
+}  // namespace
+}  // namespace aff
