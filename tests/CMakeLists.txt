@@ -20,3 +20,10 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 # The command line as users call it: flags, config errors, exit statuses, the demo.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:run_pipeline>
                           ${CMAKE_SOURCE_DIR})
+
+# Benchmarks: programs that print numbers (scripts/bench.sh), never timed tests.
+if(AFF_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(io_bench bench/io_bench.cpp)
+  target_link_libraries(io_bench PRIVATE aff_io aff_spatial benchmark::benchmark)
+endif()

@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
   app.add_flag("--dry-run", dryRun, "Check the config and print the plan; run nothing");
   app.add_option("--only", only, "Run only these stages (tags; repeat or separate with commas)");
   auto* forceOption = app.add_option("--force", force, "Redo all stages, or only the given tags, ignoring the manifest")
-                          ->expected(0, 1);
+                          ->expected(0, 1)
+                          ->allow_extra_args(false);
   app.add_option("--threads", threads, "Worker threads (0 = all cores); overrides run.threads")
       ->check(CLI::Range(0, 4096));
   app.add_option("--set", sets, "Override a config value: stages.TAG.options.KEY=VALUE or run.KEY=VALUE (repeatable)");

@@ -358,7 +358,7 @@ PipelineConfig parseConfig(const std::string& text, const std::string& file, con
     for (std::size_t i = 0; i < config.stages.size(); ++i) parseStage(stages->node.items[i], i, config.stages[i], diag);
     checkGraph(config.stages, diag);
   }
-  diag.throwIfAny();
+  config.problems = diag.list();
   return config;
 }
 

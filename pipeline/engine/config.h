@@ -36,6 +36,9 @@ struct PipelineConfig {
   std::string file;  // as given on the command line
   RunSettings run;
   std::vector<StageEntry> stages;
+  /// Structural problems found while loading; makePlan reports them together with the option
+  /// errors it finds, so that one run of the checker lists everything.
+  std::vector<Diagnostic> problems;
 };
 
 /// An override given on the command line: `stages.TAG.options.KEY=VALUE` or `run.KEY=VALUE`.
@@ -47,8 +50,9 @@ struct ConfigOverride {
 /// Parses `text` as YAML into a ConfigNode tree; `file` names it in locations. Throws ConfigError.
 ConfigNode parseYaml(const std::string& text, const std::string& file);
 
-/// Loads and structurally checks a config, after applying `overrides`. Throws ConfigError listing
-/// every problem found, each with file:line:col.
+/// Loads and structurally checks a config, after applying `overrides`. Problems go into
+/// `problems`; ConfigError is thrown only when nothing more can be checked (unreadable file, YAML
+/// syntax error, a document that is not a map).
 PipelineConfig loadConfig(const std::filesystem::path& path, const std::vector<ConfigOverride>& overrides = {});
 PipelineConfig parseConfig(const std::string& text, const std::string& file,
                            const std::vector<ConfigOverride>& overrides = {});

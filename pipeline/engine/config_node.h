@@ -78,6 +78,8 @@ class Diagnostics {
   std::size_t size() const { return list_.size(); }
   /// Throws ConfigError if any error was recorded.
   void throwIfAny() const;
+  const std::vector<Diagnostic>& list() const { return list_; }
+  void append(const std::vector<Diagnostic>& more) { list_.insert(list_.end(), more.begin(), more.end()); }
 
  private:
   std::vector<Diagnostic> list_;

@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <map>
@@ -24,10 +25,12 @@ const PlannedStage* Plan::find(const std::string& tag) const {
 
 Plan makePlan(PipelineConfig config, const StageRegistry& registry) {
   Diagnostics diag;
+  diag.append(config.problems);
   std::map<std::string, std::string> typeOf;
   for (const auto& e : config.stages) typeOf[e.tag] = e.type;
   std::vector<PlannedStage> planned;
   for (const auto& entry : config.stages) {
+    if (entry.tag.empty() || entry.type.empty()) continue;  // already reported
     const StageInfo* info = registry.find(entry.type);
     if (!info) {
       const std::string near = closestMatch(entry.type, registry.names());
@@ -43,7 +46,10 @@ Plan makePlan(PipelineConfig config, const StageRegistry& registry) {
     p.stage->declare();
     const std::size_t before = diag.size();
     p.stage->options().apply(entry.options, entry.optionsLoc, p.stage->context(), diag);
-    if (diag.size() == before) {
+    const bool inputsKnown = std::all_of(entry.inputs.begin(), entry.inputs.end(),
+                                         [&](const std::string& t) { return typeOf.count(t) > 0; });
+    // Cross-option checks only make sense once the options and inputs themselves are valid.
+    if (diag.size() == before && inputsKnown) {
       std::vector<std::string> inputTypes;
       for (const auto& t : entry.inputs) inputTypes.push_back(typeOf[t]);
       const std::string context = p.stage->context();

@@ -29,7 +29,8 @@ struct Plan {
   const PlannedStage* find(const std::string& tag) const;
 };
 
-/// Checks stage types and options against the registry. Throws ConfigError with every problem.
+/// Checks stage types and options against the registry. Throws ConfigError with every problem,
+/// those found while loading (config.problems) first.
 Plan makePlan(PipelineConfig config, const StageRegistry& registry);
 
 /// The plan as text for --dry-run: order, inputs, resolved options (given ones marked).

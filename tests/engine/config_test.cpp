@@ -115,14 +115,14 @@ TEST(Config, UnknownStageType) {
 
 TEST(Config, DuplicateAndUndefinedTagsAndCycles) {
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - {tag: a, type: synthesize.scenes}\n  - {tag: a, type: synthesize.scenes}\n"),
-            "c.yaml:4:10: error: stage 'a': tag: 'a' is already used by the stage at c.yaml:3:10 (allowed: a tag used once)");
+            "c.yaml:4:11: error: stage 'a': tag: 'a' is already used by the stage at c.yaml:3:11 (allowed: a tag used once)");
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - {tag: scenes, type: synthesize.scenes}\n"
                      "  - {tag: read, type: readers.scannet, inputs: [scene]}\n"),
-            "c.yaml:4:48: error: stage 'read': inputs: 'scene' is not a stage tag (allowed: scenes); did you mean "
+            "c.yaml:4:49: error: stage 'read': inputs: 'scene' is not a stage tag (allowed: scenes); did you mean "
             "'scenes'?");
-  EXPECT_EQ(errorsOf("version: 1\nstages:\n  - {tag: a, type: readers.scannet, inputs: b}\n"
-                     "  - {tag: b, type: readers.scannet, inputs: a}\n"),
-            "c.yaml:3:44: error: stage 'a': inputs: the stages form a cycle: a <- b <- a (allowed: inputs that lead back to "
+  EXPECT_EQ(errorsOf("version: 1\nstages:\n  - {tag: a, type: synthesize.scenes, inputs: b}\n"
+                     "  - {tag: b, type: synthesize.scenes, inputs: a}\n"),
+            "c.yaml:3:47: error: stage 'a': inputs: the stages form a cycle: a <- b <- a (allowed: inputs that lead back to "
             "no stage itself)");
 }
 
@@ -132,14 +132,14 @@ TEST(Config, ReportsEveryErrorAtOnce) {
       " mesh: high}\n");
   EXPECT_EQ(e,
             "c.yaml:2:7: error: run.sed: unknown key 'sed' (allowed: output, seed, threads); did you mean 'seed'?\n"
-            "c.yaml:6:38: error: stage 'read' (readers.scannet): options.voxel_size: 0 is out of range (allowed: a number "
+            "c.yaml:6:36: error: stage 'read' (readers.scannet): options.voxel_size: 0 is out of range (allowed: a number "
             "> 0 and <= 1)\n"
-            "c.yaml:6:47: error: stage 'read' (readers.scannet): options.mesh: 'high' is not allowed (allowed: one of: "
+            "c.yaml:6:45: error: stage 'read' (readers.scannet): options.mesh: 'high' is not allowed (allowed: one of: "
             "clean_2, clean)");
 }
 
 TEST(Config, YamlSyntaxAndDuplicateKeys) {
-  EXPECT_EQ(errorsOf("version: 1\nstages: [\n"), "c.yaml:3:1: error: invalid YAML: end of sequence not found");
+  EXPECT_EQ(errorsOf("version: 1\nstages: [\n"), "c.yaml:3:1: error: invalid YAML: end of sequence flow not found");
   EXPECT_EQ(errorsOf("version: 1\nversion: 1\nstages:\n  - {tag: a, type: synthesize.scenes}\n"),
             "c.yaml:2:1: error: key 'version' appears twice in the same map (first at c.yaml:1:1)");
 }

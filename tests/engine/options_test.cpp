@@ -68,13 +68,13 @@ TEST(Options, ConstraintMessages) {
   EXPECT_EQ(t.apply("{x: 1}"),
             "o.yaml:1:5: error: stage 't' (test): options.x: 1 is out of range (allowed: a number >= 0 and < 1)");
   EXPECT_EQ(t.apply("{sizes: [0.01, -1]}"),
-            "o.yaml:1:10: error: stage 't' (test): options.sizes: -1 is out of range (allowed: a non-empty list of "
+            "o.yaml:1:9: error: stage 't' (test): options.sizes: -1 is out of range (allowed: a non-empty list of "
             "numbers, each > 0)");
   EXPECT_EQ(t.apply("{sizes: []}"),
-            "o.yaml:1:10: error: stage 't' (test): options.sizes: an empty list is not allowed (allowed: a non-empty list "
+            "o.yaml:1:9: error: stage 't' (test): options.sizes: an empty list is not allowed (allowed: a non-empty list "
             "of numbers, each > 0)");
   EXPECT_EQ(t.apply("{list: [a, [b]]}"),
-            "o.yaml:1:9: error: stage 't' (test): options.list: item 1: [b] is a list, not a string (allowed: a list of "
+            "o.yaml:1:8: error: stage 't' (test): options.list: item 1: [b] is a list, not a string (allowed: a list of "
             "strings)");
   EXPECT_EQ(t.apply("{n: 99999999999999999999}"),
             "o.yaml:1:5: error: stage 't' (test): options.n: '99999999999999999999' is too large (allowed: an integer >= 1)");

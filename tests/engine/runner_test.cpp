@@ -16,13 +16,13 @@ namespace fs = std::filesystem;
 
 int producedCount = 0;  // items written by test.produce in this process
 int consumedCount = 0;  // items written by test.consume
+std::string failItem;   // test.produce fails this item (a fault outside the options, so keys stay)
 
-// Writes one file per item; item "bad" fails if asked, and `explode` fails the whole stage.
+// Writes one file per item; fails `failItem`, and `explode` fails the whole stage.
 class Produce : public Stage {
   void declareOptions(OptionTable& o) override {
     o.add("items", &items_, {"a", "b", "c"}, "item names");
     o.add("value", &value_, 1, "written into each file");
-    o.add("fail", &fail_, "", "item to fail");
     o.add("explode", &explode_, false, "fail the stage");
   }
   void process(StageContext& ctx) override {
@@ -30,7 +30,7 @@ class Produce : public Stage {
     for (const auto& item : items_) {
       const std::string key = ctx.keyFor(item).u64(std::uint64_t(value_)).hex();
       if (ctx.reuse(item, key)) continue;
-      if (item == fail_) {
+      if (item == failItem) {
         ctx.fail(item, "failed on purpose");
         continue;
       }
@@ -42,7 +42,6 @@ class Produce : public Stage {
   }
   std::vector<std::string> items_;
   std::int64_t value_ = 1;
-  std::string fail_;
   bool explode_ = false;
 };
 
@@ -71,6 +70,7 @@ class Runner : public ::testing::Test {
     registry_.add({"test.produce", "test", false, 1, [] { return std::make_unique<Produce>(); }});
     registry_.add({"test.consume", "test", false, 1, [] { return std::make_unique<Consume>(); }});
     producedCount = consumedCount = 0;
+    failItem.clear();
   }
   int run(const std::vector<ConfigOverride>& overrides = {}, RunOptions options = {}) {
     const std::string text = "version: 1\nrun: {output: '" + dir_.path().string() +
@@ -149,7 +149,8 @@ TEST_F(Runner, OnlyRunsTheSelectedStageOnRecordedInputs) {
 }
 
 TEST_F(Runner, OneFailedItemDoesNotStopTheOthers) {
-  EXPECT_EQ(run({{"stages.p.options.fail", "b"}}), kExitItemsFailed);
+  failItem = "b";
+  EXPECT_EQ(run(), kExitItemsFailed);
   EXPECT_TRUE(fs::exists(dir_ / "out/c/a.txt"));
   EXPECT_TRUE(fs::exists(dir_ / "out/c/c.txt"));
   EXPECT_FALSE(fs::exists(dir_ / "out/c/b.txt"));
@@ -158,6 +159,7 @@ TEST_F(Runner, OneFailedItemDoesNotStopTheOthers) {
   EXPECT_EQ(j["stages"][0]["items"]["failed"], 1);
   EXPECT_EQ(j["exit_status"], kExitItemsFailed);
   // The failure is retried next time; the good items are reused.
+  failItem.clear();
   EXPECT_EQ(run(), kExitOk);
   EXPECT_EQ(producedCount, 1);
 }
@@ -196,7 +198,7 @@ TEST_F(Runner, DryRunPlanListsResolvedOptions) {
   const std::string d = describePlan(plan);
   EXPECT_NE(d.find("  1. p (test.produce)\n"), std::string::npos) << d;
   EXPECT_NE(d.find("       value = 4\n"), std::string::npos) << d;
-  EXPECT_NE(d.find("       fail = \"\"  (default)\n"), std::string::npos) << d;
+  EXPECT_NE(d.find("       explode = false  (default)\n"), std::string::npos) << d;
   EXPECT_NE(d.find("  2. c (test.consume) <- p\n"), std::string::npos) << d;
 }
 

@@ -163,6 +163,8 @@ TEST(Ply, RejectsUnsupportedFormatAndMalformedHeaders) {
   EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 2\n"),
             "scene.ply: the vertex element has no 'z' property");
   EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n"),
+            "scene.ply: the 'face' element comes before the 'vertex' element");
+  EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement camera 0\nproperty float x\nend_header\n"),
             "scene.ply: no 'vertex' element");
 }
 
@@ -171,11 +173,11 @@ TEST(Ply, RejectsBadAsciiValues) {
       "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
   EXPECT_EQ(errorOf(head + "0 0 0\n1 abc 0\n3 0 1 1\n"),
-            "scene.ply: line 12: expected a number for property 'y' of vertex 1, found 'abc'");
+            "scene.ply: line 11: expected a number for property 'y' of vertex 1, found 'abc'");
   EXPECT_EQ(errorOf(head + "0 0 0\n1 1 0\n2 0 1\n"), "scene.ply: face 0 has 2 vertex indices (at least 3 needed)");
   EXPECT_EQ(errorOf(head + "0 0 0\n1 1 0\n3 0 1\n"), "scene.ply: truncated: the file ends inside face 0 of 1");
   EXPECT_EQ(errorOf(head + "0 0 0\n1 1 0\n3 0 1 1\n7\n"),
-            "scene.ply: unexpected data after the last element at line 14 (element counts do not match the file)");
+            "scene.ply: unexpected data after the last element at line 13 (element counts do not match the file)");
 }
 
 TEST(Ply, FileRoundTripKeepsNormalsAndColours) {

@@ -59,7 +59,7 @@ TEST_F(Synthesize, WritesScanNetFoldersThatTheReaderReads) {
   EXPECT_EQ(ply.substr(afterVertex, faceLine - afterVertex),
             "property float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
             "property uchar blue\nproperty uchar alpha\n");
-  EXPECT_EQ(ply.substr(ply.find('\n', faceLine) + 1, 52), "property list uchar int vertex_indices\nend_header\n");
+  EXPECT_EQ(ply.substr(ply.find('\n', faceLine) + 1, 50), "property list uchar int vertex_indices\nend_header\n");
 
   const SceneMeta meta = readSceneMeta(folder / "scene9001_00.txt");
   ASSERT_TRUE(meta.axisAlignment);
