@@ -30,14 +30,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   }
 fi
 
-export CCACHE_DIR="${CCACHE_DIR:-$PWD/.cache/ccache}"
 jobs="${JOBS:-$(nproc)}"
 if [ ! -f build/CMakeCache.txt ]; then
-  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >build-configure.log 2>&1 || {
-    cat build-configure.log >&2
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/tmp/affordance-configure.log 2>&1 || {
+    cat /tmp/affordance-configure.log >&2
     exit 1
   }
-  rm -f build-configure.log
 fi
 cmake --build build -j "$jobs" >/tmp/affordance-build.log 2>&1 || {
   grep -E "error|Error" -A3 /tmp/affordance-build.log | head -60 >&2

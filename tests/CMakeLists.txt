@@ -27,3 +27,7 @@ if(AFF_BUILD_BENCHMARKS)
   add_executable(io_bench bench/io_bench.cpp)
   target_link_libraries(io_bench PRIVATE aff_io aff_spatial benchmark::benchmark)
 endif()
+
+# The shipped demo config runs end to end (into a scratch folder, not out/).
+add_test(NAME demo COMMAND run_pipeline ${CMAKE_SOURCE_DIR}/configs/demo.yaml
+                           --set run.output=${CMAKE_BINARY_DIR}/test-demo-out --force)

@@ -56,7 +56,11 @@ bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
 void openFile(const std::string& path) {
   std::lock_guard<std::mutex> lock(fileMutex);
   if (fileSink) return;
-  fileSink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(path, false);
+  try {
+    fileSink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(path, false);
+  } catch (const spdlog::spdlog_ex& e) {
+    throw Error(path + ": cannot open the log file: " + e.what());
+  }
   fileSink->set_pattern("%Y-%m-%d %H:%M:%S.%e %l %v");
   logger()->sinks().push_back(fileSink);
 }

@@ -21,7 +21,8 @@ Level parseLevel(const std::string& text);
 /// True when stderr is a terminal (progress bars) rather than a file or pipe (plain log lines).
 bool stderrIsTerminal();
 
-/// Also appends every message to `path` (the run's log file) until closeFile().
+/// Also appends every message to `path` (the run's log file) until closeFile(). Throws aff::Error
+/// naming the file if it cannot be opened.
 void openFile(const std::string& path);
 void closeFile();
 

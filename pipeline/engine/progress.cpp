@@ -1,5 +1,6 @@
 #include "pipeline/engine/progress.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "pipeline/engine/log.h"
@@ -56,7 +57,12 @@ void Progress::print(bool final) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const std::string text = label_ + ": " + describe(done_.load(), total_, seconds);
   if (terminal_) {
-    std::fprintf(stderr, "\r\033[K%s%s", text.c_str(), final ? "\n" : "");
+    std::string bar;
+    if (total_ > 0) {
+      const auto filled = std::size_t(24 * std::min<std::uint64_t>(done_.load(), total_) / total_);
+      bar = "[" + std::string(filled, '#') + std::string(24 - filled, '.') + "] ";
+    }
+    std::fprintf(stderr, "\r\033[K%s%s%s", bar.c_str(), text.c_str(), final ? "\n" : "");
     std::fflush(stderr);
   } else if (!final || seconds >= 10) {
     log::info(text);

@@ -173,7 +173,12 @@ int runPlan(Plan& plan, const RunOptions& options) {
     return kExitStageFailed;
   }
   const std::string suffix = shardSuffix(options.shard);
-  log::openFile((runDir / ("run" + suffix + ".log")).string());
+  try {
+    log::openFile((runDir / ("run" + suffix + ".log")).string());
+  } catch (const Error& e) {
+    log::error(e.what());
+    return kExitStageFailed;
+  }
   Manifest manifest(runDir / ("manifest" + suffix + ".json"));
 
   // --only: every input outside the selection must already have results.

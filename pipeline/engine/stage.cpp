@@ -74,6 +74,18 @@ void StageContext::fail(const std::string& item, const std::string& message) {
   log::error("[" + s_.tag + "] " + item + ": " + message);
 }
 
+void StageContext::guard(const std::string& item, const std::function<void()>& work) {
+  try {
+    work();
+  } catch (const Error& e) {
+    fail(item, e.what());
+  } catch (const std::bad_alloc&) {
+    fail(item, "out of memory");
+  } catch (const std::exception& e) {
+    fail(item, std::string("internal error: ") + e.what());
+  }
+}
+
 std::vector<ItemRecord> StageContext::items() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<ItemRecord> out;

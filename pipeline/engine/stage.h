@@ -90,6 +90,9 @@ class StageContext {
             const std::vector<std::pair<std::string, std::filesystem::path>>& files);
   /// Records `item` as failed; the stage goes on with the next item.
   void fail(const std::string& item, const std::string& message);
+  /// Runs `work` for `item`, recording any exception as the item's failure (aff::Error with its
+  /// message, anything else as an internal error), so one bad item never stops the others.
+  void guard(const std::string& item, const std::function<void()>& work);
 
   /// The items recorded by this run so far, sorted by name.
   std::vector<ItemRecord> items() const;

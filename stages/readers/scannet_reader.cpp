@@ -102,11 +102,7 @@ void ScanNetReader::process(StageContext& ctx) {
   info(std::to_string(mine.size()) + " scenes" + (ctx.shard().count > 1 ? " in shard " + ctx.shard().str() : ""));
   Progress progress("[" + tag() + "] scenes", mine.size());
   for (const auto& source : mine) {
-    try {
-      readScene(ctx, source);
-    } catch (const Error& e) {
-      ctx.fail(source.scene, e.what());
-    }
+    ctx.guard(source.scene, [&] { readScene(ctx, source); });
     progress.advance();
   }
 }

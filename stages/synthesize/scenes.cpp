@@ -213,7 +213,7 @@ void SyntheticScenes::process(StageContext& ctx) {
       char id[32];
       std::snprintf(id, sizeof id, "scene%04d_00", int(firstId_ + std::int64_t(i)));
       const std::string scene = id;
-      try {
+      ctx.guard(scene, [&] {
         const std::string key = ctx.keyFor(scene).hex();
         if (!ctx.reuse(scene, key)) {
           // Each scene has its own generator, seeded from the run seed and the scene id only, so the
@@ -258,9 +258,7 @@ void SyntheticScenes::process(StageContext& ctx) {
           writeFileAtomic(truthPath, truth.dump(2) + "\n");
           ctx.done(scene, key, {{"mesh", meshPath}, {"meta", metaPath}, {"groundtruth", truthPath}});
         }
-      } catch (const Error& e) {
-        ctx.fail(scene, e.what());
-      }
+      });
       progress.advance();
     }
   });
