@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace aff::test {
 
@@ -18,7 +18,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("aff-") + (info ? std::string(info->test_suite_name()) + "-" + info->name() : "test");
+    std::string name =
+        std::string("aff-") + (info ? std::string(info->test_suite_name()) + "-" + info->name() : "test");
     for (auto& c : name)
       if (c == '/') c = '_';
     path_ = std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()));

@@ -99,8 +99,8 @@ int main(int argc, char** argv) {
   if (!helpStage.empty()) {
     const aff::StageInfo* info = registry.find(helpStage);
     if (!info) {
-      std::cerr << "error: --help-stage: '" << helpStage << "' is not a stage type (allowed: "
-                << aff::joinList(registry.names()) << ")\n";
+      std::cerr << "error: --help-stage: '" << helpStage
+                << "' is not a stage type (allowed: " << aff::joinList(registry.names()) << ")\n";
       return aff::kExitConfigError;
     }
     std::cout << aff::stageHelp(*info);

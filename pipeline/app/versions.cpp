@@ -1,16 +1,16 @@
 #include "pipeline/app/versions.h"
 
 #include <CGAL/version.h>
-#include <CLI/Version.hpp>
-#include <Eigen/Core>
 #include <OpenImageIO/oiioversion.h>
 #include <embree3/rtcore_config.h>
 #include <fmt/core.h>
-#include <nlohmann/json.hpp>
 #include <openvdb/version.h>
 #include <spdlog/version.h>
 #include <tbb/version.h>
 #include <xxhash.h>
+#include <CLI/Version.hpp>
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #define AFF_STR2(x) #x
 #define AFF_STR(x) AFF_STR2(x)
@@ -18,7 +18,9 @@
 namespace aff {
 
 std::vector<std::pair<std::string, std::string>> libraryVersions() {
-  auto dotted = [](int a, int b, int c) { return std::to_string(a) + "." + std::to_string(b) + "." + std::to_string(c); };
+  auto dotted = [](int a, int b, int c) {
+    return std::to_string(a) + "." + std::to_string(b) + "." + std::to_string(c);
+  };
   return {
       {"cgal", AFF_STR(CGAL_VERSION)},
       {"cli11", CLI11_VERSION},

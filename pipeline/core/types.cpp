@@ -23,8 +23,8 @@ void transform(Mesh& mesh, const Mat4d& m) {
 std::string formatBox(const Aabb& box) {
   if (box.empty()) return "(empty)";
   char out[160];
-  std::snprintf(out, sizeof out, "[%.3f, %.3f, %.3f] - [%.3f, %.3f, %.3f]", box.min.x(), box.min.y(),
-                box.min.z(), box.max.x(), box.max.y(), box.max.z());
+  std::snprintf(out, sizeof out, "[%.3f, %.3f, %.3f] - [%.3f, %.3f, %.3f]", box.min.x(), box.min.y(), box.min.z(),
+                box.max.x(), box.max.y(), box.max.z());
   return out;
 }
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <charconv>
 #include <functional>
-#include <optional>
 #include <map>
+#include <optional>
 #include <regex>
 
 #include "pipeline/io/atomic_file.h"
@@ -24,7 +24,9 @@ ConfigNode convert(const YAML::Node& node, const std::string& file, Diagnostics&
   out.loc = locOf(node.Mark(), file);
   switch (node.Type()) {
     case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null: out.kind = ConfigNode::Kind::Null; break;
+    case YAML::NodeType::Null:
+      out.kind = ConfigNode::Kind::Null;
+      break;
     case YAML::NodeType::Scalar:
       out.kind = ConfigNode::Kind::Scalar;
       out.scalar = node.Scalar();
@@ -44,7 +46,8 @@ ConfigNode convert(const YAML::Node& node, const std::string& file, Diagnostics&
         }
         const std::string key = kv.first.Scalar();
         if (const ConfigEntry* previous = out.find(key)) {
-          diag.error(keyLoc, "key '" + key + "' appears twice in the same map (first at " + previous->keyLoc.str() + ")");
+          diag.error(keyLoc,
+                     "key '" + key + "' appears twice in the same map (first at " + previous->keyLoc.str() + ")");
           continue;
         }
         ConfigNode value = convert(kv.second, file, diag);
@@ -110,8 +113,8 @@ void applyOverride(ConfigNode& root, const ConfigOverride& o, Diagnostics& diag)
   const bool stagePath = parts.size() >= 3 && parts[0] == "stages" &&
                          ((parts.size() == 4 && parts[2] == "options") || (parts.size() == 3 && parts[2] == "inputs"));
   if (!stagePath) {
-    diag.error(where, "cannot override '" + o.path +
-                          "' (allowed: stages.TAG.options.KEY, stages.TAG.inputs or run.KEY)");
+    diag.error(where,
+               "cannot override '" + o.path + "' (allowed: stages.TAG.options.KEY, stages.TAG.inputs or run.KEY)");
     return;
   }
   ConfigEntry* stages = root.find("stages");
@@ -162,14 +165,16 @@ std::optional<std::int64_t> integerOf(const ConfigNode& n) {
 
 void parseRun(const ConfigNode& node, RunSettings& run, Diagnostics& diag) {
   if (!node.isMap()) {
-    diag.error(node.loc, "run: " + node.describe() + " is " + node.kindName() + ", not a map (allowed: a map with output, seed, threads)");
+    diag.error(node.loc, "run: " + node.describe() + " is " + node.kindName() +
+                             ", not a map (allowed: a map with output, seed, threads)");
     return;
   }
   checkKeys(node, {"output", "seed", "threads"}, "", "run.", diag);
   if (const ConfigEntry* e = node.find("output")) {
     run.outputLoc = e->node.loc;
     if (!e->node.isScalar() || e->node.scalar.empty())
-      diag.error(e->node.loc, "run.output: " + e->node.describe() + " is not a folder name (allowed: a non-empty path)");
+      diag.error(e->node.loc,
+                 "run.output: " + e->node.describe() + " is not a folder name (allowed: a non-empty path)");
     else
       run.output = e->node.scalar;
   }
@@ -203,12 +208,14 @@ void parseStage(const ConfigNode& node, std::size_t index, StageEntry& s, Diagno
   static const std::regex tagPattern("[A-Za-z0-9_][A-Za-z0-9_.-]*");
   const ConfigEntry* tag = node.find("tag");
   if (!tag) {
-    diag.error(node.loc, fallback + ": tag: required key is missing (allowed: a name of letters, digits, '_', '.', '-')");
+    diag.error(node.loc,
+               fallback + ": tag: required key is missing (allowed: a name of letters, digits, '_', '.', '-')");
   } else {
     s.tagLoc = tag->node.loc;
     if (!tag->node.isScalar() || !std::regex_match(tag->node.scalar, tagPattern))
-      diag.error(tag->node.loc, fallback + ": tag: " + tag->node.describe() +
-                                    " is not allowed (allowed: a name of letters, digits, '_', '.', '-', used as a folder name)");
+      diag.error(tag->node.loc,
+                 fallback + ": tag: " + tag->node.describe() +
+                     " is not allowed (allowed: a name of letters, digits, '_', '.', '-', used as a folder name)");
     else
       s.tag = tag->node.scalar;
   }
@@ -216,7 +223,8 @@ void parseStage(const ConfigNode& node, std::size_t index, StageEntry& s, Diagno
   checkKeys(node, {"tag", "type", "inputs", "options"}, context, ": ", diag);
   const ConfigEntry* type = node.find("type");
   if (!type) {
-    diag.error(node.loc, context + ": type: required key is missing (allowed: a stage type; see run_pipeline --list-stages)");
+    diag.error(node.loc,
+               context + ": type: required key is missing (allowed: a stage type; see run_pipeline --list-stages)");
   } else {
     s.typeLoc = type->node.loc;
     if (!type->node.isScalar())
@@ -229,7 +237,8 @@ void parseStage(const ConfigNode& node, std::size_t index, StageEntry& s, Diagno
     s.inputsLoc = inputs->node.loc;
     auto addInput = [&](const ConfigNode& n) {
       if (!n.isScalar() || n.scalar.empty()) {
-        diag.error(n.loc, context + ": inputs: " + n.describe() + " is not a stage tag (allowed: tags of other stages)");
+        diag.error(n.loc,
+                   context + ": inputs: " + n.describe() + " is not a stage tag (allowed: tags of other stages)");
         return;
       }
       s.inputs.push_back(n.scalar);
@@ -271,9 +280,9 @@ void checkGraph(std::vector<StageEntry>& stages, Diagnostics& diag) {
       for (const auto& t : tags)
         if (t != s.tag) others.push_back(t);
       const std::string near = closestMatch(s.inputs[k], others);
-      diag.error(s.inputLocs[k], "stage '" + s.tag + "': inputs: '" + s.inputs[k] + "' is not a stage tag (allowed: " +
-                                     (others.empty() ? "none" : joinList(others)) + ")" +
-                                     (near.empty() ? "" : "; did you mean '" + near + "'?"));
+      diag.error(s.inputLocs[k], "stage '" + s.tag + "': inputs: '" + s.inputs[k] +
+                                     "' is not a stage tag (allowed: " + (others.empty() ? "none" : joinList(others)) +
+                                     ")" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
     }
   }
   // Depth-first search; a grey node reached again closes a cycle.
@@ -330,7 +339,8 @@ ConfigOverride parseOverride(const std::string& text) {
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
-PipelineConfig parseConfig(const std::string& text, const std::string& file, const std::vector<ConfigOverride>& overrides) {
+PipelineConfig parseConfig(const std::string& text, const std::string& file,
+                           const std::vector<ConfigOverride>& overrides) {
   ConfigNode root = parseYaml(text, file);
   Diagnostics diag;
   for (const auto& o : overrides) applyOverride(root, o, diag);
@@ -352,7 +362,8 @@ PipelineConfig parseConfig(const std::string& text, const std::string& file, con
   if (!stages) {
     diag.error(root.loc, "stages: required key is missing (allowed: a list of stages)");
   } else if (!stages->node.isSequence() || stages->node.items.empty()) {
-    diag.error(stages->node.loc, "stages: " + stages->node.describe() + " is not allowed (allowed: a non-empty list of stages)");
+    diag.error(stages->node.loc,
+               "stages: " + stages->node.describe() + " is not allowed (allowed: a non-empty list of stages)");
   } else {
     config.stages.resize(stages->node.items.size());
     for (std::size_t i = 0; i < config.stages.size(); ++i) parseStage(stages->node.items[i], i, config.stages[i], diag);

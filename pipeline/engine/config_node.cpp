@@ -34,8 +34,10 @@ ConfigNode& ConfigNode::set(const std::string& key, ConfigNode value, SourceLoc 
 
 std::string ConfigNode::describe() const {
   switch (kind) {
-    case Kind::Null: return "null";
-    case Kind::Scalar: return quoted ? "'" + scalar + "'" : scalar;
+    case Kind::Null:
+      return "null";
+    case Kind::Scalar:
+      return quoted ? "'" + scalar + "'" : scalar;
     case Kind::Sequence: {
       std::vector<std::string> parts;
       for (const auto& i : items) parts.push_back(i.describe());
@@ -52,10 +54,14 @@ std::string ConfigNode::describe() const {
 
 std::string ConfigNode::kindName() const {
   switch (kind) {
-    case Kind::Null: return "null";
-    case Kind::Scalar: return "a scalar";
-    case Kind::Sequence: return "a list";
-    case Kind::Map: return "a map";
+    case Kind::Null:
+      return "null";
+    case Kind::Scalar:
+      return "a scalar";
+    case Kind::Sequence:
+      return "a list";
+    case Kind::Map:
+      return "a map";
   }
   return {};
 }

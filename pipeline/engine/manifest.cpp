@@ -17,7 +17,8 @@ constexpr int kFormat = 1;
 
 json toJson(const ItemRecord& r) {
   json files = json::array();
-  for (const auto& f : r.files) files.push_back({{"role", f.role}, {"path", f.path}, {"hash", f.hash}, {"bytes", f.bytes}});
+  for (const auto& f : r.files)
+    files.push_back({{"role", f.role}, {"path", f.path}, {"hash", f.hash}, {"bytes", f.bytes}});
   json j = {{"key", r.key}, {"status", r.ok() ? "ok" : "failed"}, {"files", files}};
   if (!r.message.empty()) j["message"] = r.message;
   return j;
@@ -30,8 +31,8 @@ ItemRecord fromJson(const std::string& name, const json& j) {
   r.status = j.at("status").get<std::string>() == "ok" ? ItemStatus::Reused : ItemStatus::Failed;
   r.message = j.value("message", "");
   for (const auto& f : j.at("files"))
-    r.files.push_back({f.at("role").get<std::string>(), f.at("path").get<std::string>(), f.at("hash").get<std::string>(),
-                       f.at("bytes").get<std::uint64_t>()});
+    r.files.push_back({f.at("role").get<std::string>(), f.at("path").get<std::string>(),
+                       f.at("hash").get<std::string>(), f.at("bytes").get<std::uint64_t>()});
   return r;
 }
 }  // namespace
@@ -109,8 +110,10 @@ void Manifest::retainItems(const std::string& tag, const std::vector<std::string
   auto it = stages_.find(tag);
   if (it == stages_.end()) return;
   for (auto i = it->second.items.begin(); i != it->second.items.end();) {
-    if (std::find(keep.begin(), keep.end(), i->first) == keep.end()) i = it->second.items.erase(i);
-    else ++i;
+    if (std::find(keep.begin(), keep.end(), i->first) == keep.end())
+      i = it->second.items.erase(i);
+    else
+      ++i;
   }
   save();
 }

@@ -100,15 +100,20 @@ std::string OptionSpec::allowed() const {
   if (max_) bounds += std::string(min_ ? " and" : "") + (maxExclusive_ ? " < " : " <= ") + formatNumber(*max_);
   const std::string choices = choices_.empty() ? "" : joinList(choices_);
   switch (type()) {
-    case OptionType::Bool: return "true or false";
-    case OptionType::Int: return "an integer" + bounds;
-    case OptionType::Double: return "a number" + bounds;
+    case OptionType::Bool:
+      return "true or false";
+    case OptionType::Int:
+      return "an integer" + bounds;
+    case OptionType::Double:
+      return "a number" + bounds;
     case OptionType::String:
       return choices.empty() ? (nonEmpty_ ? "a non-empty string" : "a string") : "one of: " + choices;
     case OptionType::StringList:
-      return std::string(nonEmpty_ ? "a non-empty " : "a ") + (choices.empty() ? "list of strings" : "list of: " + choices);
+      return std::string(nonEmpty_ ? "a non-empty " : "a ") +
+             (choices.empty() ? "list of strings" : "list of: " + choices);
     case OptionType::DoubleList:
-      return std::string(nonEmpty_ ? "a non-empty " : "a ") + "list of numbers" + (bounds.empty() ? "" : ", each" + bounds);
+      return std::string(nonEmpty_ ? "a non-empty " : "a ") + "list of numbers" +
+             (bounds.empty() ? "" : ", each" + bounds);
   }
   return {};
 }
@@ -135,37 +140,35 @@ std::string OptionSpec::hint(const ConfigNode& node) const {
 }
 
 std::optional<std::string> OptionSpec::assign(const ConfigNode& node) const {
-  return std::visit(
-      Overloaded{
-          [&](bool* t) { return parseBool(node, *t); },
-          [&](std::int64_t* t) -> std::optional<std::string> {
-            if (auto e = parseInt(node, *t)) return e;
-            return checkNumber(double(*t));
-          },
-          [&](double* t) -> std::optional<std::string> {
-            if (auto e = parseDouble(node, *t)) return e;
-            return checkNumber(*t);
-          },
-          [&](std::string* t) -> std::optional<std::string> {
-            if (auto e = parseString(node, *t)) return e;
-            if (nonEmpty_ && t->empty()) return std::string("an empty string is not allowed");
-            return checkChoice(*t);
-          },
-          [&](std::vector<std::string>* t) -> std::optional<std::string> {
-            if (auto e = parseList(node, *t, parseString)) return e;
-            if (nonEmpty_ && t->empty()) return std::string("an empty list is not allowed");
-            for (const auto& v : *t)
-              if (auto e = checkChoice(v)) return e;
-            return std::nullopt;
-          },
-          [&](std::vector<double>* t) -> std::optional<std::string> {
-            if (auto e = parseList(node, *t, parseDouble)) return e;
-            if (nonEmpty_ && t->empty()) return std::string("an empty list is not allowed");
-            for (double v : *t)
-              if (auto e = checkNumber(v)) return e;
-            return std::nullopt;
-          }},
-      target_);
+  return std::visit(Overloaded{[&](bool* t) { return parseBool(node, *t); },
+                               [&](std::int64_t* t) -> std::optional<std::string> {
+                                 if (auto e = parseInt(node, *t)) return e;
+                                 return checkNumber(double(*t));
+                               },
+                               [&](double* t) -> std::optional<std::string> {
+                                 if (auto e = parseDouble(node, *t)) return e;
+                                 return checkNumber(*t);
+                               },
+                               [&](std::string* t) -> std::optional<std::string> {
+                                 if (auto e = parseString(node, *t)) return e;
+                                 if (nonEmpty_ && t->empty()) return std::string("an empty string is not allowed");
+                                 return checkChoice(*t);
+                               },
+                               [&](std::vector<std::string>* t) -> std::optional<std::string> {
+                                 if (auto e = parseList(node, *t, parseString)) return e;
+                                 if (nonEmpty_ && t->empty()) return std::string("an empty list is not allowed");
+                                 for (const auto& v : *t)
+                                   if (auto e = checkChoice(v)) return e;
+                                 return std::nullopt;
+                               },
+                               [&](std::vector<double>* t) -> std::optional<std::string> {
+                                 if (auto e = parseList(node, *t, parseDouble)) return e;
+                                 if (nonEmpty_ && t->empty()) return std::string("an empty list is not allowed");
+                                 for (double v : *t)
+                                   if (auto e = checkNumber(v)) return e;
+                                 return std::nullopt;
+                               }},
+                    target_);
 }
 
 void OptionSpec::captureDefault() {
@@ -245,14 +248,14 @@ void OptionTable::apply(const ConfigNode& options, const SourceLoc& mapLoc, cons
     origin = {entry.key, entry.node.loc.line > 0 ? entry.node.loc : entry.keyLoc, true};
     if (auto problem = it->assign(entry.node)) {
       const std::string near = it->hint(entry.node);
-      diag.error(origin.loc, context + ": options." + entry.key + ": " + *problem + " (allowed: " + it->allowed() + ")" +
-                                 (near.empty() ? "" : "; did you mean '" + near + "'?"));
+      diag.error(origin.loc, context + ": options." + entry.key + ": " + *problem + " (allowed: " + it->allowed() +
+                                 ")" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
     }
   }
   for (std::size_t i = 0; i < specs_.size(); ++i)
     if (specs_[i].isRequired() && !origins_[i].given)
-      diag.error(mapLoc, context + ": options." + specs_[i].name() + ": required option is missing (allowed: " +
-                             specs_[i].allowed() + ")");
+      diag.error(mapLoc, context + ": options." + specs_[i].name() +
+                             ": required option is missing (allowed: " + specs_[i].allowed() + ")");
 }
 
 const OptionSpec* OptionTable::find(const std::string& name) const {

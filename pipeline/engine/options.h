@@ -4,9 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
-#include <deque>
 #include <variant>
 #include <vector>
 
@@ -20,8 +20,8 @@ enum class OptionType { Bool, Int, Double, String, StringList, DoubleList };
 /// `options.add("voxel_size", &voxel_, 0.01, "...").greaterThan(0).atMost(1);`
 class OptionSpec {
  public:
-  using Target = std::variant<bool*, std::int64_t*, double*, std::string*, std::vector<std::string>*,
-                              std::vector<double>*>;
+  using Target =
+      std::variant<bool*, std::int64_t*, double*, std::string*, std::vector<std::string>*, std::vector<double>*>;
   OptionSpec(std::string name, Target target, std::string help);
 
   /// Inclusive or exclusive numeric bounds (Int, Double, DoubleList elements).

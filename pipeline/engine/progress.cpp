@@ -9,15 +9,21 @@ namespace aff {
 namespace {
 std::string formatSeconds(double s) {
   char out[32];
-  if (s < 90) std::snprintf(out, sizeof out, "%.0f s", s);
-  else if (s < 5400) std::snprintf(out, sizeof out, "%.0f min", s / 60);
-  else std::snprintf(out, sizeof out, "%.1f h", s / 3600);
+  if (s < 90)
+    std::snprintf(out, sizeof out, "%.0f s", s);
+  else if (s < 5400)
+    std::snprintf(out, sizeof out, "%.0f min", s / 60);
+  else
+    std::snprintf(out, sizeof out, "%.1f h", s / 3600);
   return out;
 }
 }  // namespace
 
 Progress::Progress(std::string label, std::uint64_t total)
-    : label_(std::move(label)), total_(total), start_(std::chrono::steady_clock::now()), last_(start_),
+    : label_(std::move(label)),
+      total_(total),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_),
       terminal_(log::stderrIsTerminal()) {}
 
 Progress::~Progress() { finish(); }

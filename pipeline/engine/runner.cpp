@@ -1,8 +1,8 @@
 #include "pipeline/engine/runner.h"
 
-#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -34,8 +34,9 @@ Plan makePlan(PipelineConfig config, const StageRegistry& registry) {
     const StageInfo* info = registry.find(entry.type);
     if (!info) {
       const std::string near = closestMatch(entry.type, registry.names());
-      diag.error(entry.typeLoc, "stage '" + entry.tag + "': type: '" + entry.type + "' is not a stage type (allowed: " +
-                                    joinList(registry.names()) + ")" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
+      diag.error(entry.typeLoc, "stage '" + entry.tag + "': type: '" + entry.type +
+                                    "' is not a stage type (allowed: " + joinList(registry.names()) + ")" +
+                                    (near.empty() ? "" : "; did you mean '" + near + "'?"));
       continue;
     }
     PlannedStage p;
@@ -147,7 +148,9 @@ json resolvedConfig(const Plan& plan) {
                       {"inputs", p.inputs},
                       {"options", json::parse(p.stage->options().resolvedJson())}});
   const auto& run = plan.config.run;
-  return {{"version", 1}, {"run", {{"output", run.output}, {"seed", run.seed}, {"threads", run.threads}}}, {"stages", stages}};
+  return {{"version", 1},
+          {"run", {{"output", run.output}, {"seed", run.seed}, {"threads", run.threads}}},
+          {"stages", stages}};
 }
 
 struct StageOutcome {
@@ -211,8 +214,10 @@ int runPlan(Plan& plan, const RunOptions& options) {
     std::string blocked;
     for (const auto& in : p.inputs) {
       auto it = results.find(in);
-      if (it == results.end()) blocked = in;
-      else inputs.push_back(it->second);
+      if (it == results.end())
+        blocked = in;
+      else
+        inputs.push_back(it->second);
     }
     if (!blocked.empty()) {
       outcome.status = "skipped";
@@ -233,7 +238,8 @@ int runPlan(Plan& plan, const RunOptions& options) {
     StageContext ctx(std::move(settings), manifest);
     fs::create_directories(ctx.dir(), ec);
     if (const int stale = removeStaleTemporaries(ctx.dir()))
-      log::info("[" + stage.tag() + "] removed " + std::to_string(stale) + " temporary files left by an interrupted run");
+      log::info("[" + stage.tag() + "] removed " + std::to_string(stale) +
+                " temporary files left by an interrupted run");
     log::info("[" + stage.tag() + "] " + stage.type() + " starting");
     const auto t0 = std::chrono::steady_clock::now();
     bool ok = true;
@@ -287,19 +293,18 @@ int runPlan(Plan& plan, const RunOptions& options) {
   }
   json libraries = json::object();
   for (const auto& [name, version] : options.libraries) libraries[name] = version;
-  const json record = {
-      {"config_file", plan.config.file},
-      {"command", options.commandLine},
-      {"git_revision", options.gitRevision},
-      {"started", startedIso},
-      {"finished", isoNow()},
-      {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()},
-      {"threads", workers},
-      {"shard", options.shard.str()},
-      {"resolved_config", resolvedConfig(plan)},
-      {"libraries", libraries},
-      {"stages", stages},
-      {"exit_status", exitStatus}};
+  const json record = {{"config_file", plan.config.file},
+                       {"command", options.commandLine},
+                       {"git_revision", options.gitRevision},
+                       {"started", startedIso},
+                       {"finished", isoNow()},
+                       {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()},
+                       {"threads", workers},
+                       {"shard", options.shard.str()},
+                       {"resolved_config", resolvedConfig(plan)},
+                       {"libraries", libraries},
+                       {"stages", stages},
+                       {"exit_status", exitStatus}};
   try {
     writeFileAtomic(runDir / ("run" + suffix + ".json"), record.dump(2) + "\n");
   } catch (const Error& e) {

@@ -42,7 +42,7 @@ struct RunOptions {
   std::set<std::string> force;  // redo these tags
   int threads = -1;             // -1: from the config
   Shard shard;
-  std::string commandLine;      // recorded in run.json
+  std::string commandLine;                                     // recorded in run.json
   std::vector<std::pair<std::string, std::string>> libraries;  // name, version; recorded in run.json
   std::string gitRevision = "unknown";
 };
@@ -50,9 +50,9 @@ struct RunOptions {
 /// Exit statuses of run_pipeline.
 enum ExitStatus : int {
   kExitOk = 0,
-  kExitConfigError = 1,   // nothing ran
-  kExitItemsFailed = 2,   // some items (scenes) failed, the rest completed
-  kExitStageFailed = 3,   // a stage failed; its dependents were skipped
+  kExitConfigError = 1,  // nothing ran
+  kExitItemsFailed = 2,  // some items (scenes) failed, the rest completed
+  kExitStageFailed = 3,  // a stage failed; its dependents were skipped
 };
 
 /// Checks `options` against the plan (unknown tags in --only / --force). Throws ConfigError.

@@ -62,8 +62,8 @@ class StageContext {
     std::uint64_t seed = 0;
     int threads = 1;
     Shard shard;
-    bool force = false;            // ignore the manifest: redo every item
-    std::string stageKey;          // hash of type, options and seed
+    bool force = false;    // ignore the manifest: redo every item
+    std::string stageKey;  // hash of type, options and seed
     std::vector<StageResult> inputs;
   };
   StageContext(Settings settings, Manifest& manifest);
@@ -141,10 +141,10 @@ class Stage {
 
 /// How the registry knows a stage type.
 struct StageInfo {
-  std::string type;     // registered name, "readers.scannet"
-  std::string summary;  // one line for --list-stages
+  std::string type;             // registered name, "readers.scannet"
+  std::string summary;          // one line for --list-stages
   bool iteratesScenes = false;  // takes part in --shard
-  int version = 1;  // bump when the stage's outputs change for the same options: forces a redo
+  int version = 1;              // bump when the stage's outputs change for the same options: forces a redo
   std::function<std::unique_ptr<Stage>()> create;
 };
 

@@ -58,7 +58,8 @@ void writeFileAtomic(const fs::path& path, const std::function<void(std::ostream
 }
 
 void writeFileAtomic(const fs::path& path, std::string_view contents) {
-  writeFileAtomic(path, [&](std::ostream& out) { out.write(contents.data(), static_cast<std::streamsize>(contents.size())); });
+  writeFileAtomic(
+      path, [&](std::ostream& out) { out.write(contents.data(), static_cast<std::streamsize>(contents.size())); });
 }
 
 bool isAtomicTempName(const std::string& filename) {

@@ -30,13 +30,17 @@ std::optional<Scalar> scalarFromName(const std::string& s) {
 std::size_t scalarSize(Scalar t) {
   switch (t) {
     case Scalar::Int8:
-    case Scalar::UInt8: return 1;
+    case Scalar::UInt8:
+      return 1;
     case Scalar::Int16:
-    case Scalar::UInt16: return 2;
+    case Scalar::UInt16:
+      return 2;
     case Scalar::Int32:
     case Scalar::UInt32:
-    case Scalar::Float32: return 4;
-    case Scalar::Float64: return 8;
+    case Scalar::Float32:
+      return 4;
+    case Scalar::Float64:
+      return 8;
   }
   return 0;
 }
@@ -120,10 +124,14 @@ Header parseHeader(const std::string& bytes, const std::string& name) {
     if (words[0] == "end_header") break;
     if (words[0] == "format") {
       if (words.size() != 3) throw fail(where + "malformed format line '" + line + "'");
-      if (words[1] == "ascii") header.format = PlyFormat::Ascii;
-      else if (words[1] == "binary_little_endian") header.format = PlyFormat::BinaryLittleEndian;
-      else if (words[1] == "binary_big_endian") header.format = PlyFormat::BinaryBigEndian;
-      else throw fail("unsupported format '" + words[1] + "' (allowed: ascii, binary_little_endian, binary_big_endian)");
+      if (words[1] == "ascii")
+        header.format = PlyFormat::Ascii;
+      else if (words[1] == "binary_little_endian")
+        header.format = PlyFormat::BinaryLittleEndian;
+      else if (words[1] == "binary_big_endian")
+        header.format = PlyFormat::BinaryBigEndian;
+      else
+        throw fail("unsupported format '" + words[1] + "' (allowed: ascii, binary_little_endian, binary_big_endian)");
       if (words[2] != "1.0") throw fail("unsupported PLY version '" + words[2] + "' (allowed: 1.0)");
       haveFormat = true;
     } else if (words[0] == "element") {
@@ -185,7 +193,11 @@ struct Where {
 class BodyReader {
  public:
   BodyReader(const std::string& bytes, const Header& header, const std::string& name)
-      : data_(bytes.data()), size_(bytes.size()), pos_(header.bodyOffset), format_(header.format), name_(name),
+      : data_(bytes.data()),
+        size_(bytes.size()),
+        pos_(header.bodyOffset),
+        format_(header.format),
+        name_(name),
         line_(header.lines + 1) {}
 
   /// Reads one scalar as double. `what` describes the value for error messages.
@@ -230,14 +242,43 @@ class BodyReader {
       for (std::size_t i = 0; i < n / 2; ++i) std::swap(raw[i], raw[n - 1 - i]);
     }
     switch (type) {
-      case Scalar::Int8: { std::int8_t v; std::memcpy(&v, raw, 1); return v; }
-      case Scalar::UInt8: return raw[0];
-      case Scalar::Int16: { std::int16_t v; std::memcpy(&v, raw, 2); return v; }
-      case Scalar::UInt16: { std::uint16_t v; std::memcpy(&v, raw, 2); return v; }
-      case Scalar::Int32: { std::int32_t v; std::memcpy(&v, raw, 4); return v; }
-      case Scalar::UInt32: { std::uint32_t v; std::memcpy(&v, raw, 4); return v; }
-      case Scalar::Float32: { float v; std::memcpy(&v, raw, 4); return v; }
-      case Scalar::Float64: { double v; std::memcpy(&v, raw, 8); return v; }
+      case Scalar::Int8: {
+        std::int8_t v;
+        std::memcpy(&v, raw, 1);
+        return v;
+      }
+      case Scalar::UInt8:
+        return raw[0];
+      case Scalar::Int16: {
+        std::int16_t v;
+        std::memcpy(&v, raw, 2);
+        return v;
+      }
+      case Scalar::UInt16: {
+        std::uint16_t v;
+        std::memcpy(&v, raw, 2);
+        return v;
+      }
+      case Scalar::Int32: {
+        std::int32_t v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      case Scalar::UInt32: {
+        std::uint32_t v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      case Scalar::Float32: {
+        float v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      case Scalar::Float64: {
+        double v;
+        std::memcpy(&v, raw, 8);
+        return v;
+      }
     }
     return 0;
   }
@@ -274,8 +315,10 @@ class BodyReader {
 
 std::uint8_t toColorByte(double v, Scalar type) {
   double scaled = v;
-  if (type == Scalar::Float32 || type == Scalar::Float64) scaled = v * 255.0;
-  else if (type == Scalar::UInt16) scaled = v / 257.0;
+  if (type == Scalar::Float32 || type == Scalar::Float64)
+    scaled = v * 255.0;
+  else if (type == Scalar::UInt16)
+    scaled = v / 257.0;
   if (!(scaled >= 0)) scaled = 0;
   if (scaled > 255) scaled = 255;
   return static_cast<std::uint8_t>(std::lround(scaled));
@@ -316,22 +359,43 @@ void readVertices(const Element& e, BodyReader& in, Mesh& mesh, const std::strin
       }
       const double v = in.read(p.type, what);
       switch (roles[k]) {
-        case Role::X: pos.x() = float(v); break;
-        case Role::Y: pos.y() = float(v); break;
-        case Role::Z: pos.z() = float(v); break;
-        case Role::NX: nrm.x() = float(v); break;
-        case Role::NY: nrm.y() = float(v); break;
-        case Role::NZ: nrm.z() = float(v); break;
-        case Role::R: c.r = toColorByte(v, p.type); break;
-        case Role::G: c.g = toColorByte(v, p.type); break;
-        case Role::B: c.b = toColorByte(v, p.type); break;
-        case Role::A: c.a = toColorByte(v, p.type); break;
-        case Role::Skip: break;
+        case Role::X:
+          pos.x() = float(v);
+          break;
+        case Role::Y:
+          pos.y() = float(v);
+          break;
+        case Role::Z:
+          pos.z() = float(v);
+          break;
+        case Role::NX:
+          nrm.x() = float(v);
+          break;
+        case Role::NY:
+          nrm.y() = float(v);
+          break;
+        case Role::NZ:
+          nrm.z() = float(v);
+          break;
+        case Role::R:
+          c.r = toColorByte(v, p.type);
+          break;
+        case Role::G:
+          c.g = toColorByte(v, p.type);
+          break;
+        case Role::B:
+          c.b = toColorByte(v, p.type);
+          break;
+        case Role::A:
+          c.a = toColorByte(v, p.type);
+          break;
+        case Role::Skip:
+          break;
       }
     }
     if (!pos.allFinite())
-      throw Error(name + ": vertex " + std::to_string(i) + " has a non-finite coordinate (" +
-                  std::to_string(pos.x()) + ", " + std::to_string(pos.y()) + ", " + std::to_string(pos.z()) + ")");
+      throw Error(name + ": vertex " + std::to_string(i) + " has a non-finite coordinate (" + std::to_string(pos.x()) +
+                  ", " + std::to_string(pos.y()) + ", " + std::to_string(pos.z()) + ")");
     mesh.positions[i] = pos;
     if (colors) mesh.colors[i] = c;
     if (normals) mesh.normals[i] = nrm;
@@ -430,8 +494,7 @@ std::string encodePly(const Mesh& mesh, const PlyWriteOptions& options) {
   const bool ascii = options.format == PlyFormat::Ascii;
   const bool big = options.format == PlyFormat::BinaryBigEndian;
   std::ostringstream out;
-  out << "ply\nformat "
-      << (ascii ? "ascii" : big ? "binary_big_endian" : "binary_little_endian") << " 1.0\n";
+  out << "ply\nformat " << (ascii ? "ascii" : big ? "binary_big_endian" : "binary_little_endian") << " 1.0\n";
   if (!options.comment.empty()) out << "comment " << options.comment << "\n";
   out << "element vertex " << mesh.positions.size() << "\n"
       << "property float x\nproperty float y\nproperty float z\n";

@@ -93,7 +93,8 @@ SceneMeta parseSceneMeta(const std::string& text, const std::string& name) {
     Mat4d a;
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) a(r, c) = m[r * 4 + c];
-    if (std::abs(a(3, 0)) > 1e-9 || std::abs(a(3, 1)) > 1e-9 || std::abs(a(3, 2)) > 1e-9 || std::abs(a(3, 3) - 1) > 1e-9)
+    if (std::abs(a(3, 0)) > 1e-9 || std::abs(a(3, 1)) > 1e-9 || std::abs(a(3, 2)) > 1e-9 ||
+        std::abs(a(3, 3) - 1) > 1e-9)
       throw Error(where + "the last row must be 0 0 0 1");
     meta.axisAlignment = a;
   }

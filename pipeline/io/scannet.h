@@ -29,7 +29,7 @@ std::filesystem::path scanNetMeshPath(const std::filesystem::path& folder, const
 struct SceneMeta {
   std::map<std::string, std::string> values;  // every `key = value` line
   std::optional<Mat4d> axisAlignment;         // absent when the file has no axisAlignment line
-  std::string sceneType;                       // empty when absent
+  std::string sceneType;                      // empty when absent
 };
 
 /// Parses `<scene>.txt`. Throws aff::Error naming the file and line for a malformed axisAlignment

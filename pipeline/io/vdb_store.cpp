@@ -42,8 +42,8 @@ void makeUuidDeterministic(std::string& bytes, const std::string& name) {
   std::string rest = bytes;
   rest.replace(kUuidOffset, kUuidLength, kUuidLength, '0');
   const std::string h = hashText(rest);
-  const std::string uuid = h.substr(0, 8) + "-" + h.substr(8, 4) + "-" + h.substr(12, 4) + "-" + h.substr(16, 4) +
-                           "-" + h.substr(20, 12);
+  const std::string uuid =
+      h.substr(0, 8) + "-" + h.substr(8, 4) + "-" + h.substr(12, 4) + "-" + h.substr(16, 4) + "-" + h.substr(20, 12);
   bytes.replace(kUuidOffset, kUuidLength, uuid);
 }
 
@@ -63,11 +63,13 @@ void writeScenePoints(const fs::path& path, const PointCloud& cloud, double voxe
   const openvdb::points::PointAttributeVector<openvdb::Vec3R> positionWrapper(positions);
   const openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(voxelSize);
   const auto index = openvdb::tools::createPointIndexGrid<openvdb::tools::PointIndexGrid>(positionWrapper, *xform);
-  auto grid = openvdb::points::createPointDataGrid<openvdb::points::NullCodec, openvdb::points::PointDataGrid>(*index, positionWrapper, *xform);
+  auto grid = openvdb::points::createPointDataGrid<openvdb::points::NullCodec, openvdb::points::PointDataGrid>(
+      *index, positionWrapper, *xform);
   openvdb::points::appendAttribute<openvdb::Vec3f>(grid->tree(), "Cd");
   const openvdb::points::PointAttributeVector<openvdb::Vec3f> colorWrapper(colors);
-  openvdb::points::populateAttribute<openvdb::points::PointDataTree, openvdb::tools::PointIndexTree, openvdb::points::PointAttributeVector<openvdb::Vec3f>>(
-      grid->tree(), index->tree(), "Cd", colorWrapper);
+  openvdb::points::populateAttribute<openvdb::points::PointDataTree, openvdb::tools::PointIndexTree,
+                                     openvdb::points::PointAttributeVector<openvdb::Vec3f>>(grid->tree(), index->tree(),
+                                                                                            "Cd", colorWrapper);
   grid->setName("points");
   grid->insertMeta("point_count", openvdb::Int64Metadata(static_cast<int64_t>(cloud.size())));
 

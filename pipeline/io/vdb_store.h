@@ -14,8 +14,8 @@ namespace aff {
 void initializeVdb();
 
 struct ScenePoints {
-  PointCloud points;        // colours always present after reading (white when none were stored)
-  double voxelSize = 0.0;   // the grid's voxel size in metres
+  PointCloud points;       // colours always present after reading (white when none were stored)
+  double voxelSize = 0.0;  // the grid's voxel size in metres
 };
 
 /// Writes `points` as a PointDataGrid named "points" with attributes P and Cd (Vec3f, 0..1) and the

@@ -32,9 +32,8 @@ PointCloud voxelDownsample(const Cloud& cloud, double voxel) {
   for (std::size_t i = 0; i < n; ++i) keys[i] = voxelOf(cloud.position(i), voxel);
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return keys[a] != keys[b] ? keys[a] < keys[b] : a < b;
-  });
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
   PointCloud out;
   const bool colors = cloud.hasColors();
   for (std::size_t begin = 0; begin < n;) {

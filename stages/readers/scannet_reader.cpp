@@ -29,9 +29,7 @@ struct ScanNetReader::Source {
 
 StageInfo ScanNetReader::registration() {
   return {"readers.scannet",
-          "Reads ScanNet scene folders and stores each scene as an OpenVDB points grid plus its mesh",
-          true,
-          1,
+          "Reads ScanNet scene folders and stores each scene as an OpenVDB points grid plus its mesh", true, 1,
           [] { return std::make_unique<ScanNetReader>(); }};
 }
 
@@ -40,7 +38,8 @@ void ScanNetReader::declareOptions(OptionTable& o) {
         "Folder holding ScanNet scene folders (sceneXXXX_YY/). Leave empty when the stage reads the scenes of an "
         "input stage such as synthesize.scenes.");
   o.add("scenes", &scenes_, {}, "Scene names or shell globs (scene00*_00); empty: every sceneXXXX_YY folder.");
-  o.add("mesh", &mesh_, "clean_2", "Which mesh to read: clean_2 (the decimated _vh_clean_2.ply) or clean (_vh_clean.ply).")
+  o.add("mesh", &mesh_, "clean_2",
+        "Which mesh to read: clean_2 (the decimated _vh_clean_2.ply) or clean (_vh_clean.ply).")
       .oneOf({"clean_2", "clean"});
   o.add("align", &align_, true, "Apply axisAlignment from <scene>.txt (scenes without one are read as they are).");
   o.add("voxel_size", &voxelSize_, 0.01,
@@ -54,7 +53,8 @@ void ScanNetReader::checkOptions(StageCheck& check) {
   if (!hasInput && root_.empty())
     check.error("root", "required when the stage has no input (allowed: a folder holding ScanNet scene folders)");
   if (hasInput && !root_.empty())
-    check.error("root", "'" + root_ + "' is given but the stage also reads its input stage's scenes; give one or the other");
+    check.error("root",
+                "'" + root_ + "' is given but the stage also reads its input stage's scenes; give one or the other");
   for (const auto& t : check.inputTypes())
     if (std::find(kSceneSources.begin(), kSceneSources.end(), t) == kSceneSources.end())
       check.inputError("a " + t + " stage does not produce scene folders (allowed: " + joinList(kSceneSources) + ")");

@@ -52,7 +52,8 @@ bool overlaps(const Box& a, const Box& b, double gap) {
 // Four legs and a top; `top` is the height of the top surface.
 void addTable(std::vector<Box>& out, const std::string& name, const Vec3d& lo, const Vec3d& size, double top,
               double thickness, Rgba8 color) {
-  out.push_back({name, Vec3d(lo.x(), lo.y(), top - thickness), Vec3d(lo.x() + size.x(), lo.y() + size.y(), top), color});
+  out.push_back(
+      {name, Vec3d(lo.x(), lo.y(), top - thickness), Vec3d(lo.x() + size.x(), lo.y() + size.y(), top), color});
   const double leg = 0.05;
   for (int i = 0; i < 4; ++i) {
     const double x = (i & 1) ? lo.x() + size.x() - leg - 0.02 : lo.x() + 0.02;
@@ -73,9 +74,11 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
   const double t = 0.1;
   room.structure.push_back({"floor", Vec3d(-t, -t, -0.05), Vec3d(room.width + t, room.depth + t, 0), floorColor});
   room.structure.push_back({"wall", Vec3d(-t, -t, 0), Vec3d(room.width + t, 0, room.height), wallColor});
-  room.structure.push_back({"wall", Vec3d(-t, room.depth, 0), Vec3d(room.width + t, room.depth + t, room.height), wallColor});
+  room.structure.push_back(
+      {"wall", Vec3d(-t, room.depth, 0), Vec3d(room.width + t, room.depth + t, room.height), wallColor});
   room.structure.push_back({"wall", Vec3d(-t, 0, 0), Vec3d(0, room.depth, room.height), wallColor});
-  room.structure.push_back({"wall", Vec3d(room.width, 0, 0), Vec3d(room.width + t, room.depth, room.height), wallColor});
+  room.structure.push_back(
+      {"wall", Vec3d(room.width, 0, 0), Vec3d(room.width + t, room.depth, room.height), wallColor});
 
   // Furniture as (name, footprint, top height, affordance of its top); placed by rejection sampling.
   struct Piece {
@@ -113,8 +116,10 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
       if (std::any_of(footprints.begin(), footprints.end(), [&](const Box& b) { return overlaps(b, footprint, 0.3); }))
         continue;
       footprints.push_back(footprint);
-      if (piece.table) addTable(room.boxes, piece.name, lo, Vec3d(sx, sy, 0), piece.top, 0.04, piece.color);
-      else room.boxes.push_back(footprint);
+      if (piece.table)
+        addTable(room.boxes, piece.name, lo, Vec3d(sx, sy, 0), piece.top, 0.04, piece.color);
+      else
+        room.boxes.push_back(footprint);
       room.surfaces.push_back({piece.name, piece.affordance, piece.top, Vec3d(lo.x(), lo.y(), piece.top),
                                Vec3d(lo.x() + sx, lo.y() + sy, piece.top)});
       break;
@@ -173,15 +178,14 @@ nlohmann::json boxJson(const Box& b) {
 
 StageInfo SyntheticScenes::registration() {
   return {"synthesize.scenes",
-          "Writes ScanNet-format scene folders (scene9000_00 up) of furnished rooms, with ground truth",
-          false,
-          1,
+          "Writes ScanNet-format scene folders (scene9000_00 up) of furnished rooms, with ground truth", false, 1,
           [] { return std::make_unique<SyntheticScenes>(); }};
 }
 
 void SyntheticScenes::declareOptions(OptionTable& o) {
   o.add("count", &count_, 2, "Number of scenes to write.").atLeast(1).atMost(1000);
-  o.add("first_id", &firstId_, 9000, "Scene number of the first scene (scene9000_00); 9000 and up never clash with ScanNet.")
+  o.add("first_id", &firstId_, 9000,
+        "Scene number of the first scene (scene9000_00); 9000 and up never clash with ScanNet.")
       .atLeast(9000)
       .atMost(9999);
   o.add("room_kinds", &kinds_, kKinds, "Room kinds to draw from.").oneOf(kKinds).nonEmpty();
@@ -191,7 +195,8 @@ void SyntheticScenes::declareOptions(OptionTable& o) {
   o.add("resolution", &resolution_, 0.05, "Largest edge of the surface tessellation in metres (vertex density).")
       .atLeast(0.005)
       .atMost(0.5);
-  o.add("noise", &noise_, 0.002, "Standard deviation in metres of the vertex jitter along the surface normal; 0 for exact surfaces.")
+  o.add("noise", &noise_, 0.002,
+        "Standard deviation in metres of the vertex jitter along the surface normal; 0 for exact surfaces.")
       .atLeast(0)
       .atMost(0.05);
 }
@@ -226,8 +231,8 @@ void SyntheticScenes::process(StageContext& ctx) {
           // ScanNet's meshes come unaligned; axisAlignment maps them back to the room axes.
           std::uniform_real_distribution<double> unit(0.0, 1.0);
           const double yaw = 2 * M_PI * unit(rng);
-          Eigen::Affine3d raw = Eigen::Translation3d(4 * unit(rng) - 2, 4 * unit(rng) - 2, 0) *
-                                Eigen::AngleAxisd(yaw, Vec3d::UnitZ());
+          Eigen::Affine3d raw =
+              Eigen::Translation3d(4 * unit(rng) - 2, 4 * unit(rng) - 2, 0) * Eigen::AngleAxisd(yaw, Vec3d::UnitZ());
           transform(mesh, raw.matrix());
           SceneMeta meta;
           meta.axisAlignment = raw.inverse().matrix();
@@ -249,12 +254,13 @@ void SyntheticScenes::process(StageContext& ctx) {
                                 {"height", s.height},
                                 {"min", {s.min.x(), s.min.y()}},
                                 {"max", {s.max.x(), s.max.y()}}});
-          const nlohmann::json truth = {{"scene", scene},
-                                        {"scene_type", room.kind},
-                                        {"frame", "aligned (after axisAlignment)"},
-                                        {"room", {{"width", room.width}, {"depth", room.depth}, {"height", room.height}}},
-                                        {"objects", objects},
-                                        {"surfaces", surfaces}};
+          const nlohmann::json truth = {
+              {"scene", scene},
+              {"scene_type", room.kind},
+              {"frame", "aligned (after axisAlignment)"},
+              {"room", {{"width", room.width}, {"depth", room.depth}, {"height", room.height}}},
+              {"objects", objects},
+              {"surfaces", surfaces}};
           writeFileAtomic(truthPath, truth.dump(2) + "\n");
           ctx.done(scene, key, {{"mesh", meshPath}, {"meta", metaPath}, {"groundtruth", truthPath}});
         }

@@ -25,12 +25,12 @@ class SyntheticScenes : public Stage {
   void checkOptions(StageCheck& check) override;
   void process(StageContext& ctx) override;
 
-  std::int64_t count_ = 2;                 // number of scenes
-  std::int64_t firstId_ = 9000;            // scene id of the first scene
-  std::vector<std::string> kinds_;         // room kinds to draw from
-  std::vector<double> roomSize_;           // [min, max] room side in metres
-  double resolution_ = 0.05;               // tessellation step of every surface, metres
-  double noise_ = 0.002;                   // vertex jitter (standard deviation), metres
+  std::int64_t count_ = 2;          // number of scenes
+  std::int64_t firstId_ = 9000;     // scene id of the first scene
+  std::vector<std::string> kinds_;  // room kinds to draw from
+  std::vector<double> roomSize_;    // [min, max] room side in metres
+  double resolution_ = 0.05;        // tessellation step of every surface, metres
+  double noise_ = 0.002;            // vertex jitter (standard deviation), metres
 };
 
 }  // namespace aff

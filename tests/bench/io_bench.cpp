@@ -37,14 +37,16 @@ void BM_ParsePlyBinary(benchmark::State& state) {
   const std::string bytes = encodePly(gridMesh(std::size_t(state.range(0))));
   for (auto _ : state) benchmark::DoNotOptimize(parsePly(bytes, "bench.ply"));
   state.SetBytesProcessed(std::int64_t(state.iterations() * bytes.size()));
-  state.counters["vertices/s"] = benchmark::Counter(double(state.iterations() * state.range(0)), benchmark::Counter::kIsRate);
+  state.counters["vertices/s"] =
+      benchmark::Counter(double(state.iterations() * state.range(0)), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ParsePlyBinary)->Arg(81 * 1024)->Arg(1 << 20)->Unit(benchmark::kMillisecond);
 
 void BM_VoxelDownsample1cm(benchmark::State& state) {
   const Mesh m = gridMesh(std::size_t(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(voxelDownsample(m, 0.01));
-  state.counters["points/s"] = benchmark::Counter(double(state.iterations() * state.range(0)), benchmark::Counter::kIsRate);
+  state.counters["points/s"] =
+      benchmark::Counter(double(state.iterations() * state.range(0)), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_VoxelDownsample1cm)->Arg(81 * 1024)->Arg(1 << 20)->Unit(benchmark::kMillisecond);
 
@@ -58,7 +60,8 @@ void BM_VdbStoreWriteRead(benchmark::State& state) {
   }
   std::filesystem::remove(path);
   state.counters["stored points"] = double(cloud.size());
-  state.counters["points/s"] = benchmark::Counter(double(state.iterations() * cloud.size()), benchmark::Counter::kIsRate);
+  state.counters["points/s"] =
+      benchmark::Counter(double(state.iterations() * cloud.size()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_VdbStoreWriteRead)->Arg(81 * 1024)->Arg(1 << 20)->Unit(benchmark::kMillisecond);
 

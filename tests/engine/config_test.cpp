@@ -60,24 +60,28 @@ TEST(Config, UnknownKeysAtEveryLevel) {
 }
 
 TEST(Config, WrongTypes) {
-  EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
-                     "      voxel_size: fine\n"),
-            "c.yaml:7:19: error: stage 'read' (readers.scannet): options.voxel_size: 'fine' is not a number (allowed: a "
-            "number > 0 and <= 1)");
-  EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
-                     "      align: maybe\n"),
-            "c.yaml:7:14: error: stage 'read' (readers.scannet): options.align: 'maybe' is not a boolean (allowed: true or "
-            "false)");
-  EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: [a, b]\n"),
-            "c.yaml:6:13: error: stage 'read' (readers.scannet): options.root: [a, b] is a list, not a string (allowed: a "
-            "string)");
+  EXPECT_EQ(
+      errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
+               "      voxel_size: fine\n"),
+      "c.yaml:7:19: error: stage 'read' (readers.scannet): options.voxel_size: 'fine' is not a number (allowed: a "
+      "number > 0 and <= 1)");
+  EXPECT_EQ(
+      errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
+               "      align: maybe\n"),
+      "c.yaml:7:14: error: stage 'read' (readers.scannet): options.align: 'maybe' is not a boolean (allowed: true or "
+      "false)");
+  EXPECT_EQ(
+      errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: [a, b]\n"),
+      "c.yaml:6:13: error: stage 'read' (readers.scannet): options.root: [a, b] is a list, not a string (allowed: a "
+      "string)");
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: s\n    type: synthesize.scenes\n    options: {count: 2.5}\n"),
             "c.yaml:5:22: error: stage 's' (synthesize.scenes): options.count: '2.5' is not an integer (allowed: an "
             "integer >= 1 and <= 1000)");
   EXPECT_EQ(errorsOf("version: 1\nstages: {tag: a}\n"),
             "c.yaml:2:9: error: stages: {tag: a} is not allowed (allowed: a non-empty list of stages)");
-  EXPECT_EQ(errorsOf("version: 1\nrun: {threads: many}\nstages:\n  - {tag: a, type: synthesize.scenes}\n"),
-            "c.yaml:2:16: error: run.threads: many is not allowed (allowed: an integer >= 0 and <= 4096; 0 = all cores)");
+  EXPECT_EQ(
+      errorsOf("version: 1\nrun: {threads: many}\nstages:\n  - {tag: a, type: synthesize.scenes}\n"),
+      "c.yaml:2:16: error: run.threads: many is not allowed (allowed: an integer >= 0 and <= 4096; 0 = all cores)");
 }
 
 TEST(Config, OutOfRangeAndNotAllowedValues) {
@@ -85,10 +89,11 @@ TEST(Config, OutOfRangeAndNotAllowedValues) {
                      "      voxel_size: -0.01\n"),
             "c.yaml:7:19: error: stage 'read' (readers.scannet): options.voxel_size: -0.01 is out of range (allowed: a "
             "number > 0 and <= 1)");
-  EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
-                     "      mesh: cleen\n"),
-            "c.yaml:7:13: error: stage 'read' (readers.scannet): options.mesh: 'cleen' is not allowed (allowed: one of: "
-            "clean_2, clean); did you mean 'clean'?");
+  EXPECT_EQ(
+      errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
+               "      mesh: cleen\n"),
+      "c.yaml:7:13: error: stage 'read' (readers.scannet): options.mesh: 'cleen' is not allowed (allowed: one of: "
+      "clean_2, clean); did you mean 'clean'?");
   EXPECT_EQ(errorsOf("version: 1\nrun: {seed: -4}\nstages:\n  - {tag: a, type: synthesize.scenes}\n"),
             "c.yaml:2:13: error: run.seed: -4 is not allowed (allowed: an integer >= 0)");
   EXPECT_EQ(errorsOf("version: 2\nstages:\n  - {tag: a, type: synthesize.scenes}\n"),
@@ -101,10 +106,11 @@ TEST(Config, StageChecksNameBothValues) {
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n"),
             "c.yaml:3:5: error: stage 'read' (readers.scannet): options.root: required when the stage has no input "
             "(allowed: a folder holding ScanNet scene folders)");
-  EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: s\n    type: synthesize.scenes\n    options:\n      first_id: 9990\n"
-                     "      count: 20\n"),
-            "c.yaml:7:14: error: stage 's' (synthesize.scenes): options.count: 20 scenes from first_id 9990 go past "
-            "scene9999 (allowed: first_id + count - 1 <= 9999)");
+  EXPECT_EQ(
+      errorsOf("version: 1\nstages:\n  - tag: s\n    type: synthesize.scenes\n    options:\n      first_id: 9990\n"
+               "      count: 20\n"),
+      "c.yaml:7:14: error: stage 's' (synthesize.scenes): options.count: 20 scenes from first_id 9990 go past "
+      "scene9999 (allowed: first_id + count - 1 <= 9999)");
 }
 
 TEST(Config, UnknownStageType) {
@@ -114,28 +120,32 @@ TEST(Config, UnknownStageType) {
 }
 
 TEST(Config, DuplicateAndUndefinedTagsAndCycles) {
-  EXPECT_EQ(errorsOf("version: 1\nstages:\n  - {tag: a, type: synthesize.scenes}\n  - {tag: a, type: synthesize.scenes}\n"),
-            "c.yaml:4:11: error: stage 'a': tag: 'a' is already used by the stage at c.yaml:3:11 (allowed: a tag used once)");
+  EXPECT_EQ(
+      errorsOf("version: 1\nstages:\n  - {tag: a, type: synthesize.scenes}\n  - {tag: a, type: synthesize.scenes}\n"),
+      "c.yaml:4:11: error: stage 'a': tag: 'a' is already used by the stage at c.yaml:3:11 (allowed: a tag used once)");
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - {tag: scenes, type: synthesize.scenes}\n"
                      "  - {tag: read, type: readers.scannet, inputs: [scene]}\n"),
             "c.yaml:4:49: error: stage 'read': inputs: 'scene' is not a stage tag (allowed: scenes); did you mean "
             "'scenes'?");
-  EXPECT_EQ(errorsOf("version: 1\nstages:\n  - {tag: a, type: synthesize.scenes, inputs: b}\n"
-                     "  - {tag: b, type: synthesize.scenes, inputs: a}\n"),
-            "c.yaml:3:47: error: stage 'a': inputs: the stages form a cycle: a <- b <- a (allowed: inputs that lead back to "
-            "no stage itself)");
+  EXPECT_EQ(
+      errorsOf("version: 1\nstages:\n  - {tag: a, type: synthesize.scenes, inputs: b}\n"
+               "  - {tag: b, type: synthesize.scenes, inputs: a}\n"),
+      "c.yaml:3:47: error: stage 'a': inputs: the stages form a cycle: a <- b <- a (allowed: inputs that lead back to "
+      "no stage itself)");
 }
 
 TEST(Config, ReportsEveryErrorAtOnce) {
   const std::string e = errorsOf(
-      "version: 1\nrun: {sed: 1}\nstages:\n  - tag: read\n    type: readers.scannet\n    options: {root: r, voxel_size: 0,"
+      "version: 1\nrun: {sed: 1}\nstages:\n  - tag: read\n    type: readers.scannet\n    options: {root: r, "
+      "voxel_size: 0,"
       " mesh: high}\n");
-  EXPECT_EQ(e,
-            "c.yaml:2:7: error: run.sed: unknown key 'sed' (allowed: output, seed, threads); did you mean 'seed'?\n"
-            "c.yaml:6:36: error: stage 'read' (readers.scannet): options.voxel_size: 0 is out of range (allowed: a number "
-            "> 0 and <= 1)\n"
-            "c.yaml:6:45: error: stage 'read' (readers.scannet): options.mesh: 'high' is not allowed (allowed: one of: "
-            "clean_2, clean)");
+  EXPECT_EQ(
+      e,
+      "c.yaml:2:7: error: run.sed: unknown key 'sed' (allowed: output, seed, threads); did you mean 'seed'?\n"
+      "c.yaml:6:36: error: stage 'read' (readers.scannet): options.voxel_size: 0 is out of range (allowed: a number "
+      "> 0 and <= 1)\n"
+      "c.yaml:6:45: error: stage 'read' (readers.scannet): options.mesh: 'high' is not allowed (allowed: one of: "
+      "clean_2, clean)");
 }
 
 TEST(Config, YamlSyntaxAndDuplicateKeys) {
@@ -145,12 +155,14 @@ TEST(Config, YamlSyntaxAndDuplicateKeys) {
 }
 
 TEST(Config, OverridesReplaceValuesAndNameThemselves) {
-  const PipelineConfig c = parseConfig(kValid, "c.yaml", {{"stages.read.options.voxel_size", "0.05"}, {"run.seed", "9"}});
+  const PipelineConfig c =
+      parseConfig(kValid, "c.yaml", {{"stages.read.options.voxel_size", "0.05"}, {"run.seed", "9"}});
   EXPECT_EQ(c.run.seed, 9u);
   EXPECT_EQ(c.stages[0].options.find("voxel_size")->node.scalar, "0.05");
-  EXPECT_EQ(errorsOf(kValid, {{"stages.read.options.voxel_size", "2"}}),
-            "--set stages.read.options.voxel_size: error: stage 'read' (readers.scannet): options.voxel_size: 2 is out of "
-            "range (allowed: a number > 0 and <= 1)");
+  EXPECT_EQ(
+      errorsOf(kValid, {{"stages.read.options.voxel_size", "2"}}),
+      "--set stages.read.options.voxel_size: error: stage 'read' (readers.scannet): options.voxel_size: 2 is out of "
+      "range (allowed: a number > 0 and <= 1)");
   EXPECT_EQ(errorsOf(kValid, {{"stages.reed.options.voxel_size", "2"}}),
             "--set stages.reed.options.voxel_size: error: no stage has tag 'reed' (allowed: read)");
   EXPECT_EQ(errorsOf(kValid, {{"stages.read.voxel_size", "2"}}),
@@ -163,7 +175,8 @@ TEST(Config, OverridesReplaceValuesAndNameThemselves) {
 TEST(Config, InputsDefaultToThePreviousStage) {
   const PipelineConfig c = parseConfig(
       "version: 1\nstages:\n  - {tag: s, type: synthesize.scenes}\n  - {tag: r, type: readers.scannet}\n"
-      "  - {tag: r2, type: readers.scannet, inputs: [s]}\n  - {tag: r3, type: readers.scannet, options: {root: x}, inputs: []}\n",
+      "  - {tag: r2, type: readers.scannet, inputs: [s]}\n  - {tag: r3, type: readers.scannet, options: {root: x}, "
+      "inputs: []}\n",
       "c.yaml");
   EXPECT_EQ(c.stages[1].inputs, std::vector<std::string>{"s"});
   EXPECT_EQ(c.stages[2].inputs, std::vector<std::string>{"s"});

@@ -70,25 +70,30 @@ TEST(Options, ConstraintMessages) {
   EXPECT_EQ(t.apply("{sizes: [0.01, -1]}"),
             "o.yaml:1:9: error: stage 't' (test): options.sizes: -1 is out of range (allowed: a non-empty list of "
             "numbers, each > 0)");
-  EXPECT_EQ(t.apply("{sizes: []}"),
-            "o.yaml:1:9: error: stage 't' (test): options.sizes: an empty list is not allowed (allowed: a non-empty list "
-            "of numbers, each > 0)");
-  EXPECT_EQ(t.apply("{list: [a, [b]]}"),
-            "o.yaml:1:8: error: stage 't' (test): options.list: item 1: [b] is a list, not a string (allowed: a list of "
-            "strings)");
-  EXPECT_EQ(t.apply("{n: 99999999999999999999}"),
-            "o.yaml:1:5: error: stage 't' (test): options.n: '99999999999999999999' is too large (allowed: an integer >= 1)");
+  EXPECT_EQ(
+      t.apply("{sizes: []}"),
+      "o.yaml:1:9: error: stage 't' (test): options.sizes: an empty list is not allowed (allowed: a non-empty list "
+      "of numbers, each > 0)");
+  EXPECT_EQ(
+      t.apply("{list: [a, [b]]}"),
+      "o.yaml:1:8: error: stage 't' (test): options.list: item 1: [b] is a list, not a string (allowed: a list of "
+      "strings)");
+  EXPECT_EQ(
+      t.apply("{n: 99999999999999999999}"),
+      "o.yaml:1:5: error: stage 't' (test): options.n: '99999999999999999999' is too large (allowed: an integer >= 1)");
   EXPECT_EQ(t.apply("{x: .nan}"),
             "o.yaml:1:5: error: stage 't' (test): options.x: '.nan' is not a number (allowed: a number >= 0 and < 1)");
-  EXPECT_EQ(t.apply("[1, 2]"),
-            "o.yaml:1:1: error: stage 't' (test): options: [1, 2] is a list, not a map (allowed: a map of option names to "
-            "values)");
+  EXPECT_EQ(
+      t.apply("[1, 2]"),
+      "o.yaml:1:1: error: stage 't' (test): options: [1, 2] is a list, not a map (allowed: a map of option names to "
+      "values)");
 }
 
 TEST(Options, HelpTextListsEveryOption) {
   Target t;
   const std::string h = t.table.helpText();
-  EXPECT_NE(h.find("  x (number, default 0.5)\n      a fraction\n      allowed: a number >= 0 and < 1\n"), std::string::npos)
+  EXPECT_NE(h.find("  x (number, default 0.5)\n      a fraction\n      allowed: a number >= 0 and < 1\n"),
+            std::string::npos)
       << h;
   EXPECT_NE(h.find("  s (string, default b)\n      a choice\n      allowed: one of: a, b\n"), std::string::npos) << h;
 }

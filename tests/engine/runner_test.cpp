@@ -193,7 +193,8 @@ TEST_F(Runner, CorruptManifestIsIgnoredWithAWarning) {
 }
 
 TEST_F(Runner, DryRunPlanListsResolvedOptions) {
-  const std::string text = "version: 1\nstages:\n  - {tag: p, type: test.produce, options: {value: 4}}\n  - {tag: c, type: test.consume}\n";
+  const std::string text =
+      "version: 1\nstages:\n  - {tag: p, type: test.produce, options: {value: 4}}\n  - {tag: c, type: test.consume}\n";
   const Plan plan = makePlan(parseConfig(text, "t.yaml"), registry_);
   const std::string d = describePlan(plan);
   EXPECT_NE(d.find("  1. p (test.produce)\n"), std::string::npos) << d;

@@ -36,7 +36,7 @@ TEST(AtomicFile, OldContentSurvivesAFailedRewrite) {
     AtomicFile f(path);
     f.stream() << "new but unfinished";
     EXPECT_EQ(readFile(path), "old");  // not visible before commit
-  }  // destroyed without commit, as when an exception unwinds
+  }                                    // destroyed without commit, as when an exception unwinds
   EXPECT_EQ(readFile(path), "old");
   writeFileAtomic(path, "new");
   EXPECT_EQ(readFile(path), "new");

@@ -116,16 +116,19 @@ TEST(Ply, ReadsBigEndian) {
     for (int i = 3; i >= 0; --i) b.push_back(raw[i]);
   };
   be(1.5f), be(-2.f), be(4.f);
-  const Mesh m = parsePly("ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                          "property float z\nend_header\n" + b,
-                          "be.ply");
+  const Mesh m = parsePly(
+      "ply\nformat binary_big_endian 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n" +
+          b,
+      "be.ply");
   EXPECT_EQ(m.positions[0], Vec3f(1.5f, -2.f, 4.f));
 }
 
 TEST(Ply, RejectsTruncatedVertexData) {
   const std::string bytes = kScanNetHeader + scanNetBody().substr(0, 40);
-  EXPECT_EQ(errorOf(bytes),
-            "scene.ply: truncated: 4 vertices need 64 bytes but only 40 remain (vertex count does not match the file size)");
+  EXPECT_EQ(
+      errorOf(bytes),
+      "scene.ply: truncated: 4 vertices need 64 bytes but only 40 remain (vertex count does not match the file size)");
 }
 
 TEST(Ply, RejectsTruncatedFaces) {
@@ -143,7 +146,8 @@ TEST(Ply, RejectsNonFiniteCoordinates) {
   std::string body = scanNetBody();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::memcpy(&body[16 + 4], &nan, 4);  // y of vertex 1
-  EXPECT_EQ(errorOf(kScanNetHeader + body), "scene.ply: vertex 1 has a non-finite coordinate (1.000000, nan, 0.500000)");
+  EXPECT_EQ(errorOf(kScanNetHeader + body),
+            "scene.ply: vertex 1 has a non-finite coordinate (1.000000, nan, 0.500000)");
 }
 
 TEST(Ply, RejectsFaceIndexOutOfRange) {
@@ -154,10 +158,12 @@ TEST(Ply, RejectsFaceIndexOutOfRange) {
 }
 
 TEST(Ply, RejectsUnsupportedFormatAndMalformedHeaders) {
-  EXPECT_EQ(errorOf("ply\nformat binary_middle_endian 1.0\nend_header\n"),
-            "scene.ply: unsupported format 'binary_middle_endian' (allowed: ascii, binary_little_endian, binary_big_endian)");
+  EXPECT_EQ(
+      errorOf("ply\nformat binary_middle_endian 1.0\nend_header\n"),
+      "scene.ply: unsupported format 'binary_middle_endian' (allowed: ascii, binary_little_endian, binary_big_endian)");
   EXPECT_EQ(errorOf("solid cube\nfacet normal 0 0 1\n"), "scene.ply: not a PLY file (it does not start with 'ply')");
-  EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"), "scene.ply: header has no end_header line");
+  EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"),
+            "scene.ply: header has no end_header line");
   EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float128 x\nend_header\n"),
             "scene.ply: header line 4: unsupported property type 'float128'");
   EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n1 2\n"),

@@ -56,7 +56,8 @@ TEST(VdbStore, IdenticalInputGivesIdenticalBytes) {
   writeScenePoints(dir / "a.vdb", cloud, 0.01);
   writeScenePoints(dir / "b.vdb", cloud, 0.01);
   EXPECT_EQ(hashFile(dir / "a.vdb"), hashFile(dir / "b.vdb"));
-  EXPECT_NE(hashFile(dir / "a.vdb"), (writeScenePoints(dir / "c.vdb", randomCloud(2000, 3), 0.01), hashFile(dir / "c.vdb")));
+  EXPECT_NE(hashFile(dir / "a.vdb"),
+            (writeScenePoints(dir / "c.vdb", randomCloud(2000, 3), 0.01), hashFile(dir / "c.vdb")));
   // Only the final files remain: no scratch or temporary files.
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
@@ -76,7 +77,8 @@ TEST(VdbStore, RejectsFilesThatAreNotSceneStores) {
     readScenePoints(dir / "junk.vdb");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind((dir / "junk.vdb").string() + ": not a readable OpenVDB file", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind((dir / "junk.vdb").string() + ": not a readable OpenVDB file", 0), 0u)
+        << e.what();
   }
   try {
     readScenePoints(dir / "absent.vdb");

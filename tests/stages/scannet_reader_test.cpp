@@ -131,7 +131,8 @@ TEST_F(Reader, MissingNamedSceneFailsOnlyThatScene) {
 TEST_F(Reader, MissingRootFailsTheStageWithItsName) {
   log::Capture capture;
   EXPECT_EQ(run({{"stages.read.options.root", "/nonexistent/scans"}}), kExitStageFailed);
-  EXPECT_NE(capture.text().find("stage 'read': /nonexistent/scans: scene root folder does not exist"), std::string::npos)
+  EXPECT_NE(capture.text().find("stage 'read': /nonexistent/scans: scene root folder does not exist"),
+            std::string::npos)
       << capture.text();
 }
 

@@ -25,10 +25,13 @@ class Synthesize : public ::testing::Test {
     initializeVdb();
   }
   int run(const std::string& out, int threads, const std::string& extra = "") {
-    const std::string text = "version: 1\nrun: {output: '" + (dir_ / out).string() +
-                             "', seed: 11}\nstages:\n  - tag: scenes\n    type: synthesize.scenes\n    options: {count: 3, "
-                             "room_size: [3, 4], resolution: 0.1" + extra + "}\n  - tag: read\n    type: readers.scannet\n"
-                             "    options: {voxel_size: 0.05}\n";
+    const std::string text =
+        "version: 1\nrun: {output: '" + (dir_ / out).string() +
+        "', seed: 11}\nstages:\n  - tag: scenes\n    type: synthesize.scenes\n    options: {count: 3, "
+        "room_size: [3, 4], resolution: 0.1" +
+        extra +
+        "}\n  - tag: read\n    type: readers.scannet\n"
+        "    options: {voxel_size: 0.05}\n";
     Plan plan = makePlan(parseConfig(text, "t.yaml"), registry_);
     RunOptions options;
     options.threads = threads;
@@ -77,15 +80,17 @@ TEST_F(Synthesize, GroundTruthSurfacesHaveMeshVerticesOnThem) {
   ASSERT_EQ(run("out", 0), kExitOk);
   for (int id = 9000; id < 9003; ++id) {
     const std::string scene = "scene" + std::to_string(id) + "_00";
-    const auto truth = nlohmann::json::parse(readFile(dir_ / ("out/scenes/" + scene + "/" + scene + "_groundtruth.json")));
+    const auto truth =
+        nlohmann::json::parse(readFile(dir_ / ("out/scenes/" + scene + "/" + scene + "_groundtruth.json")));
     Mesh mesh = readPly(dir_ / ("out/read/" + scene + "_mesh.ply"));
     ASSERT_FALSE(truth["surfaces"].empty()) << scene;
     for (const auto& s : truth["surfaces"]) {
       const double h = s["height"];
       int near = 0;
       for (const auto& p : mesh.positions)
-        near += std::abs(p.z() - h) < 0.01 && p.x() >= s["min"][0].get<double>() && p.x() <= s["max"][0].get<double>() &&
-                p.y() >= s["min"][1].get<double>() && p.y() <= s["max"][1].get<double>();
+        near += std::abs(p.z() - h) < 0.01 && p.x() >= s["min"][0].get<double>() &&
+                p.x() <= s["max"][0].get<double>() && p.y() >= s["min"][1].get<double>() &&
+                p.y() <= s["max"][1].get<double>();
       EXPECT_GT(near, 4) << scene << " " << s["object"];
     }
   }
