@@ -1,8 +1,12 @@
 # Every stage type; stages reach each other only through core types and files.
 add_library(aff_stages
+  assets/csg.cpp
+  assets/csg_mesh.cpp
+  assets/object_library.cpp
+  assets/objects_stage.cpp
   builtin.cpp
   readers/scannet_reader.cpp
   synthesize/scenes.cpp)
 target_link_libraries(aff_stages
   PUBLIC aff_engine
-  PRIVATE nlohmann_json::nlohmann_json TBB::tbb)
+  PRIVATE nlohmann_json::nlohmann_json TBB::tbb OpenVDB::openvdb)

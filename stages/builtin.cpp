@@ -1,11 +1,13 @@
 #include "stages/builtin.h"
 
+#include "stages/assets/objects_stage.h"
 #include "stages/readers/scannet_reader.h"
 #include "stages/synthesize/scenes.h"
 
 namespace aff {
 
 void registerBuiltinStages(StageRegistry& registry) {
+  registry.add(ObjectLibraryStage::registration());
   registry.add(ScanNetReader::registration());
   registry.add(SyntheticScenes::registration());
 }

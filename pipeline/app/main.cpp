@@ -59,13 +59,15 @@ int main(int argc, char** argv) {
   int threads = -1;
   app.add_option("config", configPath, "Pipeline config (YAML)");
   app.add_flag("--dry-run", dryRun, "Check the config and print the plan; run nothing");
-  app.add_option("--only", only, "Run only these stages (tags; repeat or separate with commas)");
+  app.add_option("--only", only, "Run only these stages (tags; repeat or separate with commas)")
+      ->allow_extra_args(false);
   auto* forceOption = app.add_option("--force", force, "Redo all stages, or only the given tags, ignoring the manifest")
                           ->expected(0, 1)
                           ->allow_extra_args(false);
   app.add_option("--threads", threads, "Worker threads (0 = all cores); overrides run.threads")
       ->check(CLI::Range(0, 4096));
-  app.add_option("--set", sets, "Override a config value: stages.TAG.options.KEY=VALUE or run.KEY=VALUE (repeatable)");
+  app.add_option("--set", sets, "Override a config value: stages.TAG.options.KEY=VALUE or run.KEY=VALUE (repeatable)")
+      ->allow_extra_args(false);
   app.add_option("--shard", shardText, "Process only shard I of N of the scenes (0-based I/N)");
   app.add_flag("--list-stages", listStages, "List the stage types");
   app.add_option("--help-stage", helpStage, "Print the options of a stage type");
@@ -79,7 +81,8 @@ int main(int argc, char** argv) {
 
   // `--force config.yaml` would take the config as the tag: a value naming an existing file, with no
   // config given, is the config.
-  if (configPath.empty() && force.size() == 1 && std::filesystem::is_regular_file(force[0])) {
+  std::error_code ec;
+  if (configPath.empty() && force.size() == 1 && std::filesystem::is_regular_file(force[0], ec)) {
     configPath = force[0];
     force.clear();
   }
@@ -111,6 +114,7 @@ int main(int argc, char** argv) {
     return aff::kExitConfigError;
   }
 
+  bool running = false;  // errors after this point are run failures, not config errors
   try {
     aff::log::setLevel(aff::log::parseLevel(logLevel));
     std::vector<aff::ConfigOverride> overrides;
@@ -132,12 +136,19 @@ int main(int argc, char** argv) {
       return 0;
     }
     aff::initializeVdb();
+    running = true;
     return aff::runPlan(plan, options);
   } catch (const aff::ConfigError& e) {
     std::cerr << e.what() << "\n";
     return aff::kExitConfigError;
   } catch (const aff::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return aff::kExitConfigError;
+    return running ? aff::kExitStageFailed : aff::kExitConfigError;
+  } catch (const std::exception& e) {
+    std::cerr << "error: internal error: " << e.what() << "\n";
+    return aff::kExitStageFailed;
+  } catch (...) {
+    std::cerr << "error: internal error (unknown exception)\n";
+    return aff::kExitStageFailed;
   }
 }

@@ -19,9 +19,18 @@ SourceLoc locOf(const YAML::Mark& mark, const std::string& file) {
   return {file, mark.line + 1, mark.column + 1};
 }
 
-ConfigNode convert(const YAML::Node& node, const std::string& file, Diagnostics& diag) {
+// Aliases can make a YAML document infinitely deep (`&a [*a]`) or exponentially large; configs never
+// need more than this.
+constexpr int kMaxDepth = 64;
+constexpr std::size_t kMaxNodes = 1000000;
+
+ConfigNode convert(const YAML::Node& node, const std::string& file, Diagnostics& diag, int depth, std::size_t& nodes) {
   ConfigNode out;
   out.loc = locOf(node.Mark(), file);
+  if (depth > kMaxDepth || ++nodes > kMaxNodes) {
+    if (diag.empty()) diag.error(out.loc, "the document nests too deeply or is too large (a recursive alias?)");
+    return out;
+  }
   switch (node.Type()) {
     case YAML::NodeType::Undefined:
     case YAML::NodeType::Null:
@@ -34,7 +43,7 @@ ConfigNode convert(const YAML::Node& node, const std::string& file, Diagnostics&
       break;
     case YAML::NodeType::Sequence:
       out.kind = ConfigNode::Kind::Sequence;
-      for (const auto& item : node) out.items.push_back(convert(item, file, diag));
+      for (const auto& item : node) out.items.push_back(convert(item, file, diag, depth + 1, nodes));
       break;
     case YAML::NodeType::Map:
       out.kind = ConfigNode::Kind::Map;
@@ -50,7 +59,7 @@ ConfigNode convert(const YAML::Node& node, const std::string& file, Diagnostics&
                      "key '" + key + "' appears twice in the same map (first at " + previous->keyLoc.str() + ")");
           continue;
         }
-        ConfigNode value = convert(kv.second, file, diag);
+        ConfigNode value = convert(kv.second, file, diag, depth + 1, nodes);
         if (value.loc.line == 0) value.loc = keyLoc;  // an empty value has no mark of its own
         out.entries.push_back({key, keyLoc, std::move(value)});
       }
@@ -205,17 +214,17 @@ void parseStage(const ConfigNode& node, std::size_t index, StageEntry& s, Diagno
                              ", not a map (allowed: a map with tag, type, inputs, options)");
     return;
   }
-  static const std::regex tagPattern("[A-Za-z0-9_][A-Za-z0-9_.-]*");
+  // Tags name folders and are addressed as stages.TAG.options.KEY, so no dots or slashes.
+  static const std::regex tagPattern("[A-Za-z0-9_][A-Za-z0-9_-]*");
   const ConfigEntry* tag = node.find("tag");
   if (!tag) {
-    diag.error(node.loc,
-               fallback + ": tag: required key is missing (allowed: a name of letters, digits, '_', '.', '-')");
+    diag.error(node.loc, fallback + ": tag: required key is missing (allowed: a name of letters, digits, '_' and '-')");
   } else {
     s.tagLoc = tag->node.loc;
     if (!tag->node.isScalar() || !std::regex_match(tag->node.scalar, tagPattern))
       diag.error(tag->node.loc,
                  fallback + ": tag: " + tag->node.describe() +
-                     " is not allowed (allowed: a name of letters, digits, '_', '.', '-', used as a folder name)");
+                     " is not allowed (allowed: a name of letters, digits, '_' and '-', used as a folder name)");
     else
       s.tag = tag->node.scalar;
   }
@@ -326,7 +335,8 @@ ConfigNode parseYaml(const std::string& text, const std::string& file) {
     throw ConfigError({{locOf(e.mark, file), "invalid YAML: " + e.msg}});
   }
   Diagnostics diag;
-  ConfigNode out = convert(root, file, diag);
+  std::size_t nodes = 0;
+  ConfigNode out = convert(root, file, diag, 0, nodes);
   if (out.loc.line == 0) out.loc = {file, 1, 1};
   diag.throwIfAny();
   return out;
@@ -378,7 +388,10 @@ PipelineConfig loadConfig(const std::filesystem::path& path, const std::vector<C
   try {
     text = readFile(path);
   } catch (const Error& e) {
-    throw ConfigError({{{path.string(), 0, 0}, "cannot read the config file"}});
+    const std::string what = e.what();
+    const auto colon = what.rfind(": ");
+    throw ConfigError({{{path.string(), 0, 0},
+                        "cannot read the config file" + (colon == std::string::npos ? "" : what.substr(colon))}});
   }
   return parseConfig(text, path.string(), overrides);
 }

@@ -126,7 +126,7 @@ void Manifest::save() const {
     stages[tag] = {{"type", e.type}, {"items", items}};
   }
   const json j = {{"format", kFormat}, {"stages", stages}};
-  writeFileAtomic(path_, j.dump(1) + "\n");
+  writeFileAtomic(path_, j.dump(1, ' ', false, json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace aff

@@ -91,6 +91,7 @@ OptionSpec& OptionSpec::lessThan(double v) { return max_ = v, maxExclusive_ = tr
 OptionSpec& OptionSpec::oneOf(std::vector<std::string> choices) { return choices_ = std::move(choices), *this; }
 OptionSpec& OptionSpec::required() { return required_ = true, *this; }
 OptionSpec& OptionSpec::nonEmpty() { return nonEmpty_ = true, *this; }
+OptionSpec& OptionSpec::selectsItems() { return selectsItems_ = true, *this; }
 
 OptionType OptionSpec::type() const { return static_cast<OptionType>(target_.index()); }
 
@@ -180,7 +181,9 @@ void OptionSpec::resetToDefault() const {
 }
 
 std::string OptionSpec::valueJson() const {
-  return std::visit([](auto* t) { return nlohmann::json(*t).dump(); }, target_);
+  return std::visit(
+      [](auto* t) { return nlohmann::json(*t).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); },
+      target_);
 }
 
 OptionSpec& OptionTable::push(OptionSpec spec, std::string defaultText) {
@@ -276,11 +279,17 @@ bool OptionTable::given(const std::string& name) const {
   return false;
 }
 
-std::string OptionTable::resolvedJson() const {
+namespace {
+std::string tableJson(const std::deque<OptionSpec>& specs, bool withSelection) {
   nlohmann::json out = nlohmann::json::object();  // std::map-backed: keys sorted
-  for (const auto& s : specs_) out[s.name()] = nlohmann::json::parse(s.valueJson());
-  return out.dump();
+  for (const auto& s : specs)
+    if (withSelection || !s.isItemSelection()) out[s.name()] = nlohmann::json::parse(s.valueJson());
+  return out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
+}  // namespace
+
+std::string OptionTable::resolvedJson() const { return tableJson(specs_, true); }
+std::string OptionTable::keyJson() const { return tableJson(specs_, false); }
 
 std::string OptionTable::helpText() const {
   static const char* typeNames[] = {"boolean", "integer", "number", "string", "list of strings", "list of numbers"};

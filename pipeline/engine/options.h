@@ -35,6 +35,10 @@ class OptionSpec {
   OptionSpec& required();
   /// A string or list option that must not be empty.
   OptionSpec& nonEmpty();
+  /// The option only chooses which items to process (a scene list, a count): it is left out of the
+  /// stage key, so adding a scene does not redo the others.
+  OptionSpec& selectsItems();
+  bool isItemSelection() const { return selectsItems_; }
 
   const std::string& name() const { return name_; }
   const std::string& help() const { return help_; }
@@ -70,6 +74,7 @@ class OptionSpec {
   std::vector<std::string> choices_;
   bool required_ = false;
   bool nonEmpty_ = false;
+  bool selectsItems_ = false;
 };
 
 /// Where each option's value came from, for later checks that must point into the file.
@@ -102,8 +107,10 @@ class OptionTable {
   /// Where option `name` was set (its value's location) or, if defaulted, the options map's location.
   SourceLoc locationOf(const std::string& name) const;
   bool given(const std::string& name) const;
-  /// The resolved values as a JSON object text, keys sorted: hashed into the manifest, kept in run.json.
+  /// The resolved values as a JSON object text, keys sorted, kept in run.json.
   std::string resolvedJson() const;
+  /// The same without item-selection options: what the stage key hashes.
+  std::string keyJson() const;
   /// The option reference printed by `run_pipeline --help-stage TYPE`.
   std::string helpText() const;
 

@@ -60,7 +60,7 @@ Plan makePlan(PipelineConfig config, const StageRegistry& registry) {
     p.stageKey = Hasher()
                      .text(info->type)
                      .u64(std::uint64_t(info->version))
-                     .text(p.stage->options().resolvedJson())
+                     .text(p.stage->options().keyJson())
                      .u64(config.run.seed)
                      .hex();
     planned.push_back(std::move(p));
@@ -235,6 +235,7 @@ int runPlan(Plan& plan, const RunOptions& options) {
     settings.force = options.forceAll || options.force.count(stage.tag());
     settings.stageKey = p.stageKey;
     settings.inputs = std::move(inputs);
+    for (const auto& in : p.inputs) settings.inputsSharded |= plan.find(in)->info->iteratesScenes;
     StageContext ctx(std::move(settings), manifest);
     fs::create_directories(ctx.dir(), ec);
     if (const int stale = removeStaleTemporaries(ctx.dir()))
@@ -306,7 +307,8 @@ int runPlan(Plan& plan, const RunOptions& options) {
                        {"stages", stages},
                        {"exit_status", exitStatus}};
   try {
-    writeFileAtomic(runDir / ("run" + suffix + ".json"), record.dump(2) + "\n");
+    writeFileAtomic(runDir / ("run" + suffix + ".json"),
+                    record.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
   } catch (const Error& e) {
     log::error(e.what());
     exitStatus = kExitStageFailed;

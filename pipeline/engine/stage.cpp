@@ -70,8 +70,14 @@ void StageContext::fail(const std::string& item, const std::string& message) {
     std::lock_guard<std::mutex> lock(mutex_);
     items_[item] = r;
   }
-  manifest_.putItem(s_.tag, s_.type, r);
   log::error("[" + s_.tag + "] " + item + ": " + message);
+  try {
+    manifest_.putItem(s_.tag, s_.type, r);
+  } catch (const std::exception& e) {
+    // The failure is already recorded for this run; a manifest that cannot be saved is reported, and
+    // the next save (or the next run) tries again.
+    log::error(e.what());
+  }
 }
 
 void StageContext::guard(const std::string& item, const std::function<void()>& work) {

@@ -65,6 +65,7 @@ class StageContext {
     bool force = false;    // ignore the manifest: redo every item
     std::string stageKey;  // hash of type, options and seed
     std::vector<StageResult> inputs;
+    bool inputsSharded = false;  // an input stage already kept only this shard's scenes
   };
   StageContext(Settings settings, Manifest& manifest);
 
@@ -78,6 +79,17 @@ class StageContext {
   const std::vector<StageResult>& inputs() const { return s_.inputs; }
   /// The absolute (or working-directory relative) path of a file recorded by an upstream stage.
   std::filesystem::path resolve(const FileRecord& file) const { return s_.runDir / file.path; }
+
+  /// The part of `items` (in a fixed order) this process handles under --shard I/N: every N-th, or all
+  /// of them when an input stage has already kept only this shard's scenes.
+  template <class T>
+  std::vector<T> shardOf(std::vector<T> items) const {
+    if (s_.shard.count <= 1 || s_.inputsSharded) return items;
+    std::vector<T> mine;
+    for (std::size_t i = 0; i < items.size(); ++i)
+      if (s_.shard.includes(i)) mine.push_back(std::move(items[i]));
+    return mine;
+  }
 
   /// A hasher already holding the stage key and the item name; add the item's inputs and call hex().
   Hasher keyFor(const std::string& item) const;

@@ -1,5 +1,6 @@
 #include "pipeline/io/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -66,14 +67,27 @@ bool isAtomicTempName(const std::string& filename) {
   return !filename.empty() && filename[0] == '.' && filename.find(kTempMarker) != std::string::npos;
 }
 
+namespace {
+// The pid in ".name.partial-<pid>-<n>", or 0.
+pid_t ownerOf(const std::string& filename) {
+  const auto marker = filename.rfind(kTempMarker);
+  if (marker == std::string::npos) return 0;
+  return pid_t(std::strtol(filename.c_str() + marker + kTempMarker.size(), nullptr, 10));
+}
+}  // namespace
+
 int removeStaleTemporaries(const fs::path& folder) {
   int removed = 0;
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return 0;
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
-    if (entry.is_regular_file() && isAtomicTempName(entry.path().filename().string())) {
-      if (fs::remove(entry.path(), ec)) ++removed;
-    }
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_regular_file() || !isAtomicTempName(name)) continue;
+    // Another process (a parallel shard) may be writing it right now: keep files of live processes.
+    const pid_t owner = ownerOf(name);
+    if (owner > 0 && owner != ::getpid() && ::kill(owner, 0) == 0) continue;
+    if (owner == ::getpid()) continue;
+    if (fs::remove(entry.path(), ec)) ++removed;
   }
   return removed;
 }

@@ -39,7 +39,8 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view content
 
 /// True for the temporary names AtomicFile uses (left behind only by a killed process).
 bool isAtomicTempName(const std::string& filename);
-/// Removes stale temporaries in `folder` (not recursive); returns how many were removed.
+/// Removes temporaries in `folder` (not recursive) left by processes that no longer run (a live
+/// process, such as a parallel shard, may still commit its own); returns how many were removed.
 int removeStaleTemporaries(const std::filesystem::path& folder);
 
 /// Reads a whole file. Throws aff::Error naming the file if it cannot be read.

@@ -68,6 +68,13 @@ struct Element {
     for (const auto& p : properties) s += scalarSize(p.type);
     return s;
   }
+  /// The fewest bytes one entry can take: binary, fixed properties plus list lengths; ASCII, two
+  /// characters per value.
+  std::size_t minBytes(bool ascii) const {
+    std::size_t s = 0;
+    for (const auto& p : properties) s += ascii ? 2 : scalarSize(p.isList ? p.countType : p.type);
+    return s;
+  }
 };
 
 struct Header {
@@ -207,6 +214,23 @@ class BodyReader {
 
   std::size_t remainingBytes() const { return size_ - pos_; }
 
+  /// Reads a list length: a non-negative integer that cannot exceed what the rest of the file holds.
+  std::uint64_t readCount(Scalar countType, Scalar itemType, const Where& what) {
+    const double n = read(countType, what);
+    if (!(n >= 0)) throw Error(name_ + ": " + what.str() + " has a negative list length");
+    const double itemBytes = format_ == PlyFormat::Ascii ? 2.0 : double(scalarSize(itemType));
+    if (n * itemBytes > double(remainingBytes()) + 1) truncated(what);
+    return static_cast<std::uint64_t>(n);
+  }
+
+  /// Fails before allocating when `count` entries of at least `minBytes` each cannot fit in the rest.
+  void checkCount(const std::string& element, std::uint64_t count, std::size_t minBytes) const {
+    if (minBytes > 0 && count > remainingBytes() / minBytes + (format_ == PlyFormat::Ascii ? 1 : 0))
+      throw Error(name_ + ": truncated: element '" + element + "' declares " + std::to_string(count) +
+                  " entries but only " + std::to_string(remainingBytes()) +
+                  " bytes remain (the count does not match the file size)");
+  }
+
   /// After the last element: only whitespace may remain in ASCII, nothing in binary.
   void expectEnd() {
     if (format_ == PlyFormat::Ascii) {
@@ -299,7 +323,7 @@ class BodyReader {
     // strtod accepts "nan" and "inf", which the caller then rejects with a precise message.
     char* end = nullptr;
     const double v = std::strtod(token.c_str(), &end);
-    if (end != token.c_str() + token.size() || (isInteger(type) && std::isfinite(v) && v != std::floor(v)))
+    if (end != token.c_str() + token.size() || (isInteger(type) && (!std::isfinite(v) || v != std::floor(v))))
       throw Error(name_ + ": line " + std::to_string(line_) + ": expected " +
                   (isInteger(type) ? "an integer" : "a number") + " for " + what.str() + ", found '" + token + "'");
     return v;
@@ -339,10 +363,11 @@ void readVertices(const Element& e, BodyReader& in, Mesh& mesh, const std::strin
       throw Error(name + ": the vertex element has no '" + axis + "' property");
   const bool colors = has[int(Role::R)] && has[int(Role::G)] && has[int(Role::B)];
   const bool normals = has[int(Role::NX)] && has[int(Role::NY)] && has[int(Role::NZ)];
-  if (!in.ascii() && e.fixedSize() && e.count * e.stride() > in.remainingBytes())
+  if (!in.ascii() && e.fixedSize() && e.stride() > 0 && e.count > in.remainingBytes() / e.stride())
     throw Error(name + ": truncated: " + std::to_string(e.count) + " vertices need " +
                 std::to_string(e.count * e.stride()) + " bytes but only " + std::to_string(in.remainingBytes()) +
                 " remain (vertex count does not match the file size)");
+  in.checkCount(e.name, e.count, e.minBytes(in.ascii()));
   mesh.positions.resize(e.count);
   if (colors) mesh.colors.assign(e.count, Rgba8{});
   if (normals) mesh.normals.resize(e.count);
@@ -353,7 +378,7 @@ void readVertices(const Element& e, BodyReader& in, Mesh& mesh, const std::strin
       const Property& p = e.properties[k];
       const Where what{"vertex", i, e.count, &p.name};
       if (p.isList) {
-        const auto n = static_cast<std::uint64_t>(in.read(p.countType, what));
+        const auto n = in.readCount(p.countType, p.type, what);
         for (std::uint64_t j = 0; j < n; ++j) in.read(p.type, what);
         continue;
       }
@@ -411,6 +436,7 @@ void readFaces(const Element& e, BodyReader& in, Mesh& mesh, std::uint64_t verte
   if (indexProperty < 0) throw Error(name + ": the face element has no 'vertex_indices' list property");
   if (!isInteger(e.properties[indexProperty].type))
     throw Error(name + ": face vertex indices must be integers, not floating point");
+  in.checkCount(e.name, e.count, e.minBytes(in.ascii()));
   mesh.faces.reserve(e.count);
   std::vector<std::int64_t> corners;
   for (std::uint64_t f = 0; f < e.count; ++f) {
@@ -421,9 +447,7 @@ void readFaces(const Element& e, BodyReader& in, Mesh& mesh, std::uint64_t verte
         in.read(p.type, what);
         continue;
       }
-      const double count = in.read(p.countType, what);
-      if (count < 0) throw Error(name + ": face " + std::to_string(f) + " has a negative vertex count");
-      const auto n = static_cast<std::uint64_t>(count);
+      const std::uint64_t n = in.readCount(p.countType, p.type, what);
       if (int(k) != indexProperty) {
         for (std::uint64_t j = 0; j < n; ++j) in.read(p.type, what);
         continue;
@@ -448,13 +472,14 @@ void readFaces(const Element& e, BodyReader& in, Mesh& mesh, std::uint64_t verte
 
 void skipElement(const Element& e, BodyReader& in) {
   if (!in.ascii() && e.fixedSize()) {
+    in.checkCount(e.name, e.count, e.stride());
     in.skipBytes(e.count * e.stride(), Where{e.name.c_str()});
     return;
   }
   const Where what{e.name.c_str()};
   for (std::uint64_t i = 0; i < e.count; ++i)
     for (const auto& p : e.properties) {
-      const auto n = p.isList ? static_cast<std::uint64_t>(in.read(p.countType, what)) : 1;
+      const auto n = p.isList ? in.readCount(p.countType, p.type, what) : 1;
       for (std::uint64_t j = 0; j < n; ++j) in.read(p.type, what);
     }
 }

@@ -34,6 +34,8 @@ std::vector<std::string> findScenes(const fs::path& root, const std::vector<std:
   for (const auto& pattern : patterns) {
     // A plain name is taken as it is, so a missing scene is reported as that scene's failure.
     if (pattern.find_first_of("*?[") == std::string::npos) {
+      if (pattern.empty() || pattern == "." || pattern == ".." || pattern.find('/') != std::string::npos)
+        throw Error(root.string() + ": '" + pattern + "' is not a scene folder name");
       scenes.push_back(pattern);
       continue;
     }

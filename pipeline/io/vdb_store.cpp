@@ -85,9 +85,10 @@ void writeScenePoints(const fs::path& path, const PointCloud& cloud, double voxe
     makeUuidDeterministic(bytes, path.string());
     out.stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.commit();
-  } catch (const openvdb::Exception& e) {
+  } catch (const std::exception& e) {
     std::error_code ec;
     fs::remove(scratch, ec);
+    if (dynamic_cast<const Error*>(&e)) throw;
     throw Error(path.string() + ": writing the VDB failed: " + e.what());
   }
 }
@@ -114,19 +115,23 @@ ScenePoints readScenePoints(const fs::path& path) {
   out.points.positions.reserve(count);
   out.points.colors.reserve(count);
   const openvdb::math::Transform& xform = grid->transform();
-  for (auto leaf = grid->tree().cbeginLeaf(); leaf; ++leaf) {
-    const auto& desc = leaf->attributeSet().descriptor();
-    if (desc.find("Cd") == openvdb::points::AttributeSet::INVALID_POS)
-      throw Error(path.string() + ": points grid has no 'Cd' colour attribute");
-    openvdb::points::AttributeHandle<openvdb::Vec3f> position(leaf->constAttributeArray("P"));
-    openvdb::points::AttributeHandle<openvdb::Vec3f> color(leaf->constAttributeArray("Cd"));
-    for (auto idx = leaf->beginIndexOn(); idx; ++idx) {
-      const openvdb::Vec3d world = xform.indexToWorld(idx.getCoord().asVec3d() + openvdb::Vec3d(position.get(*idx)));
-      out.points.positions.emplace_back(float(world.x()), float(world.y()), float(world.z()));
-      const openvdb::Vec3f c = color.get(*idx) * 255.0f;
-      auto byte = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 255.0f))); };
-      out.points.colors.push_back(Rgba8{byte(c.x()), byte(c.y()), byte(c.z()), 255});
+  try {
+    for (auto leaf = grid->tree().cbeginLeaf(); leaf; ++leaf) {
+      const auto& desc = leaf->attributeSet().descriptor();
+      if (desc.find("Cd") == openvdb::points::AttributeSet::INVALID_POS)
+        throw Error(path.string() + ": points grid has no 'Cd' colour attribute");
+      openvdb::points::AttributeHandle<openvdb::Vec3f> position(leaf->constAttributeArray("P"));
+      openvdb::points::AttributeHandle<openvdb::Vec3f> color(leaf->constAttributeArray("Cd"));
+      for (auto idx = leaf->beginIndexOn(); idx; ++idx) {
+        const openvdb::Vec3d world = xform.indexToWorld(idx.getCoord().asVec3d() + openvdb::Vec3d(position.get(*idx)));
+        out.points.positions.emplace_back(float(world.x()), float(world.y()), float(world.z()));
+        const openvdb::Vec3f c = color.get(*idx) * 255.0f;
+        auto byte = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 255.0f))); };
+        out.points.colors.push_back(Rgba8{byte(c.x()), byte(c.y()), byte(c.z()), 255});
+      }
     }
+  } catch (const openvdb::Exception& e) {
+    throw Error(path.string() + ": malformed points grid: " + e.what());
   }
   return out;
 }

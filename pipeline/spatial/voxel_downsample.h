@@ -15,11 +15,13 @@
 
 namespace aff {
 
-/// Integer voxel coordinates of `p` for cells of size `voxel` (floor(p / voxel)).
+/// Integer voxel coordinates of `p` for cells of size `voxel` centred on multiples of `voxel`
+/// (round(p / voxel)), the convention of OpenVDB's linear transforms, so that a merged point and the
+/// OpenVDB voxel that stores it agree.
 inline std::array<std::int64_t, 3> voxelOf(const Vec3f& p, double voxel) {
-  return {static_cast<std::int64_t>(std::floor(double(p.x()) / voxel)),
-          static_cast<std::int64_t>(std::floor(double(p.y()) / voxel)),
-          static_cast<std::int64_t>(std::floor(double(p.z()) / voxel))};
+  return {static_cast<std::int64_t>(std::floor(double(p.x()) / voxel + 0.5)),
+          static_cast<std::int64_t>(std::floor(double(p.y()) / voxel + 0.5)),
+          static_cast<std::int64_t>(std::floor(double(p.z()) / voxel + 0.5))};
 }
 
 /// Merges the points of `cloud` per voxel of size `voxel` (> 0). The output is ordered by voxel

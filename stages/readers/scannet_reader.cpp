@@ -36,15 +36,17 @@ StageInfo ScanNetReader::registration() {
 void ScanNetReader::declareOptions(OptionTable& o) {
   o.add("root", &root_, "",
         "Folder holding ScanNet scene folders (sceneXXXX_YY/). Leave empty when the stage reads the scenes of an "
-        "input stage such as synthesize.scenes.");
-  o.add("scenes", &scenes_, {}, "Scene names or shell globs (scene00*_00); empty: every sceneXXXX_YY folder.");
+        "input stage such as synthesize.scenes.")
+      .selectsItems();
+  o.add("scenes", &scenes_, {}, "Scene names or shell globs (scene00*_00); empty: every sceneXXXX_YY folder.")
+      .selectsItems();
   o.add("mesh", &mesh_, "clean_2",
         "Which mesh to read: clean_2 (the decimated _vh_clean_2.ply) or clean (_vh_clean.ply).")
       .oneOf({"clean_2", "clean"});
   o.add("align", &align_, true, "Apply axisAlignment from <scene>.txt (scenes without one are read as they are).");
   o.add("voxel_size", &voxelSize_, 0.01,
         "Voxel size in metres of the stored point set: one point per voxel, the points in a voxel merged.")
-      .greaterThan(0)
+      .atLeast(0.0001)
       .atMost(1);
 }
 
@@ -82,7 +84,10 @@ void ScanNetReader::process(StageContext& ctx) {
             }))
           continue;
         const FileRecord* mesh = item.file(role);
-        if (!mesh) throw Error("input '" + input.tag + "' scene " + item.name + " has no " + role + " file");
+        if (!mesh) {
+          ctx.fail(item.name, "input '" + input.tag + "' has no " + role + " file for this scene");
+          continue;
+        }
         Source s;
         s.scene = item.name;
         s.mesh = ctx.resolve(*mesh);
@@ -95,10 +100,12 @@ void ScanNetReader::process(StageContext& ctx) {
         s.key = h.hex();
         sources.push_back(std::move(s));
       }
+    for (const auto& p : scenes_)
+      if (std::none_of(sources.begin(), sources.end(),
+                       [&](const Source& s) { return ::fnmatch(p.c_str(), s.scene.c_str(), 0) == 0; }))
+        ctx.fail(p, "scenes: '" + p + "' matches no scene of the input stage");
   }
-  std::vector<Source> mine;
-  for (std::size_t i = 0; i < sources.size(); ++i)
-    if (ctx.shard().includes(i)) mine.push_back(std::move(sources[i]));
+  const std::vector<Source> mine = ctx.shardOf(std::move(sources));
   info(std::to_string(mine.size()) + " scenes" + (ctx.shard().count > 1 ? " in shard " + ctx.shard().str() : ""));
   Progress progress("[" + tag() + "] scenes", mine.size());
   for (const auto& source : mine) {
@@ -152,7 +159,7 @@ void ScanNetReader::readScene(StageContext& ctx, const Source& source) {
       for (int c = 0; c < 4; ++c) m.push_back((*meta.axisAlignment)(r, c));
     summary["axis_alignment"] = m;
   }
-  writeFileAtomic(summaryPath, summary.dump(2) + "\n");
+  writeFileAtomic(summaryPath, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   ctx.done(source.scene, key, {{"points", vdbPath}, {"mesh", meshPath}, {"summary", summaryPath}});
   info(source.scene + ": " + std::to_string(mesh.positions.size()) + " vertices, " + std::to_string(mesh.faces.size()) +
        " faces, " + std::to_string(points.size()) + " stored points, bbox " + formatBox(box));

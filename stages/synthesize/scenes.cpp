@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <random>
 
 #include "pipeline/core/error.h"
@@ -178,16 +179,17 @@ nlohmann::json boxJson(const Box& b) {
 
 StageInfo SyntheticScenes::registration() {
   return {"synthesize.scenes",
-          "Writes ScanNet-format scene folders (scene9000_00 up) of furnished rooms, with ground truth", false, 1,
+          "Writes ScanNet-format scene folders (scene9000_00 up) of furnished rooms, with ground truth", true, 1,
           [] { return std::make_unique<SyntheticScenes>(); }};
 }
 
 void SyntheticScenes::declareOptions(OptionTable& o) {
-  o.add("count", &count_, 2, "Number of scenes to write.").atLeast(1).atMost(1000);
+  o.add("count", &count_, 2, "Number of scenes to write.").atLeast(1).atMost(1000).selectsItems();
   o.add("first_id", &firstId_, 9000,
         "Scene number of the first scene (scene9000_00); 9000 and up never clash with ScanNet.")
       .atLeast(9000)
-      .atMost(9999);
+      .atMost(9999)
+      .selectsItems();
   o.add("room_kinds", &kinds_, kKinds, "Room kinds to draw from.").oneOf(kKinds).nonEmpty();
   o.add("room_size", &roomSize_, {3.0, 8.0}, "Smallest and largest room side in metres, [min, max].")
       .atLeast(2.0)
@@ -204,70 +206,75 @@ void SyntheticScenes::declareOptions(OptionTable& o) {
 void SyntheticScenes::checkOptions(StageCheck& check) {
   if (roomSize_.size() != 2 || roomSize_[0] > roomSize_[1])
     check.error("room_size", "expected [min, max] with min <= max, got " + std::to_string(roomSize_.size()) +
-                                 " values (allowed: two numbers, each >= 2 and <= 20)");
+                                 " values" + (roomSize_.size() == 2 ? " with min > max" : "") +
+                                 " (allowed: two numbers, each >= 2 and <= 20)");
   if (firstId_ + count_ - 1 > 9999)
     check.error("count", std::to_string(count_) + " scenes from first_id " + std::to_string(firstId_) +
                              " go past scene9999 (allowed: first_id + count - 1 <= 9999)");
 }
 
 void SyntheticScenes::process(StageContext& ctx) {
-  const auto n = std::size_t(count_);
-  Progress progress("[" + tag() + "] scenes", n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      char id[32];
-      std::snprintf(id, sizeof id, "scene%04d_00", int(firstId_ + std::int64_t(i)));
-      const std::string scene = id;
-      ctx.guard(scene, [&] {
-        const std::string key = ctx.keyFor(scene).hex();
-        if (!ctx.reuse(scene, key)) {
-          // Each scene has its own generator, seeded from the run seed and the scene id only, so the
-          // bytes do not depend on the thread count or on which scenes run together.
-          std::mt19937_64 rng(std::stoull(Hasher().u64(ctx.seed()).text(scene).hex().substr(0, 16), nullptr, 16));
-          const Room room = makeRoom(rng, kinds_, roomSize_[0], roomSize_[1]);
-          Mesh mesh;
-          for (const auto& b : room.structure) tessellateBox(mesh, b, resolution_, rng, noise_);
-          for (const auto& b : room.boxes) tessellateBox(mesh, b, resolution_, rng, noise_);
-          // ScanNet's meshes come unaligned; axisAlignment maps them back to the room axes.
-          std::uniform_real_distribution<double> unit(0.0, 1.0);
-          const double yaw = 2 * M_PI * unit(rng);
-          Eigen::Affine3d raw =
-              Eigen::Translation3d(4 * unit(rng) - 2, 4 * unit(rng) - 2, 0) * Eigen::AngleAxisd(yaw, Vec3d::UnitZ());
-          transform(mesh, raw.matrix());
-          SceneMeta meta;
-          meta.axisAlignment = raw.inverse().matrix();
-          meta.values["sceneType"] = room.kind;
-          meta.values["numColorFrames"] = "0";
-          meta.values["numDepthFrames"] = "0";
+  std::vector<std::size_t> all(static_cast<std::size_t>(count_));
+  std::iota(all.begin(), all.end(), std::size_t(0));
+  const std::vector<std::size_t> mine = ctx.shardOf(std::move(all));
+  Progress progress("[" + tag() + "] scenes", mine.size());
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, mine.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t r = range.begin(); r != range.end(); ++r) {
+          const std::size_t i = mine[r];
+          char id[32];
+          std::snprintf(id, sizeof id, "scene%04d_00", int(firstId_ + std::int64_t(i)));
+          const std::string scene = id;
+          ctx.guard(scene, [&] {
+            const std::string key = ctx.keyFor(scene).hex();
+            if (!ctx.reuse(scene, key)) {
+              // Each scene has its own generator, seeded from the run seed and the scene id only, so the
+              // bytes do not depend on the thread count or on which scenes run together.
+              std::mt19937_64 rng(std::stoull(Hasher().u64(ctx.seed()).text(scene).hex().substr(0, 16), nullptr, 16));
+              const Room room = makeRoom(rng, kinds_, roomSize_[0], roomSize_[1]);
+              Mesh mesh;
+              for (const auto& b : room.structure) tessellateBox(mesh, b, resolution_, rng, noise_);
+              for (const auto& b : room.boxes) tessellateBox(mesh, b, resolution_, rng, noise_);
+              // ScanNet's meshes come unaligned; axisAlignment maps them back to the room axes.
+              std::uniform_real_distribution<double> unit(0.0, 1.0);
+              const double yaw = 2 * M_PI * unit(rng);
+              Eigen::Affine3d raw = Eigen::Translation3d(4 * unit(rng) - 2, 4 * unit(rng) - 2, 0) *
+                                    Eigen::AngleAxisd(yaw, Vec3d::UnitZ());
+              transform(mesh, raw.matrix());
+              SceneMeta meta;
+              meta.axisAlignment = raw.inverse().matrix();
+              meta.values["sceneType"] = room.kind;
+              meta.values["numColorFrames"] = "0";
+              meta.values["numDepthFrames"] = "0";
 
-          const fs::path folder = ctx.dir() / scene;
-          const fs::path meshPath = scanNetMeshPath(folder, scene, ScanNetMesh::Clean2);
-          const fs::path metaPath = folder / (scene + ".txt");
-          const fs::path truthPath = folder / (scene + "_groundtruth.json");
-          writePly(meshPath, mesh);
-          writeFileAtomic(metaPath, formatSceneMeta(meta));
-          nlohmann::json objects = nlohmann::json::array(), surfaces = nlohmann::json::array();
-          for (const auto& b : room.boxes) objects.push_back(boxJson(b));
-          for (const auto& s : room.surfaces)
-            surfaces.push_back({{"object", s.object},
-                                {"affordance", s.affordance},
-                                {"height", s.height},
-                                {"min", {s.min.x(), s.min.y()}},
-                                {"max", {s.max.x(), s.max.y()}}});
-          const nlohmann::json truth = {
-              {"scene", scene},
-              {"scene_type", room.kind},
-              {"frame", "aligned (after axisAlignment)"},
-              {"room", {{"width", room.width}, {"depth", room.depth}, {"height", room.height}}},
-              {"objects", objects},
-              {"surfaces", surfaces}};
-          writeFileAtomic(truthPath, truth.dump(2) + "\n");
-          ctx.done(scene, key, {{"mesh", meshPath}, {"meta", metaPath}, {"groundtruth", truthPath}});
+              const fs::path folder = ctx.dir() / scene;
+              const fs::path meshPath = scanNetMeshPath(folder, scene, ScanNetMesh::Clean2);
+              const fs::path metaPath = folder / (scene + ".txt");
+              const fs::path truthPath = folder / (scene + "_groundtruth.json");
+              writePly(meshPath, mesh);
+              writeFileAtomic(metaPath, formatSceneMeta(meta));
+              nlohmann::json objects = nlohmann::json::array(), surfaces = nlohmann::json::array();
+              for (const auto& b : room.boxes) objects.push_back(boxJson(b));
+              for (const auto& s : room.surfaces)
+                surfaces.push_back({{"object", s.object},
+                                    {"affordance", s.affordance},
+                                    {"height", s.height},
+                                    {"min", {s.min.x(), s.min.y()}},
+                                    {"max", {s.max.x(), s.max.y()}}});
+              const nlohmann::json truth = {
+                  {"scene", scene},
+                  {"scene_type", room.kind},
+                  {"frame", "aligned (after axisAlignment)"},
+                  {"room", {{"width", room.width}, {"depth", room.depth}, {"height", room.height}}},
+                  {"objects", objects},
+                  {"surfaces", surfaces}};
+              writeFileAtomic(truthPath, truth.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+              ctx.done(scene, key, {{"mesh", meshPath}, {"meta", metaPath}, {"groundtruth", truthPath}});
+            }
+          });
+          progress.advance();
         }
       });
-      progress.advance();
-    }
-  });
 }
 
 }  // namespace aff

@@ -29,7 +29,7 @@ check() {  # check NAME EXPECTED_STATUS EXPECTED_TEXT -- command...
 check version 0 "openvdb 10.0.1" -- "$bin" --version
 check list-stages 0 "readers.scannet  Reads ScanNet scene folders" -- "$bin" --list-stages
 check help-stage 0 "  voxel_size (number, default 0.01)" -- "$bin" --help-stage readers.scannet
-check help-stage-unknown 1 "error: --help-stage: 'readers.scannet2' is not a stage type (allowed: readers.scannet, synthesize.scenes)" -- "$bin" --help-stage readers.scannet2
+check help-stage-unknown 1 "error: --help-stage: 'readers.scannet2' is not a stage type (allowed: assets.objects, readers.scannet, synthesize.scenes)" -- "$bin" --help-stage readers.scannet2
 check no-config 1 "error: no config given" -- "$bin"
 check missing-config 1 "nope.yaml: error: cannot read the config file" -- "$bin" nope.yaml
 check bad-flag 109 "--frobnicate" -- "$bin" --frobnicate x.yaml
@@ -48,7 +48,7 @@ YAML
 check dry-run 0 "  2. read (readers.scannet) <- scenes" -- "$bin" good.yaml --dry-run
 check dry-run-set 0 "       voxel_size = 0.08" -- "$bin" good.yaml --dry-run --set stages.read.options.voxel_size=0.08
 [ -e run1 ] && { echo "FAIL dry-run wrote run1/"; failures=$((failures + 1)); }
-check set-error 1 "--set stages.read.options.voxel_size: error: stage 'read' (readers.scannet): options.voxel_size: 5 is out of range (allowed: a number > 0 and <= 1)" -- "$bin" good.yaml --set stages.read.options.voxel_size=5
+check set-error 1 "--set stages.read.options.voxel_size: error: stage 'read' (readers.scannet): options.voxel_size: 5 is out of range (allowed: a number >= 0.0001 and <= 1)" -- "$bin" good.yaml --set stages.read.options.voxel_size=5
 check only-unknown 1 "--only: error: 'raed' is not a stage tag (allowed: scenes, read); did you mean 'read'?" -- "$bin" good.yaml --only raed
 check shard-bad 1 "error: --shard: '3/2' is not allowed (allowed: I/N with N >= 1 and 0 <= I < N, e.g. 0/4)" -- "$bin" good.yaml --shard 3/2
 
@@ -62,7 +62,7 @@ stages:
       root: scans
       voxel_size: -1
 YAML
-check config-error 1 "bad.yaml:8:19: error: stage 'read' (readers.scannet): options.voxel_size: -1 is out of range (allowed: a number > 0 and <= 1)" -- "$bin" bad.yaml
+check config-error 1 "bad.yaml:8:19: error: stage 'read' (readers.scannet): options.voxel_size: -1 is out of range (allowed: a number >= 0.0001 and <= 1)" -- "$bin" bad.yaml
 grep -q "terminate\|Aborted\|what()" out.txt && { echo "FAIL config-error printed a crash"; failures=$((failures + 1)); }
 [ -e badrun ] && { echo "FAIL config error wrote badrun/"; failures=$((failures + 1)); }
 
@@ -76,6 +76,12 @@ for f in run1/manifest.json run1/run.json run1/read/scene9000_00.vdb run1/read/s
   [ -s "$f" ] || { echo "FAIL missing output $f"; failures=$((failures + 1)); }
 done
 grep -q '"git_revision"' run1/run.json || { echo "FAIL run.json lacks git_revision"; failures=$((failures + 1)); }
+
+# Flags before the config path.
+check only-before-config 0 "[read] finished in" -- "$bin" --only read good.yaml
+check set-before-config 0 "       voxel_size = 0.07" -- "$bin" --set stages.read.options.voxel_size=0.07 --dry-run good.yaml
+check crash-free 1 "error:" -- "$bin" --set novalue good.yaml
+grep -q "terminate\|Aborted\|what()" out.txt && { echo "FAIL --set novalue printed a crash"; failures=$((failures + 1)); }
 
 # The shipped demo config validates.
 check demo-dry-run 0 "Plan for $src/configs/demo.yaml" -- "$bin" "$src/configs/demo.yaml" --dry-run

@@ -64,7 +64,7 @@ TEST(Config, WrongTypes) {
       errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
                "      voxel_size: fine\n"),
       "c.yaml:7:19: error: stage 'read' (readers.scannet): options.voxel_size: 'fine' is not a number (allowed: a "
-      "number > 0 and <= 1)");
+      "number >= 0.0001 and <= 1)");
   EXPECT_EQ(
       errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
                "      align: maybe\n"),
@@ -88,7 +88,7 @@ TEST(Config, OutOfRangeAndNotAllowedValues) {
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
                      "      voxel_size: -0.01\n"),
             "c.yaml:7:19: error: stage 'read' (readers.scannet): options.voxel_size: -0.01 is out of range (allowed: a "
-            "number > 0 and <= 1)");
+            "number >= 0.0001 and <= 1)");
   EXPECT_EQ(
       errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
                "      mesh: cleen\n"),
@@ -115,7 +115,8 @@ TEST(Config, StageChecksNameBothValues) {
 
 TEST(Config, UnknownStageType) {
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scanet\n    options: {root: r}\n"),
-            "c.yaml:4:11: error: stage 'read': type: 'readers.scanet' is not a stage type (allowed: readers.scannet, "
+            "c.yaml:4:11: error: stage 'read': type: 'readers.scanet' is not a stage type (allowed: assets.objects, "
+            "readers.scannet, "
             "synthesize.scenes); did you mean 'readers.scannet'?");
 }
 
@@ -143,7 +144,7 @@ TEST(Config, ReportsEveryErrorAtOnce) {
       e,
       "c.yaml:2:7: error: run.sed: unknown key 'sed' (allowed: output, seed, threads); did you mean 'seed'?\n"
       "c.yaml:6:36: error: stage 'read' (readers.scannet): options.voxel_size: 0 is out of range (allowed: a number "
-      "> 0 and <= 1)\n"
+      ">= 0.0001 and <= 1)\n"
       "c.yaml:6:45: error: stage 'read' (readers.scannet): options.mesh: 'high' is not allowed (allowed: one of: "
       "clean_2, clean)");
 }
@@ -162,7 +163,7 @@ TEST(Config, OverridesReplaceValuesAndNameThemselves) {
   EXPECT_EQ(
       errorsOf(kValid, {{"stages.read.options.voxel_size", "2"}}),
       "--set stages.read.options.voxel_size: error: stage 'read' (readers.scannet): options.voxel_size: 2 is out of "
-      "range (allowed: a number > 0 and <= 1)");
+      "range (allowed: a number >= 0.0001 and <= 1)");
   EXPECT_EQ(errorsOf(kValid, {{"stages.reed.options.voxel_size", "2"}}),
             "--set stages.reed.options.voxel_size: error: no stage has tag 'reed' (allowed: read)");
   EXPECT_EQ(errorsOf(kValid, {{"stages.read.voxel_size", "2"}}),

@@ -3,6 +3,8 @@
 #include "pipeline/io/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "pipeline/core/error.h"
 #include "tests/test_util.h"
@@ -43,19 +45,25 @@ TEST(AtomicFile, OldContentSurvivesAFailedRewrite) {
   EXPECT_EQ(entries(dir.path()), 1u);
 }
 
-TEST(AtomicFile, StaleTemporariesOfAKilledRunAreRecognisedAndRemoved) {
+TEST(AtomicFile, TemporariesOfDeadProcessesAreRemovedOthersKept) {
   test::TempDir dir;
-  AtomicFile* leaked = new AtomicFile(dir / "scene.vdb");  // a killed process never runs the destructor
-  leaked->stream() << "partial";
-  leaked->stream().flush();
-  const auto temp = leaked->tempPath();
-  EXPECT_TRUE(isAtomicTempName(temp.filename().string()));
-  EXPECT_FALSE(isAtomicTempName("scene.vdb"));
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);  // now a pid of a process that no longer runs, as after a kill -9
+  const std::string dead = ".scene.vdb.partial-" + std::to_string(child) + "-0";
+  const std::string live = ".other.vdb.partial-1-0";  // pid 1 always runs: a parallel shard's file
+  test::writeText(dir / dead, "partial");
+  test::writeText(dir / live, "partial");
   test::writeText(dir / "keep.json", "{}");
+  AtomicFile mine(dir / "mine.vdb");  // this process's own file in progress
+  EXPECT_TRUE(isAtomicTempName(dead));
+  EXPECT_TRUE(isAtomicTempName(mine.tempPath().filename().string()));
+  EXPECT_FALSE(isAtomicTempName("scene.vdb"));
   EXPECT_EQ(removeStaleTemporaries(dir.path()), 1);
-  EXPECT_FALSE(std::filesystem::exists(temp));
+  EXPECT_FALSE(std::filesystem::exists(dir / dead));
+  EXPECT_TRUE(std::filesystem::exists(dir / live));
+  EXPECT_TRUE(std::filesystem::exists(mine.tempPath()));
   EXPECT_TRUE(std::filesystem::exists(dir / "keep.json"));
-  delete leaked;
 }
 
 TEST(AtomicFile, ReportsUnwritableDestinations) {

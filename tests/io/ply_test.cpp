@@ -186,6 +186,30 @@ TEST(Ply, RejectsBadAsciiValues) {
             "scene.ply: unexpected data after the last element at line 13 (element counts do not match the file)");
 }
 
+TEST(Ply, RejectsCountsAndIndicesThatCannotBeRight) {
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(errorOf(head + "3 nan 1 2\n"), "scene.ply: line 13: expected an integer for face 0 of 1, found 'nan'");
+  EXPECT_EQ(errorOf(head + "3 0 1 inf\n"), "scene.ply: line 13: expected an integer for face 0 of 1, found 'inf'");
+  EXPECT_EQ(errorOf(head + "-3 0 1 2\n"), "scene.ply: face 0 of 1 has a negative list length");
+  EXPECT_EQ(errorOf(head + "200 0 1 2\n"), "scene.ply: truncated: the file ends inside face 0 of 1");
+  // A tiny file that declares billions of vertices is rejected before anything is allocated.
+  EXPECT_EQ(
+      errorOf("ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
+              "property float z\nend_header\n0 0 0\n"),
+      "scene.ply: truncated: element 'vertex' declares 4000000000 entries but only 6 bytes remain (the count does "
+      "not match the file size)");
+  std::string bin =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 3000000000\nproperty list uchar int vertex_indices\nend_header\n";
+  test::appendLE<std::uint8_t>(bin, 3);
+  EXPECT_EQ(
+      errorOf(bin),
+      "scene.ply: truncated: element 'face' declares 3000000000 entries but only 1 bytes remain (the count does not "
+      "match the file size)");
+}
+
 TEST(Ply, FileRoundTripKeepsNormalsAndColours) {
   test::TempDir dir;
   Mesh m;

@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <random>
+#include <set>
+
+#include "pipeline/spatial/voxel_downsample.h"
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/hash.h"
@@ -62,6 +65,20 @@ TEST(VdbStore, IdenticalInputGivesIdenticalBytes) {
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
   EXPECT_EQ(files, 3u);
+}
+
+TEST(VdbStore, MergedPointsLandOnePerOpenVdbVoxel) {
+  test::TempDir dir;
+  const double voxel = 0.05;
+  const PointCloud merged = voxelDownsample(randomCloud(50000, 4), voxel);
+  writeScenePoints(dir / "m.vdb", merged, voxel);
+  const ScenePoints back = readScenePoints(dir / "m.vdb");
+  ASSERT_EQ(back.points.size(), merged.size());
+  // OpenVDB's linear transform centres voxel (i, j, k) on (i, j, k) * voxel.
+  std::set<std::array<long, 3>> voxels;
+  for (const auto& p : back.points.positions)
+    voxels.insert({std::lround(p.x() / voxel), std::lround(p.y() / voxel), std::lround(p.z() / voxel)});
+  EXPECT_EQ(voxels.size(), back.points.size());
 }
 
 TEST(VdbStore, EmptyCloudRoundTrips) {

@@ -24,17 +24,17 @@ class Synthesize : public ::testing::Test {
     registerBuiltinStages(registry_);
     initializeVdb();
   }
-  int run(const std::string& out, int threads, const std::string& extra = "") {
-    const std::string text =
-        "version: 1\nrun: {output: '" + (dir_ / out).string() +
-        "', seed: 11}\nstages:\n  - tag: scenes\n    type: synthesize.scenes\n    options: {count: 3, "
-        "room_size: [3, 4], resolution: 0.1" +
-        extra +
-        "}\n  - tag: read\n    type: readers.scannet\n"
-        "    options: {voxel_size: 0.05}\n";
+  int run(const std::string& out, int threads, const std::string& extra = "", Shard shard = {}) {
+    const std::string text = "version: 1\nrun: {output: '" + (dir_ / out).string() +
+                             "', seed: 11}\nstages:\n  - tag: scenes\n    type: synthesize.scenes\n    options: {" +
+                             (extra.find("count") == std::string::npos ? "count: 3, " : "") +
+                             "room_size: [3, 4], resolution: 0.1" + extra +
+                             "}\n  - tag: read\n    type: readers.scannet\n"
+                             "    options: {voxel_size: 0.05}\n";
     Plan plan = makePlan(parseConfig(text, "t.yaml"), registry_);
     RunOptions options;
     options.threads = threads;
+    options.shard = shard;
     return runPlan(plan, options);
   }
   // Every file of a run with its content hash.
@@ -123,6 +123,29 @@ TEST_F(Synthesize, NoiseFreeModeReproducesTheBoxesExactly) {
     worst = std::max(worst, best);
   }
   EXPECT_LT(worst, 1e-4);
+}
+
+TEST_F(Synthesize, ShardsSplitTheScenesAndMatchAnUnshardedRun) {
+  ASSERT_EQ(run("whole", 2, ", count: 5"), kExitOk);
+  ASSERT_EQ(run("sharded", 1, ", count: 5", {0, 2}), kExitOk);
+  ASSERT_EQ(run("sharded", 1, ", count: 5", {1, 2}), kExitOk);
+  auto readScenes = [&](const std::string& manifest) {
+    const auto j = nlohmann::json::parse(readFile(dir_ / manifest));
+    std::vector<std::string> names;
+    for (const auto& [name, item] : j["stages"]["read"]["items"].items()) names.push_back(name);
+    return names;
+  };
+  EXPECT_EQ(readScenes("sharded/manifest-shard-0-of-2.json"),
+            (std::vector<std::string>{"scene9000_00", "scene9002_00", "scene9004_00"}));
+  EXPECT_EQ(readScenes("sharded/manifest-shard-1-of-2.json"),
+            (std::vector<std::string>{"scene9001_00", "scene9003_00"}));
+  // Together the shards wrote exactly the files of the unsharded run, byte for byte.
+  auto outputs = [&](const std::string& out) {
+    auto h = hashes(out);
+    for (auto it = h.begin(); it != h.end();) it = it->first.rfind("manifest", 0) == 0 ? h.erase(it) : std::next(it);
+    return h;
+  };
+  EXPECT_EQ(outputs("whole"), outputs("sharded"));
 }
 
 TEST_F(Synthesize, SameSeedSameBytesAtAnyThreadCount) {

@@ -1,0 +1,347 @@
+#include "stages/assets/csg.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+
+namespace aff {
+namespace {
+
+using Kind = CsgNode::Kind;
+
+const std::map<std::string, Kind> kKinds = {{"box", Kind::Box},
+                                            {"cylinder", Kind::Cylinder},
+                                            {"cone", Kind::Cone},
+                                            {"sphere", Kind::Sphere},
+                                            {"ellipsoid", Kind::Ellipsoid},
+                                            {"torus", Kind::Torus},
+                                            {"capsule", Kind::Capsule},
+                                            {"union", Kind::Union},
+                                            {"difference", Kind::Difference},
+                                            {"intersection", Kind::Intersection},
+                                            {"shell", Kind::Shell}};
+
+// Keys each primitive takes besides center and rotate; the first ones listed are required.
+struct Params {
+  std::vector<std::string> required, optional;
+};
+const std::map<Kind, Params> kParams = {
+    {Kind::Box, {{"size"}, {"round"}}},
+    {Kind::Cylinder, {{"radius", "height"}, {}}},
+    {Kind::Cone, {{"radius_bottom", "radius_top", "height"}, {}}},
+    {Kind::Sphere, {{"radius"}, {}}},
+    {Kind::Ellipsoid, {{"radii"}, {}}},
+    {Kind::Torus, {{"major", "minor"}, {}}},
+    {Kind::Capsule, {{"a", "b", "radius"}, {}}},
+};
+
+class Parser {
+ public:
+  Parser(const std::string& context, Diagnostics& diag) : context_(context), diag_(diag) {}
+
+  CsgNode node(const ConfigNode& n, const std::string& path) {
+    CsgNode out;
+    if (!n.isMap() || n.entries.size() != 1) {
+      error(n.loc, path, n.describe() + " is not a CSG node (allowed: a map with one key: " + kindList() + ")");
+      return out;
+    }
+    const ConfigEntry& e = n.entries[0];
+    auto kind = kKinds.find(e.key);
+    if (kind == kKinds.end()) {
+      const std::string near = closestMatch(e.key, kindNames());
+      error(e.keyLoc, path,
+            "'" + e.key + "' is not a CSG node (allowed: " + kindList() + ")" +
+                (near.empty() ? "" : "; did you mean '" + near + "'?"));
+      return out;
+    }
+    out.kind = kind->second;
+    const std::string here = path + "." + e.key;
+    if (out.kind == Kind::Union || out.kind == Kind::Difference || out.kind == Kind::Intersection) {
+      if (!e.node.isSequence() || e.node.items.empty()) {
+        error(e.node.loc, here, e.node.describe() + " is not allowed (allowed: a non-empty list of CSG nodes)");
+        return out;
+      }
+      for (std::size_t i = 0; i < e.node.items.size(); ++i)
+        out.children.push_back(node(e.node.items[i], here + "[" + std::to_string(i) + "]"));
+      return out;
+    }
+    if (!e.node.isMap()) {
+      error(e.node.loc, here, e.node.describe() + " is not allowed (allowed: a map of parameters)");
+      return out;
+    }
+    if (out.kind == Kind::Shell) {
+      checkKeys(e.node, here, {"thickness", "of"});
+      out.thickness = positive(e.node, "thickness", here);
+      if (const ConfigEntry* of = e.node.find("of"))
+        out.children.push_back(node(of->node, here + ".of"));
+      else
+        error(e.node.loc, here + ".of", "required key is missing (allowed: a CSG node)");
+      return out;
+    }
+    const Params& params = kParams.at(out.kind);
+    std::vector<std::string> allowed = params.required;
+    allowed.insert(allowed.end(), params.optional.begin(), params.optional.end());
+    allowed.push_back("center");
+    allowed.push_back("rotate");
+    checkKeys(e.node, here, allowed);
+    switch (out.kind) {
+      case Kind::Box:
+        out.size = vec3(e.node, "size", here, true);
+        out.radius = e.node.find("round") ? nonNegative(e.node, "round", here) : 0.0;
+        if (out.radius * 2 > out.size.minCoeff())
+          error(e.node.find("round")->node.loc, here + ".round", "rounding is larger than half the smallest side");
+        break;
+      case Kind::Cylinder:
+        out.radius = positive(e.node, "radius", here);
+        out.height = positive(e.node, "height", here);
+        break;
+      case Kind::Cone:
+        out.radius = nonNegative(e.node, "radius_bottom", here);
+        out.radius2 = nonNegative(e.node, "radius_top", here);
+        out.height = positive(e.node, "height", here);
+        break;
+      case Kind::Sphere:
+        out.radius = positive(e.node, "radius", here);
+        break;
+      case Kind::Ellipsoid:
+        out.size = vec3(e.node, "radii", here, true);
+        break;
+      case Kind::Torus:
+        out.major = positive(e.node, "major", here);
+        out.radius2 = positive(e.node, "minor", here);
+        break;
+      case Kind::Capsule:
+        out.a = vec3(e.node, "a", here, false);
+        out.b = vec3(e.node, "b", here, false);
+        out.radius = positive(e.node, "radius", here);
+        break;
+      default:
+        break;
+    }
+    if (e.node.find("center")) out.center = vec3(e.node, "center", here, false);
+    if (const ConfigEntry* r = e.node.find("rotate")) {
+      const Vec3d deg = vec3(e.node, "rotate", here, false);
+      (void)r;
+      const double k = M_PI / 180.0;
+      out.rotation = (Eigen::AngleAxisd(deg.z() * k, Vec3d::UnitZ()) * Eigen::AngleAxisd(deg.y() * k, Vec3d::UnitY()) *
+                      Eigen::AngleAxisd(deg.x() * k, Vec3d::UnitX()))
+                         .toRotationMatrix();
+    }
+    return out;
+  }
+
+ private:
+  void error(const SourceLoc& loc, const std::string& path, const std::string& message) {
+    diag_.error(loc, context_ + ": " + path + ": " + message);
+  }
+  static std::vector<std::string> kindNames() {
+    std::vector<std::string> names;
+    for (const auto& [name, kind] : kKinds) names.push_back(name);
+    return names;
+  }
+  static std::string kindList() { return joinList(kindNames()); }
+
+  void checkKeys(const ConfigNode& map, const std::string& path, const std::vector<std::string>& allowed) {
+    for (const auto& e : map.entries)
+      if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end())
+        error(e.keyLoc, path + "." + e.key, "unknown key '" + e.key + "' (allowed: " + joinList(allowed) + ")");
+  }
+
+  std::optional<double> number(const ConfigNode& n, const std::string& path) {
+    if (n.isScalar()) {
+      char* end = nullptr;
+      const double v = std::strtod(n.scalar.c_str(), &end);
+      if (!n.scalar.empty() && end == n.scalar.c_str() + n.scalar.size() && std::isfinite(v)) return v;
+    }
+    error(n.loc, path, n.describe() + " is not a number");
+    return std::nullopt;
+  }
+
+  double scalarKey(const ConfigNode& map, const std::string& key, const std::string& path, double min, bool strict) {
+    const ConfigEntry* e = map.find(key);
+    if (!e) {
+      error(map.loc, path + "." + key, "required key is missing");
+      return 0;
+    }
+    const auto v = number(e->node, path + "." + key);
+    if (!v) return 0;
+    if (strict ? !(*v > min) : !(*v >= min)) {
+      error(e->node.loc, path + "." + key,
+            e->node.describe() + " is out of range (allowed: a number " + (strict ? "> " : ">= ") +
+                std::to_string(int(min)) + ")");
+      return 0;
+    }
+    return *v;
+  }
+  double positive(const ConfigNode& map, const std::string& key, const std::string& path) {
+    return scalarKey(map, key, path, 0, true);
+  }
+  double nonNegative(const ConfigNode& map, const std::string& key, const std::string& path) {
+    return scalarKey(map, key, path, 0, false);
+  }
+
+  Vec3d vec3(const ConfigNode& map, const std::string& key, const std::string& path, bool positiveOnly) {
+    const ConfigEntry* e = map.find(key);
+    if (!e) {
+      error(map.loc, path + "." + key, "required key is missing (allowed: [x, y, z])");
+      return Vec3d::Zero();
+    }
+    if (!e->node.isSequence() || e->node.items.size() != 3) {
+      error(e->node.loc, path + "." + key, e->node.describe() + " is not allowed (allowed: [x, y, z])");
+      return Vec3d::Zero();
+    }
+    Vec3d v;
+    for (int k = 0; k < 3; ++k) {
+      const auto x = number(e->node.items[std::size_t(k)], path + "." + key);
+      v[k] = x.value_or(0);
+      if (x && positiveOnly && !(*x > 0))
+        error(e->node.items[std::size_t(k)].loc, path + "." + key,
+              e->node.describe() + " has a value <= 0 (allowed: three numbers > 0)");
+    }
+    return v;
+  }
+
+  const std::string& context_;
+  Diagnostics& diag_;
+};
+
+double lengthXY(const Vec3d& p) { return std::hypot(p.x(), p.y()); }
+
+// Exact distance to a capped cone (frustum) along Z, centred, bottom radius r1 at -h/2, top r2 at +h/2.
+double cappedCone(const Vec3d& p, double h2, double r1, double r2) {
+  const Eigen::Vector2d q(lengthXY(p), p.z());
+  const Eigen::Vector2d k1(r2, h2), k2(r2 - r1, 2.0 * h2);
+  const Eigen::Vector2d ca(q.x() - std::min(q.x(), q.y() < 0 ? r1 : r2), std::abs(q.y()) - h2);
+  const double t = std::clamp((k1 - q).dot(k2) / k2.squaredNorm(), 0.0, 1.0);
+  const Eigen::Vector2d cb = q - k1 + k2 * t;
+  const double s = (cb.x() < 0 && ca.y() < 0) ? -1.0 : 1.0;
+  return s * std::sqrt(std::min(ca.squaredNorm(), cb.squaredNorm()));
+}
+
+}  // namespace
+
+double CsgNode::distance(const Vec3d& world) const {
+  switch (kind) {
+    case Kind::Union: {
+      double d = std::numeric_limits<double>::infinity();
+      for (const auto& c : children) d = std::min(d, c.distance(world));
+      return d;
+    }
+    case Kind::Intersection: {
+      double d = -std::numeric_limits<double>::infinity();
+      for (const auto& c : children) d = std::max(d, c.distance(world));
+      return d;
+    }
+    case Kind::Difference: {
+      double d = children.front().distance(world);
+      for (std::size_t i = 1; i < children.size(); ++i) d = std::max(d, -children[i].distance(world));
+      return d;
+    }
+    case Kind::Shell: {
+      const double d = children.front().distance(world);
+      return std::max(d, -(d + thickness));
+    }
+    default:
+      break;
+  }
+  const Vec3d p = rotation.transpose() * (world - center);
+  switch (kind) {
+    case Kind::Box: {
+      const Vec3d q = p.cwiseAbs() - (size / 2 - Vec3d::Constant(radius));
+      return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0) - radius;
+    }
+    case Kind::Cylinder: {
+      const Eigen::Vector2d d(lengthXY(p) - radius, std::abs(p.z()) - height / 2);
+      return std::min(d.maxCoeff(), 0.0) + d.cwiseMax(0.0).norm();
+    }
+    case Kind::Cone:
+      return cappedCone(p, height / 2, radius, radius2);
+    case Kind::Sphere:
+      return p.norm() - radius;
+    case Kind::Ellipsoid: {
+      // A bound that is exact on the surface and near it (Quilez); good for level-set narrow bands.
+      const double k0 = p.cwiseQuotient(size).norm();
+      const double k1 = p.cwiseQuotient(size.cwiseProduct(size)).norm();
+      return k1 > 0 ? k0 * (k0 - 1.0) / k1 : -size.minCoeff();
+    }
+    case Kind::Torus:
+      return std::hypot(lengthXY(p) - major, p.z()) - radius2;
+    case Kind::Capsule: {
+      const Vec3d ab = b - a;
+      const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      return (p - (a + t * ab)).norm() - radius;
+    }
+    default:
+      return 0;
+  }
+}
+
+Aabb CsgNode::bounds() const {
+  Aabb box;
+  switch (kind) {
+    case Kind::Union:
+      for (const auto& c : children) {
+        const Aabb b = c.bounds();
+        box.extend(b.min);
+        box.extend(b.max);
+      }
+      return box;
+    case Kind::Intersection: {
+      box = children.front().bounds();
+      for (std::size_t i = 1; i < children.size(); ++i) {
+        const Aabb b = children[i].bounds();
+        box.min = box.min.cwiseMax(b.min);
+        box.max = box.max.cwiseMin(b.max);
+      }
+      return box;
+    }
+    case Kind::Difference:
+    case Kind::Shell:
+      return children.front().bounds();
+    default:
+      break;
+  }
+  Vec3d half;
+  Vec3d offset = Vec3d::Zero();
+  switch (kind) {
+    case Kind::Box:
+      half = size / 2;
+      break;
+    case Kind::Cylinder:
+      half = Vec3d(radius, radius, height / 2);
+      break;
+    case Kind::Cone: {
+      const double r = std::max(radius, radius2);
+      half = Vec3d(r, r, height / 2);
+      break;
+    }
+    case Kind::Sphere:
+      half = Vec3d::Constant(radius);
+      break;
+    case Kind::Ellipsoid:
+      half = size;
+      break;
+    case Kind::Torus:
+      half = Vec3d(major + radius2, major + radius2, radius2);
+      break;
+    case Kind::Capsule:
+      offset = (a + b) / 2;
+      half = (b - a).cwiseAbs() / 2 + Vec3d::Constant(radius);
+      break;
+    default:
+      half = Vec3d::Zero();
+  }
+  for (int i = 0; i < 8; ++i) {
+    const Vec3d corner(i & 1 ? half.x() : -half.x(), i & 2 ? half.y() : -half.y(), i & 4 ? half.z() : -half.z());
+    box.extend(center + rotation * (offset + corner));
+  }
+  return box;
+}
+
+CsgNode parseCsg(const ConfigNode& node, const std::string& context, Diagnostics& diag) {
+  return Parser(context, diag).node(node, "shape");
+}
+
+}  // namespace aff

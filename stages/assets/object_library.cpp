@@ -1,0 +1,166 @@
+#include "stages/assets/object_library.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "pipeline/core/error.h"
+#include "pipeline/engine/config.h"
+#include "pipeline/io/atomic_file.h"
+
+namespace aff {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::optional<double> numberOf(const ConfigNode& n) {
+  if (!n.isScalar()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(n.scalar.c_str(), &end);
+  if (n.scalar.empty() || end != n.scalar.c_str() + n.scalar.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+ObjectSpec loadObjectSpec(const fs::path& file) {
+  std::string text;
+  try {
+    text = readFile(file);
+  } catch (const Error&) {
+    throw ConfigError({{{file.string(), 0, 0}, "cannot read the object file"}});
+  }
+  const ConfigNode root = parseYaml(text, file.string());
+  Diagnostics diag;
+  ObjectSpec spec;
+  spec.file = file.string();
+  const std::string stem = file.stem().string();
+  const std::string context = "object '" + stem + "'";
+  if (!root.isMap()) {
+    diag.error(root.loc, context + ": the file is " + root.kindName() + ", not a map");
+    diag.throwIfAny();
+  }
+  const std::vector<std::string> allowed = {"name",    "roles",       "description", "dimensions",
+                                            "licence", "attribution", "procedural"};
+  for (const auto& e : root.entries)
+    if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end()) {
+      const std::string near = closestMatch(e.key, allowed);
+      diag.error(e.keyLoc, context + ": " + e.key + ": unknown key '" + e.key + "' (allowed: " + joinList(allowed) +
+                               ")" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    }
+  auto text_ = [&](const std::string& key, bool required) -> std::string {
+    const ConfigEntry* e = root.find(key);
+    if (!e) {
+      if (required) diag.error(root.loc, context + ": " + key + ": required key is missing");
+      return {};
+    }
+    if (!e->node.isScalar())
+      diag.error(e->node.loc, context + ": " + key + ": " + e->node.describe() + " is not a string");
+    return e->node.scalar;
+  };
+  spec.name = text_("name", true);
+  if (!spec.name.empty() && spec.name != stem)
+    diag.error(root.find("name")->node.loc,
+               context + ": name: '" + spec.name + "' does not match the file name (allowed: '" + stem + "')");
+  if (const ConfigEntry* r = root.find("roles")) {
+    const auto items = r->node.isSequence() ? r->node.items : std::vector<ConfigNode>{r->node};
+    for (const auto& item : items) {
+      if (item.isScalar() && (item.scalar == "query" || item.scalar == "scene"))
+        spec.roles.push_back(item.scalar);
+      else
+        diag.error(item.loc, context + ": roles: " + item.describe() + " is not allowed (allowed: query, scene)");
+    }
+  } else {
+    diag.error(root.loc, context + ": roles: required key is missing (allowed: a list of query, scene)");
+  }
+  spec.description = text_("description", false);
+  spec.licence = text_("licence", true);
+  spec.attribution = text_("attribution", false);
+  if (const ConfigEntry* d = root.find("dimensions")) {
+    bool ok = d->node.isSequence() && d->node.items.size() == 3;
+    for (std::size_t k = 0; ok && k < 3; ++k) {
+      const auto v = numberOf(d->node.items[k]);
+      ok = v && *v > 0;
+      if (ok) spec.dimensions[int(k)] = *v;
+    }
+    if (!ok)
+      diag.error(d->node.loc, context + ": dimensions: " + d->node.describe() +
+                                  " is not allowed (allowed: [x, y, z] in metres, each > 0)");
+  } else {
+    diag.error(root.loc, context + ": dimensions: required key is missing (allowed: [x, y, z] in metres)");
+  }
+  const ConfigEntry* proc = root.find("procedural");
+  if (!proc || !proc->node.isMap()) {
+    diag.error(proc ? proc->node.loc : root.loc,
+               context + ": procedural: required map is missing (allowed: {voxel, color, shape})");
+  } else {
+    const ConfigNode& p = proc->node;
+    for (const auto& e : p.entries)
+      if (e.key != "voxel" && e.key != "color" && e.key != "shape")
+        diag.error(e.keyLoc,
+                   context + ": procedural." + e.key + ": unknown key '" + e.key + "' (allowed: voxel, color, shape)");
+    if (const ConfigEntry* v = p.find("voxel")) {
+      const auto x = numberOf(v->node);
+      if (!x || *x <= 0 || *x > 0.05)
+        diag.error(v->node.loc, context + ": procedural.voxel: " + v->node.describe() +
+                                    " is not allowed (allowed: a number > 0 and <= 0.05, metres)");
+      else
+        spec.voxel = *x;
+    }
+    if (const ConfigEntry* c = p.find("color")) {
+      bool ok = c->node.isSequence() && c->node.items.size() == 3;
+      std::array<int, 3> rgb{};
+      for (std::size_t k = 0; ok && k < 3; ++k) {
+        const auto v = numberOf(c->node.items[k]);
+        ok = v && *v >= 0 && *v <= 255 && *v == std::floor(*v);
+        if (ok) rgb[k] = int(*v);
+      }
+      if (!ok)
+        diag.error(c->node.loc, context + ": procedural.color: " + c->node.describe() +
+                                    " is not allowed (allowed: [r, g, b], integers 0 to 255)");
+      else
+        spec.color = {std::uint8_t(rgb[0]), std::uint8_t(rgb[1]), std::uint8_t(rgb[2]), 255};
+    }
+    if (const ConfigEntry* s = p.find("shape"))
+      spec.shape = parseCsg(s->node, context + ": procedural", diag);
+    else
+      diag.error(p.loc, context + ": procedural.shape: required key is missing (allowed: a CSG node)");
+  }
+  // Default resolution: about 150 voxels across the largest side, at most 1 cm.
+  if (spec.voxel == 0 && spec.dimensions.maxCoeff() > 0)
+    spec.voxel = std::min(0.01, spec.dimensions.maxCoeff() / 150.0);
+  diag.throwIfAny();
+  return spec;
+}
+
+std::vector<fs::path> listObjectFiles(const fs::path& folder) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw Error(folder.string() + ": object library folder does not exist");
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(folder))
+    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+void toObjectFrame(Mesh& mesh) {
+  const Aabb box = boundsOf(mesh);
+  if (box.empty()) return;
+  const Vec3f shift(float(-(box.min.x() + box.max.x()) / 2), float(-(box.min.y() + box.max.y()) / 2),
+                    float(-box.min.z()));
+  for (auto& p : mesh.positions) p += shift;
+}
+
+Mesh buildProcedural(const ObjectSpec& spec) {
+  Mesh mesh;
+  try {
+    mesh = meshCsg(spec.shape, spec.voxel);
+  } catch (const Error& e) {
+    throw Error(spec.file + ": object '" + spec.name + "': " + e.what());
+  }
+  toObjectFrame(mesh);
+  mesh.colors.assign(mesh.positions.size(), spec.color);
+  return mesh;
+}
+
+}  // namespace aff

@@ -1,0 +1,110 @@
+#include "stages/assets/objects_stage.h"
+
+#include <fnmatch.h>
+#include <tbb/parallel_for.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "pipeline/core/error.h"
+#include "pipeline/core/mesh_measures.h"
+#include "pipeline/engine/progress.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/io/ply.h"
+#include "stages/assets/object_library.h"
+
+namespace aff {
+namespace fs = std::filesystem;
+
+StageInfo ObjectLibraryStage::registration() {
+  return {"assets.objects", "Builds the object library (query and scene objects) as meshes in the object frame", false,
+          1, [] { return std::make_unique<ObjectLibraryStage>(); }};
+}
+
+void ObjectLibraryStage::declareOptions(OptionTable& o) {
+  o.add("library", &library_, "configs/objects", "Folder of object YAMLs, one per object.").nonEmpty();
+  o.add("objects", &objects_, {}, "Object names or shell globs (mug, coat-*); empty: every object in the library.");
+  o.add("size_tolerance", &sizeTolerance_, 0.05,
+        "Largest allowed relative difference between a built object's bounding box and its `dimensions`.")
+      .greaterThan(0)
+      .atMost(1);
+}
+
+void ObjectLibraryStage::process(StageContext& ctx) {
+  std::vector<fs::path> files;
+  for (const auto& f : listObjectFiles(library_)) {
+    const std::string name = f.stem().string();
+    if (objects_.empty() || std::any_of(objects_.begin(), objects_.end(), [&](const std::string& p) {
+          return ::fnmatch(p.c_str(), name.c_str(), 0) == 0;
+        }))
+      files.push_back(f);
+  }
+  for (const auto& p : objects_)
+    if (p.find_first_of("*?[") == std::string::npos &&
+        std::none_of(files.begin(), files.end(), [&](const fs::path& f) { return f.stem() == p; }))
+      ctx.fail(p, library_ + ": no object file " + p + ".yaml");
+  info(std::to_string(files.size()) + " objects from " + library_);
+
+  struct Row {
+    std::string name, licence, attribution, line;
+  };
+  std::vector<Row> rows(files.size());
+  Progress progress("[" + tag() + "] objects", files.size());
+  tbb::parallel_for(std::size_t(0), files.size(), [&](std::size_t i) {
+    const std::string name = files[i].stem().string();
+    ctx.guard(name, [&] {
+      const ObjectSpec spec = loadObjectSpec(files[i]);
+      rows[i] = {name, spec.licence, spec.attribution, ""};
+      const std::string key = ctx.keyFor(name).file(files[i]).hex();
+      const fs::path plyPath = ctx.dir() / (name + ".ply"), jsonPath = ctx.dir() / (name + ".json");
+      if (ctx.reuse(name, key)) return;
+      const Mesh mesh = buildProcedural(spec);
+      const MeshMeasures m = measure(mesh);
+      const Vec3d size = boundsOf(mesh).size();
+      const Vec3d deviation = (size - spec.dimensions).cwiseQuotient(spec.dimensions);
+      if (deviation.cwiseAbs().maxCoeff() > sizeTolerance_) {
+        std::ostringstream s;
+        s.precision(4);
+        s << spec.file << ": object '" << name << "': built size " << size.x() << " x " << size.y() << " x " << size.z()
+          << " m differs from dimensions " << spec.dimensions.x() << " x " << spec.dimensions.y() << " x "
+          << spec.dimensions.z() << " m by more than " << sizeTolerance_ * 100 << " %";
+        throw Error(s.str());
+      }
+      writePly(plyPath, mesh);
+      const nlohmann::json summary = {{"name", name},
+                                      {"roles", spec.roles},
+                                      {"description", spec.description},
+                                      {"source", "procedural"},
+                                      {"source_file", files[i].generic_string()},
+                                      {"licence", spec.licence},
+                                      {"attribution", spec.attribution},
+                                      {"dimensions", {spec.dimensions.x(), spec.dimensions.y(), spec.dimensions.z()}},
+                                      {"size", {size.x(), size.y(), size.z()}},
+                                      {"voxel", spec.voxel},
+                                      {"vertices", mesh.positions.size()},
+                                      {"faces", mesh.faces.size()},
+                                      {"area", m.area},
+                                      {"volume", m.volume},
+                                      {"closed", m.closed()},
+                                      {"boundary_edges", m.boundaryEdges}};
+      writeFileAtomic(jsonPath, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+      ctx.done(name, key, {{"mesh", plyPath}, {"summary", jsonPath}});
+      char line[256];
+      std::snprintf(line, sizeof line, "%s: procedural, %.3f x %.3f x %.3f m, %.2f l, %s, %s", name.c_str(), size.x(),
+                    size.y(), size.z(), m.volume * 1000, m.closed() ? "closed" : "open", spec.licence.c_str());
+      info(line);
+    });
+    progress.advance();
+  });
+
+  std::string attribution = "# Attribution\n\nModels of the object library built by this run, with their licences.\n\n";
+  attribution += "| object | source | licence | attribution |\n|---|---|---|---|\n";
+  for (const auto& r : rows)
+    if (!r.name.empty())
+      attribution += "| " + r.name + " | procedural | " + r.licence + " | " +
+                     (r.attribution.empty() ? "-" : r.attribution) + " |\n";
+  const fs::path attributionPath = ctx.dir() / "ATTRIBUTION.md";
+  writeFileAtomic(attributionPath, attribution);
+}
+
+}  // namespace aff

@@ -1,0 +1,27 @@
+// assets.objects: builds the object library. For every object YAML (configs/objects/) it meshes the
+// procedural model in the object frame and writes `<name>.ply` and `<name>.json` (source, licence,
+// requested and measured size, area, volume, closedness), then ATTRIBUTION.md for the whole set, and
+// logs one summary line per object.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pipeline/engine/stage.h"
+
+namespace aff {
+
+class ObjectLibraryStage : public Stage {
+ public:
+  static StageInfo registration();
+
+ private:
+  void declareOptions(OptionTable& options) override;
+  void process(StageContext& ctx) override;
+
+  std::string library_;               // folder of object YAMLs
+  std::vector<std::string> objects_;  // names or globs; empty = all
+  double sizeTolerance_ = 0.05;       // allowed relative deviation of the built size from `dimensions`
+};
+
+}  // namespace aff
