@@ -1,0 +1,9 @@
+name: bin
+roles: ["query"]
+description: "Round office wastebasket, open top."
+dimensions: [0.233, 0.233, 0.35]
+licence: CC0-1.0
+attribution: procedural model, this project
+procedural:
+  color: [90, 90, 95]
+  shape: {"difference": [{"cylinder": {"radius": 0.1165, "height": 0.35, "center": [0, 0, 0.175]}}, {"cylinder": {"radius": 0.1125, "height": 0.35, "center": [0, 0, 0.18]}}]}

@@ -1,0 +1,9 @@
+name: hammer
+roles: ["query"]
+description: "Claw hammer lying flat."
+dimensions: [0.323, 0.129, 0.033]
+licence: CC0-1.0
+attribution: procedural model, this project
+procedural:
+  color: [120, 80, 40]
+  shape: {"union": [{"box": {"size": [0.3, 0.028, 0.025], "center": [0, 0, 0.0165]}}, {"box": {"size": [0.03, 0.129, 0.033], "center": [0.158, 0, 0.0165]}}]}

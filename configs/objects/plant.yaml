@@ -1,0 +1,9 @@
+name: plant
+roles: ["query"]
+description: "Small potted plant."
+dimensions: [0.266, 0.266, 0.23]
+licence: CC0-1.0
+attribution: procedural model, this project
+procedural:
+  color: [60, 140, 60]
+  shape: {"union": [{"cone": {"radius_bottom": 0.07, "radius_top": 0.09, "height": 0.13, "center": [0, 0, 0.065]}}, {"ellipsoid": {"radii": [0.133, 0.133, 0.07], "center": [0, 0, 0.16]}}]}

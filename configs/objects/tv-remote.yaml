@@ -1,0 +1,10 @@
+name: tv-remote
+roles: ["query"]
+description: "TV remote control lying flat."
+dimensions: [0.045, 0.18, 0.017]
+licence: CC0-1.0
+attribution: procedural model, this project
+procedural:
+  voxel: 0.0005
+  color: [30, 30, 30]
+  shape: {"box": {"size": [0.045, 0.18, 0.017], "center": [0, 0, 0.0085], "round": 0.005}}
