@@ -12,9 +12,11 @@ add_executable(unit_tests
   engine/config_test.cpp
   engine/options_test.cpp
   engine/runner_test.cpp
+  stages/assets_test.cpp
   stages/scannet_reader_test.cpp
   stages/synthesize_test.cpp)
 target_link_libraries(unit_tests PRIVATE aff_stages GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(unit_tests PRIVATE AFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # The command line as users call it: flags, config errors, exit statuses, the demo.

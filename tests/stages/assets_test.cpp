@@ -1,0 +1,134 @@
+// The object library: CSG distances and meshes against analytic volumes and areas, parse errors with
+// locations, and every object YAML of configs/objects built at its real size, closed, with volume.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pipeline/core/mesh_measures.h"
+#include "pipeline/engine/config.h"
+#include "stages/assets/csg.h"
+#include "stages/assets/object_library.h"
+#include "tests/test_util.h"
+
+namespace aff {
+namespace {
+
+CsgNode csg(const std::string& yaml) {
+  Diagnostics diag;
+  CsgNode n = parseCsg(parseYaml(yaml, "s.yaml"), "object 't'", diag);
+  diag.throwIfAny();
+  return n;
+}
+
+std::string csgError(const std::string& yaml) {
+  try {
+    csg(yaml);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Csg, PrimitiveDistancesAreExact) {
+  const CsgNode box = csg("{box: {size: [2, 4, 6], center: [1, 0, 0]}}");
+  EXPECT_DOUBLE_EQ(box.distance(Vec3d(1, 0, 0)), -1.0);
+  EXPECT_DOUBLE_EQ(box.distance(Vec3d(4, 0, 0)), 2.0);
+  EXPECT_DOUBLE_EQ(box.distance(Vec3d(3, 3, 0)), std::sqrt(2.0));
+  const CsgNode cyl = csg("{cylinder: {radius: 1, height: 2, rotate: [90, 0, 0]}}");  // axis along -y
+  EXPECT_NEAR(cyl.distance(Vec3d(0, 3, 0)), 2.0, 1e-12);
+  EXPECT_NEAR(cyl.distance(Vec3d(3, 0, 0)), 2.0, 1e-12);
+  const CsgNode torus = csg("{torus: {major: 2, minor: 0.5}}");
+  EXPECT_NEAR(torus.distance(Vec3d(2, 0, 0)), -0.5, 1e-12);
+  EXPECT_NEAR(torus.distance(Vec3d(0, 0, 0)), 1.5, 1e-12);
+  const CsgNode capsule = csg("{capsule: {a: [0, 0, 0], b: [0, 0, 1], radius: 0.25}}");
+  EXPECT_NEAR(capsule.distance(Vec3d(1, 0, 0.5)), 0.75, 1e-12);
+  EXPECT_NEAR(capsule.distance(Vec3d(0, 0, 2)), 0.75, 1e-12);
+  const CsgNode cone = csg("{cone: {radius_bottom: 1, radius_top: 0, height: 2}}");
+  EXPECT_NEAR(cone.distance(Vec3d(0, 0, -2)), 1.0, 1e-12);
+  EXPECT_LT(cone.distance(Vec3d(0, 0, 0)), 0.0);
+  const CsgNode ring = csg("{difference: [{sphere: {radius: 2}}, {sphere: {radius: 1}}]}");
+  EXPECT_NEAR(ring.distance(Vec3d(0, 0, 0)), 1.0, 1e-12);
+  EXPECT_NEAR(ring.distance(Vec3d(1.5, 0, 0)), -0.5, 1e-12);
+}
+
+TEST(Csg, MeshesHaveTheAnalyticVolumeAndAreClosed) {
+  struct Case {
+    const char* yaml;
+    double volume, area;
+  };
+  const double pi = M_PI;
+  const Case cases[] = {
+      {"{sphere: {radius: 0.05}}", 4.0 / 3.0 * pi * std::pow(0.05, 3), 4 * pi * 0.05 * 0.05},
+      {"{box: {size: [0.1, 0.06, 0.04]}}", 0.1 * 0.06 * 0.04, 2 * (0.1 * 0.06 + 0.1 * 0.04 + 0.06 * 0.04)},
+      {"{cylinder: {radius: 0.03, height: 0.1}}", pi * 0.03 * 0.03 * 0.1, 2 * pi * 0.03 * (0.03 + 0.1)},
+      {"{torus: {major: 0.05, minor: 0.01}}", 2 * pi * pi * 0.05 * 0.01 * 0.01, 4 * pi * pi * 0.05 * 0.01},
+      {"{shell: {thickness: 0.005, of: {sphere: {radius: 0.05}}}}",
+       4.0 / 3.0 * pi * (std::pow(0.05, 3) - std::pow(0.045, 3)), 4 * pi * (0.05 * 0.05 + 0.045 * 0.045)},
+  };
+  for (const auto& c : cases) {
+    const Mesh mesh = meshCsg(csg(c.yaml), 0.001);
+    const MeshMeasures m = measure(mesh);
+    EXPECT_TRUE(m.closed()) << c.yaml;
+    EXPECT_NEAR(m.volume / c.volume, 1.0, 0.02) << c.yaml;
+    EXPECT_NEAR(m.area / c.area, 1.0, 0.05) << c.yaml;  // a faceted surface is a little larger
+  }
+}
+
+TEST(Csg, ParseErrorsNameThePathAndLocation) {
+  EXPECT_EQ(csgError("{sphere: {radius: -1}}"),
+            "s.yaml:1:19: error: object 't': shape.sphere.radius: -1 is out of range (allowed: a number > 0)");
+  EXPECT_EQ(csgError("{cilinder: {radius: 1, height: 1}}"),
+            "s.yaml:1:2: error: object 't': shape: 'cilinder' is not a CSG node (allowed: box, capsule, cone, cylinder, "
+            "difference, ellipsoid, intersection, shell, sphere, torus, union); did you mean 'cylinder'?");
+  EXPECT_EQ(csgError("{box: {size: [1, 1]}}"),
+            "s.yaml:1:14: error: object 't': shape.box.size: [1, 1] is not allowed (allowed: [x, y, z])");
+  EXPECT_EQ(csgError("{union: [{sphere: {radius: 1, centre: [0, 0, 0]}}]}"),
+            "s.yaml:1:31: error: object 't': shape.union[0].sphere.centre: unknown key 'centre' (allowed: radius, "
+            "center, rotate)");
+  EXPECT_EQ(csgError("{cylinder: {radius: 1}}"), "s.yaml:1:12: error: object 't': shape.cylinder.height: required key is missing");
+}
+
+TEST(Csg, EmptySolidIsAnError) {
+  EXPECT_THROW(meshCsg(csg("{difference: [{sphere: {radius: 1}}, {sphere: {radius: 2}}]}"), 0.05), Error);
+}
+
+// Every object of the shipped library: loads, builds, has its real size, encloses volume, is closed.
+TEST(ObjectLibrary, EveryObjectBuildsAtItsRealSize) {
+  const auto files = listObjectFiles(AFF_SOURCE_DIR "/configs/objects");
+  ASSERT_GE(files.size(), 73u);
+  for (const auto& f : files) {
+    const ObjectSpec spec = loadObjectSpec(f);
+    const Mesh mesh = buildProcedural(spec);
+    const Aabb box = boundsOf(mesh);
+    const Vec3d size = box.size();
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(size[k] / spec.dimensions[k], 1.0, 0.05) << spec.name << " axis " << k;
+    EXPECT_NEAR(box.min.z(), 0.0, 1e-6) << spec.name;  // object frame: bottom at z = 0
+    EXPECT_NEAR(box.min.x() + box.max.x(), 0.0, 1e-6) << spec.name;
+    const MeshMeasures m = measure(mesh);
+    EXPECT_GT(m.volume, 0.0) << spec.name;
+    EXPECT_TRUE(m.closed()) << spec.name << ": " << m.boundaryEdges << " boundary edges";
+    EXPECT_FALSE(spec.licence.empty()) << spec.name;
+  }
+}
+
+TEST(ObjectLibrary, SpecErrorsNameTheFileAndKey) {
+  test::TempDir dir;
+  test::writeText(dir / "cup.yaml",
+                  "name: mug\nroles: [query, table]\ndimensions: [0.1, 0.1]\nlicence: CC0-1.0\nprocedural: {shape: {sphere: "
+                  "{radius: 0.05}}, colour: [1, 2, 3]}\n");
+  try {
+    loadObjectSpec(dir / "cup.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    const std::string f = (dir / "cup.yaml").string();
+    EXPECT_EQ(std::string(e.what()),
+              f + ":1:7: error: object 'cup': name: 'mug' does not match the file name (allowed: 'cup')\n" + f +
+                  ":2:16: error: object 'cup': roles: table is not allowed (allowed: query, scene)\n" + f +
+                  ":3:13: error: object 'cup': dimensions: [0.1, 0.1] is not allowed (allowed: [x, y, z] in metres, each > "
+                  "0)\n" +
+                  f + ":5:47: error: object 'cup': procedural.colour: unknown key 'colour' (allowed: voxel, color, shape)");
+  }
+}
+
+}  // namespace
+}  // namespace aff
