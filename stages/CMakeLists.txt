@@ -1,9 +1,12 @@
 # Every stage type; stages reach each other only through core types and files.
 add_library(aff_stages
+  assets/contact.cpp
   assets/csg.cpp
   assets/csg_mesh.cpp
   assets/object_library.cpp
   assets/objects_stage.cpp
+  assets/pair_spec.cpp
+  assets/pairs_stage.cpp
   builtin.cpp
   readers/scannet_reader.cpp
   synthesize/scenes.cpp)

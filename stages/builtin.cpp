@@ -1,6 +1,7 @@
 #include "stages/builtin.h"
 
 #include "stages/assets/objects_stage.h"
+#include "stages/assets/pairs_stage.h"
 #include "stages/readers/scannet_reader.h"
 #include "stages/synthesize/scenes.h"
 
@@ -8,6 +9,7 @@ namespace aff {
 
 void registerBuiltinStages(StageRegistry& registry) {
   registry.add(ObjectLibraryStage::registration());
+  registry.add(PairPosesStage::registration());
   registry.add(ScanNetReader::registration());
   registry.add(SyntheticScenes::registration());
 }

@@ -1,0 +1,11 @@
+# Place-bleach: bleach resting on the table top.
+pair: Place-bleach
+category: Place
+query: bleach
+scene: wood-table
+pose:
+  anchor: [0, 0]
+  target: [0, 0]
+  drop: true
+  gap: 0.001
+tolerance: 0.005

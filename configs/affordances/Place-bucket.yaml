@@ -1,0 +1,11 @@
+# Place-bucket: bucket resting on the table top.
+pair: Place-bucket
+category: Place
+query: bucket
+scene: wood-table
+pose:
+  anchor: [0, 0]
+  target: [0, 0]
+  drop: true
+  gap: 0.001
+tolerance: 0.005

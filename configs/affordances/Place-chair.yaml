@@ -1,0 +1,11 @@
+# Place-chair: chair resting on the table top.
+pair: Place-chair
+category: Place
+query: chair
+scene: wood-table
+pose:
+  anchor: [0, 0]
+  target: [0, 0]
+  drop: true
+  gap: 0.001
+tolerance: 0.005

@@ -1,0 +1,11 @@
+# Place-hammer: hammer resting on the table top.
+pair: Place-hammer
+category: Place
+query: hammer
+scene: wood-table
+pose:
+  anchor: [0, 0]
+  target: [0, 0]
+  drop: true
+  gap: 0.001
+tolerance: 0.005

@@ -1,0 +1,11 @@
+# Place-mustard-bottle: mustard-bottle resting on the table top.
+pair: Place-mustard-bottle
+category: Place
+query: mustard-bottle
+scene: wood-table
+pose:
+  anchor: [0, 0]
+  target: [0, 0]
+  drop: true
+  gap: 0.001
+tolerance: 0.005

@@ -1,0 +1,11 @@
+# Place-pitcher: pitcher resting on the table top.
+pair: Place-pitcher
+category: Place
+query: pitcher
+scene: wood-table
+pose:
+  anchor: [0, 0]
+  target: [0, 0]
+  drop: true
+  gap: 0.001
+tolerance: 0.005

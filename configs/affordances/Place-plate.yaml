@@ -1,0 +1,11 @@
+# Place-plate: plate resting on the table top.
+pair: Place-plate
+category: Place
+query: plate
+scene: wood-table
+pose:
+  anchor: [0, 0]
+  target: [0, 0]
+  drop: true
+  gap: 0.001
+tolerance: 0.005

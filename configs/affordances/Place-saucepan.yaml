@@ -1,0 +1,11 @@
+# Place-saucepan: saucepan resting on the table top.
+pair: Place-saucepan
+category: Place
+query: saucepan
+scene: wood-table
+pose:
+  anchor: [0, 0]
+  target: [0, 0]
+  drop: true
+  gap: 0.001
+tolerance: 0.005

@@ -1,0 +1,11 @@
+# Place-spoon: spoon resting on the table top.
+pair: Place-spoon
+category: Place
+query: spoon
+scene: wood-table
+pose:
+  anchor: [0, 0]
+  target: [0, 0]
+  drop: true
+  gap: 0.001
+tolerance: 0.005

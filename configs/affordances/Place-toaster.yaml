@@ -1,0 +1,11 @@
+# Place-toaster: toaster resting on the table top.
+pair: Place-toaster
+category: Place
+query: toaster
+scene: wood-table
+pose:
+  anchor: [0, 0]
+  target: [0, 0]
+  drop: true
+  gap: 0.001
+tolerance: 0.005

@@ -1,0 +1,11 @@
+# Sit-human-sitting: human-sitting seated on the stool.
+pair: Sit-human-sitting
+category: Sit
+query: human-sitting
+scene: stool
+pose:
+  anchor: [0, -0.16]
+  target: [0, 0]
+  drop: true
+  gap: 0.001
+tolerance: 0.005

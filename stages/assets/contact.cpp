@@ -1,0 +1,81 @@
+#include "stages/assets/contact.h"
+
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/Interpolation.h>
+#include <openvdb/tools/MeshToVolume.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "pipeline/core/error.h"
+#include "pipeline/io/vdb_store.h"
+
+namespace aff {
+
+struct SceneSdf::Grid {
+  openvdb::FloatGrid::Ptr grid;
+};
+
+SceneSdf::SceneSdf(const Mesh& mesh, double voxel, double halfWidth)
+    : grid_(std::make_unique<Grid>()), voxel_(voxel), band_(voxel * halfWidth), bounds_(boundsOf(mesh)) {
+  initializeVdb();
+  std::vector<openvdb::Vec3s> points;
+  points.reserve(mesh.positions.size());
+  for (const auto& p : mesh.positions) points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<openvdb::Vec3I> triangles;
+  triangles.reserve(mesh.faces.size());
+  for (const auto& f : mesh.faces) triangles.emplace_back(f[0], f[1], f[2]);
+  const auto xform = openvdb::math::Transform::createLinearTransform(voxel);
+  grid_->grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*xform, points, triangles, float(halfWidth));
+}
+
+SceneSdf::~SceneSdf() = default;
+
+double SceneSdf::distance(const Vec3d& p) const {
+  const openvdb::tools::GridSampler<openvdb::FloatTree, openvdb::tools::BoxSampler> sampler(grid_->grid->tree(),
+                                                                                           grid_->grid->transform());
+  return sampler.wsSample(openvdb::Vec3d(p.x(), p.y(), p.z()));
+}
+
+double SceneSdf::minDistance(const std::vector<Vec3f>& points, const Vec3d& offset) const {
+  // A cached accessor per call: fast for coherent queries, and each thread has its own.
+  const auto accessor = grid_->grid->getConstAccessor();
+  const openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler> sampler(
+      accessor, grid_->grid->transform());
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : points) {
+    const Vec3d q = p.cast<double>() + offset;
+    best = std::min(best, double(sampler.wsSample(openvdb::Vec3d(q.x(), q.y(), q.z()))));
+  }
+  return best;
+}
+
+std::optional<Vec3d> dropToContact(const SceneSdf& scene, const std::vector<Vec3f>& points, const Vec3d& start,
+                                   double gap) {
+  if (points.empty()) throw Error("nothing to drop: the query object has no points");
+  const double startDistance = scene.minDistance(points, start);
+  if (startDistance <= gap)
+    throw Error("the start position already touches the scene object (distance " + std::to_string(startDistance) +
+                " m, gap " + std::to_string(gap) + " m)");
+  // The band is several voxels wide, so steps of half a voxel cannot jump over a surface.
+  const double step = scene.voxel() * 0.5;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& p : points) lowest = std::min(lowest, double(p.z()));
+  const double floorZ = scene.bounds().min.z() - scene.band();
+  Vec3d free = start, offset = start;
+  while (true) {
+    offset.z() -= step;
+    if (lowest + offset.z() < floorZ - scene.band()) return std::nullopt;  // fell past the bottom untouched
+    if (scene.minDistance(points, offset) <= gap) break;
+    free = offset;
+  }
+  Vec3d touching = offset;
+  for (int i = 0; i < 40 && free.z() - touching.z() > 1e-6; ++i) {
+    Vec3d mid = free;
+    mid.z() = 0.5 * (free.z() + touching.z());
+    (scene.minDistance(points, mid) <= gap ? touching : free) = mid;
+  }
+  return free;
+}
+
+}  // namespace aff
