@@ -1,13 +1,21 @@
-# The demo: two small synthetic ScanNet-format scenes, read back like real ScanNet folders and stored
-# as OpenVDB points grids. Runs in seconds; `scripts/run.sh configs/demo.yaml`.
+# The demo: the object library, the training poses of one pair per category, and two small synthetic
+# ScanNet-format scenes read back like real ScanNet folders and stored as OpenVDB points grids.
+# Runs in well under a minute once built: `scripts/run.sh configs/demo.yaml`.
 version: 1
 run:
   output: out/demo
   seed: 7
   threads: 0
 stages:
+  - tag: objects
+    type: assets.objects          # every object of configs/objects, meshed in the object frame
+  - tag: pairs
+    type: assets.pairs            # pose each query object against its scene object, check contact
+    options:
+      pairs: [Place-mug, Fill-glass, Hang-coat-hanger, Sit-human-sitting, Ride-human-riding]
   - tag: scenes
     type: synthesize.scenes
+    inputs: []
     options:
       count: 2
       room_size: [3.0, 5.0]

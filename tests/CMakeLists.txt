@@ -13,6 +13,7 @@ add_executable(unit_tests
   engine/options_test.cpp
   engine/runner_test.cpp
   stages/assets_test.cpp
+  stages/pairs_test.cpp
   stages/scannet_reader_test.cpp
   stages/synthesize_test.cpp)
 target_link_libraries(unit_tests PRIVATE aff_stages GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -32,4 +33,5 @@ endif()
 
 # The shipped demo config runs end to end (into a scratch folder, not out/).
 add_test(NAME demo COMMAND run_pipeline ${CMAKE_SOURCE_DIR}/configs/demo.yaml
-                           --set run.output=${CMAKE_BINARY_DIR}/test-demo-out --force)
+                           --set run.output=${CMAKE_BINARY_DIR}/test-demo-out --force
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

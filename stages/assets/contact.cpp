@@ -33,7 +33,7 @@ SceneSdf::~SceneSdf() = default;
 
 double SceneSdf::distance(const Vec3d& p) const {
   const openvdb::tools::GridSampler<openvdb::FloatTree, openvdb::tools::BoxSampler> sampler(grid_->grid->tree(),
-                                                                                           grid_->grid->transform());
+                                                                                            grid_->grid->transform());
   return sampler.wsSample(openvdb::Vec3d(p.x(), p.y(), p.z()));
 }
 

@@ -22,8 +22,9 @@ class Reader {
     for (const auto& e : map.entries)
       if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end()) {
         const std::string near = closestMatch(e.key, allowed);
-        error(e.keyLoc, path + e.key, "unknown key '" + e.key + "' (allowed: " + joinList(allowed) + ")" +
-                                          (near.empty() ? "" : "; did you mean '" + near + "'?"));
+        error(e.keyLoc, path + e.key,
+              "unknown key '" + e.key + "' (allowed: " + joinList(allowed) + ")" +
+                  (near.empty() ? "" : "; did you mean '" + near + "'?"));
       }
   }
   std::string text(const ConfigNode& map, const std::string& key, const std::string& path) {
@@ -83,7 +84,8 @@ PairSpec loadPairSpec(const fs::path& file) {
   r.keys(root, "", {"pair", "category", "query", "scene", "pose", "tolerance", "max_penetration", "reference"});
   spec.pair = r.text(root, "pair", "");
   if (!spec.pair.empty() && spec.pair != stem)
-    r.error(root.find("pair")->node.loc, "pair", "'" + spec.pair + "' does not match the file name (allowed: '" + stem + "')");
+    r.error(root.find("pair")->node.loc, "pair",
+            "'" + spec.pair + "' does not match the file name (allowed: '" + stem + "')");
   spec.category = r.text(root, "category", "");
   if (!spec.category.empty() && std::find(kCategories.begin(), kCategories.end(), spec.category) == kCategories.end())
     r.error(root.find("category")->node.loc, "category",
@@ -98,8 +100,9 @@ PairSpec loadPairSpec(const fs::path& file) {
     if (const ConfigEntry* e = root.find(key)) {
       const auto v = r.number(e->node, key);
       if (v && (*v <= 0 || *v > max))
-        r.error(e->node.loc, key, e->node.describe() + " is out of range (allowed: a number > 0 and <= " +
-                                      std::to_string(max).substr(0, 4) + ", metres)");
+        r.error(e->node.loc, key,
+                e->node.describe() +
+                    " is out of range (allowed: a number > 0 and <= " + std::to_string(max).substr(0, 4) + ", metres)");
       else if (v)
         target = *v;
     }
@@ -108,20 +111,23 @@ PairSpec loadPairSpec(const fs::path& file) {
   positive("max_penetration", spec.maxPenetration, 0.01);
   if (const ConfigEntry* e = root.find("reference")) {
     Vec3d p = Vec3d::Zero();
-    if (r.point(e->node, "reference", p) == 3) spec.reference = p;
+    if (r.point(e->node, "reference", p) == 3)
+      spec.reference = p;
     else if (e->node.isSequence() && e->node.items.size() == 2)
       r.error(e->node.loc, "reference", "needs three coordinates (allowed: [x, y, z] in the scene object frame)");
   }
   const ConfigEntry* pose = root.find("pose");
   if (!pose || !pose->node.isMap()) {
-    diag.error(pose ? pose->node.loc : root.loc, context + ": pose: required map is missing (allowed: {rotate, anchor, "
-                                                           "target, drop, gap})");
+    diag.error(pose ? pose->node.loc : root.loc, context +
+                                                     ": pose: required map is missing (allowed: {rotate, anchor, "
+                                                     "target, drop, gap})");
   } else {
     const ConfigNode& p = pose->node;
     r.keys(p, "pose.", {"rotate", "anchor", "target", "drop", "gap"});
     PoseRecipe& recipe = spec.pose;
     if (const ConfigEntry* e = p.find("rotate")) {
-      if (r.point(e->node, "pose.rotate", recipe.rotateDegrees) != 3 && e->node.isSequence() && e->node.items.size() == 2)
+      if (r.point(e->node, "pose.rotate", recipe.rotateDegrees) != 3 && e->node.isSequence() &&
+          e->node.items.size() == 2)
         r.error(e->node.loc, "pose.rotate", "needs three angles (allowed: [about X, about Y, about Z] in degrees)");
     }
     int anchorDims = 2, targetDims = 2;
@@ -129,18 +135,22 @@ PairSpec loadPairSpec(const fs::path& file) {
     if (const ConfigEntry* e = p.find("target")) targetDims = r.point(e->node, "pose.target", recipe.target);
     recipe.heightGiven = anchorDims == 3 && targetDims == 3;
     if ((anchorDims == 3) != (targetDims == 3))
-      r.error(p.loc, "pose", "anchor and target must both give a height or neither (got " + std::to_string(anchorDims) +
-                                 " and " + std::to_string(targetDims) + " coordinates)");
+      r.error(p.loc, "pose",
+              "anchor and target must both give a height or neither (got " + std::to_string(anchorDims) + " and " +
+                  std::to_string(targetDims) + " coordinates)");
     if (const ConfigEntry* e = p.find("drop")) {
-      if (e->node.isScalar() && (e->node.scalar == "true" || e->node.scalar == "false")) recipe.drop = e->node.scalar == "true";
-      else r.error(e->node.loc, "pose.drop", e->node.describe() + " is not a boolean (allowed: true or false)");
+      if (e->node.isScalar() && (e->node.scalar == "true" || e->node.scalar == "false"))
+        recipe.drop = e->node.scalar == "true";
+      else
+        r.error(e->node.loc, "pose.drop", e->node.describe() + " is not a boolean (allowed: true or false)");
     }
     if (!recipe.drop && !recipe.heightGiven)
       r.error(p.loc, "pose", "without drop, anchor and target must give heights (allowed: [x, y, z] for both)");
     if (const ConfigEntry* e = p.find("gap")) {
       const auto v = r.number(e->node, "pose.gap");
       if (v && (*v < 0 || *v > 0.05))
-        r.error(e->node.loc, "pose.gap", e->node.describe() + " is out of range (allowed: a number >= 0 and <= 0.05, metres)");
+        r.error(e->node.loc, "pose.gap",
+                e->node.describe() + " is out of range (allowed: a number >= 0 and <= 0.05, metres)");
       else if (v)
         recipe.gap = *v;
     }

@@ -45,14 +45,16 @@ struct Object {
 }  // namespace
 
 StageInfo PairPosesStage::registration() {
-  return {"assets.pairs", "Poses each affordance-object pair's query object against its scene object and checks contact",
-          false, 1, [] { return std::make_unique<PairPosesStage>(); }};
+  return {"assets.pairs",
+          "Poses each affordance-object pair's query object against its scene object and checks contact", false, 1,
+          [] { return std::make_unique<PairPosesStage>(); }};
 }
 
 void PairPosesStage::declareOptions(OptionTable& o) {
   o.add("folder", &folder_, "configs/affordances", "Folder of pair YAMLs, one per affordance-object pair.").nonEmpty();
-  o.add("pairs", &pairs_, {}, "Pair names or shell globs (Place-*, Hang-coat-hanger); empty: every pair.").selectsItems();
-  o.add("voxel", &voxel_, 0.002, "Resolution in metres of the signed distance fields used to find and check contact.")
+  o.add("pairs", &pairs_, {}, "Pair names or shell globs (Place-*, Hang-coat-hanger); empty: every pair.")
+      .selectsItems();
+  o.add("voxel", &voxel_, 0.003, "Resolution in metres of the signed distance fields used to find and check contact.")
       .atLeast(0.0005)
       .atMost(0.01);
 }
@@ -68,9 +70,8 @@ void PairPosesStage::process(StageContext& ctx) {
   std::vector<fs::path> files;
   for (const auto& f : listPairFiles(folder_)) {
     const std::string name = f.stem().string();
-    if (pairs_.empty() || std::any_of(pairs_.begin(), pairs_.end(), [&](const std::string& p) {
-          return ::fnmatch(p.c_str(), name.c_str(), 0) == 0;
-        }))
+    if (pairs_.empty() || std::any_of(pairs_.begin(), pairs_.end(),
+                                      [&](const std::string& p) { return ::fnmatch(p.c_str(), name.c_str(), 0) == 0; }))
       files.push_back(f);
   }
   info(std::to_string(files.size()) + " pairs from " + folder_);
@@ -87,17 +88,24 @@ void PairPosesStage::process(StageContext& ctx) {
         if (objects.count(name)) continue;
         const ItemRecord* item = library.item(name);
         if (!item || !item->ok() || !item->file("mesh"))
-          throw Error(files[i].string() + ": object '" + name + "' is not in the output of stage '" + library.tag + "'");
+          throw Error(files[i].string() + ": object '" + name + "' is not in the output of stage '" + library.tag +
+                      "'");
         auto object = std::make_shared<Object>();
         object->mesh = readPly(ctx.resolve(*item->file("mesh")));
         object->hash = item->file("mesh")->hash;
         objects[name] = object;
       }
-      if (!sdfs.count(specs[i].scene)) sdfs[specs[i].scene] = std::make_shared<SceneSdf>(objects[specs[i].scene]->mesh, voxel_);
+      sdfs[specs[i].scene] = nullptr;
     } catch (const std::exception& e) {
       problems[i] = e.what();
     }
   }
+  // The scene objects' distance fields are the expensive part; build them side by side.
+  std::vector<std::string> sceneNames;
+  for (const auto& [name, sdf] : sdfs) sceneNames.push_back(name);
+  tbb::parallel_for(std::size_t(0), sceneNames.size(), [&](std::size_t k) {
+    sdfs[sceneNames[k]] = std::make_shared<SceneSdf>(objects.at(sceneNames[k])->mesh, voxel_);
+  });
 
   Progress progress("[" + tag() + "] pairs", files.size());
   tbb::parallel_for(std::size_t(0), files.size(), [&](std::size_t i) {
@@ -125,7 +133,8 @@ void PairPosesStage::process(StageContext& ctx) {
       if (spec.pose.drop) {
         const auto dropped = dropToContact(sceneSdf, subsample(rotated, 20000), offset, spec.pose.gap);
         if (!dropped)
-          throw Error(spec.file + ": the query object falls past the scene object without touching it (check pose.target)");
+          throw Error(spec.file +
+                      ": the query object falls past the scene object without touching it (check pose.target)");
         offset = *dropped;
       }
 
@@ -134,15 +143,19 @@ void PairPosesStage::process(StageContext& ctx) {
       Mesh posedQuery = query.mesh;
       for (std::size_t k = 0; k < rotated.size(); ++k) posedQuery.positions[k] = rotated[k] + offset.cast<float>();
       posedQuery.normals.clear();
-      const SceneSdf querySdf(posedQuery, std::min(voxel_, boundsOf(posedQuery).size().minCoeff() / 8));
+      // Scene vertices inside the query (a thin scene part poking between query vertices) need the
+      // query's own field; only scene vertices within reach of the query are tested.
+      const double queryVoxel = std::min(voxel_, boundsOf(posedQuery).size().minCoeff() / 8);
+      Aabb reach = boundsOf(posedQuery);
+      reach.min.array() -= spec.tolerance + 4 * queryVoxel;
+      reach.max.array() += spec.tolerance + 4 * queryVoxel;
       std::vector<Vec3f> nearby;
-      Aabb reach = querySdf.bounds();
-      reach.min.array() -= spec.tolerance + querySdf.band();
-      reach.max.array() += spec.tolerance + querySdf.band();
       for (const auto& p : scene.mesh.positions)
-        if ((p.cast<double>().array() >= reach.min.array()).all() && (p.cast<double>().array() <= reach.max.array()).all())
+        if ((p.cast<double>().array() >= reach.min.array()).all() &&
+            (p.cast<double>().array() <= reach.max.array()).all())
           nearby.push_back(p);
-      const double sceneToQuery = nearby.empty() ? querySdf.band() : querySdf.minDistance(nearby);
+      const double sceneToQuery = nearby.empty() ? std::numeric_limits<double>::infinity()
+                                                 : SceneSdf(posedQuery, queryVoxel).minDistance(nearby);
       const double clearance = std::min(queryToScene, sceneToQuery);
       const double penetration = std::max(0.0, -clearance);
       char measured[160];

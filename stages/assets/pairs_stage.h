@@ -23,7 +23,7 @@ class PairPosesStage : public Stage {
 
   std::string folder_;              // folder of pair YAMLs
   std::vector<std::string> pairs_;  // names or globs; empty = all
-  double voxel_ = 0.002;            // resolution of the signed distance fields, metres
+  double voxel_ = 0.003;            // resolution of the signed distance fields, metres
 };
 
 }  // namespace aff

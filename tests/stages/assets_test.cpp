@@ -77,15 +77,17 @@ TEST(Csg, MeshesHaveTheAnalyticVolumeAndAreClosed) {
 TEST(Csg, ParseErrorsNameThePathAndLocation) {
   EXPECT_EQ(csgError("{sphere: {radius: -1}}"),
             "s.yaml:1:19: error: object 't': shape.sphere.radius: -1 is out of range (allowed: a number > 0)");
-  EXPECT_EQ(csgError("{cilinder: {radius: 1, height: 1}}"),
-            "s.yaml:1:2: error: object 't': shape: 'cilinder' is not a CSG node (allowed: box, capsule, cone, cylinder, "
-            "difference, ellipsoid, intersection, shell, sphere, torus, union); did you mean 'cylinder'?");
+  EXPECT_EQ(
+      csgError("{cilinder: {radius: 1, height: 1}}"),
+      "s.yaml:1:2: error: object 't': shape: 'cilinder' is not a CSG node (allowed: box, capsule, cone, cylinder, "
+      "difference, ellipsoid, intersection, shell, sphere, torus, union); did you mean 'cylinder'?");
   EXPECT_EQ(csgError("{box: {size: [1, 1]}}"),
             "s.yaml:1:14: error: object 't': shape.box.size: [1, 1] is not allowed (allowed: [x, y, z])");
   EXPECT_EQ(csgError("{union: [{sphere: {radius: 1, centre: [0, 0, 0]}}]}"),
             "s.yaml:1:31: error: object 't': shape.union[0].sphere.centre: unknown key 'centre' (allowed: radius, "
             "center, rotate)");
-  EXPECT_EQ(csgError("{cylinder: {radius: 1}}"), "s.yaml:1:12: error: object 't': shape.cylinder.height: required key is missing");
+  EXPECT_EQ(csgError("{cylinder: {radius: 1}}"),
+            "s.yaml:1:12: error: object 't': shape.cylinder.height: required key is missing");
 }
 
 TEST(Csg, EmptySolidIsAnError) {
@@ -113,20 +115,22 @@ TEST(ObjectLibrary, EveryObjectBuildsAtItsRealSize) {
 
 TEST(ObjectLibrary, SpecErrorsNameTheFileAndKey) {
   test::TempDir dir;
-  test::writeText(dir / "cup.yaml",
-                  "name: mug\nroles: [query, table]\ndimensions: [0.1, 0.1]\nlicence: CC0-1.0\nprocedural: {shape: {sphere: "
-                  "{radius: 0.05}}, colour: [1, 2, 3]}\n");
+  test::writeText(
+      dir / "cup.yaml",
+      "name: mug\nroles: [query, table]\ndimensions: [0.1, 0.1]\nlicence: CC0-1.0\nprocedural: {shape: {sphere: "
+      "{radius: 0.05}}, colour: [1, 2, 3]}\n");
   try {
     loadObjectSpec(dir / "cup.yaml");
     FAIL();
   } catch (const ConfigError& e) {
     const std::string f = (dir / "cup.yaml").string();
-    EXPECT_EQ(std::string(e.what()),
-              f + ":1:7: error: object 'cup': name: 'mug' does not match the file name (allowed: 'cup')\n" + f +
-                  ":2:16: error: object 'cup': roles: table is not allowed (allowed: query, scene)\n" + f +
-                  ":3:13: error: object 'cup': dimensions: [0.1, 0.1] is not allowed (allowed: [x, y, z] in metres, each > "
-                  "0)\n" +
-                  f + ":5:47: error: object 'cup': procedural.colour: unknown key 'colour' (allowed: voxel, color, shape)");
+    EXPECT_EQ(
+        std::string(e.what()),
+        f + ":1:7: error: object 'cup': name: 'mug' does not match the file name (allowed: 'cup')\n" + f +
+            ":2:16: error: object 'cup': roles: table is not allowed (allowed: query, scene)\n" + f +
+            ":3:13: error: object 'cup': dimensions: [0.1, 0.1] is not allowed (allowed: [x, y, z] in metres, each > "
+            "0)\n" +
+            f + ":5:47: error: object 'cup': procedural.colour: unknown key 'colour' (allowed: voxel, color, shape)");
   }
 }
 

@@ -1,0 +1,130 @@
+// Pair poses: drop-to-contact against analytic answers, pair YAML errors, and every shipped pair posed
+// touching its scene object without interpenetration.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/engine/config.h"
+#include "pipeline/engine/runner.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/io/ply.h"
+#include "stages/assets/contact.h"
+#include "stages/assets/csg.h"
+#include "stages/assets/pair_spec.h"
+#include "stages/builtin.h"
+#include "tests/test_util.h"
+
+namespace aff {
+namespace {
+namespace fs = std::filesystem;
+
+Mesh solid(const std::string& yaml, double voxel) {
+  Diagnostics diag;
+  const CsgNode n = parseCsg(parseYaml(yaml, "t.yaml"), "test", diag);
+  diag.throwIfAny();
+  return meshCsg(n, voxel);
+}
+
+TEST(Contact, SphereDropsOntoASlabAtTheGap) {
+  const Mesh slab = solid("{box: {size: [0.4, 0.5, 0.2], center: [0, 0, 0.1]}}", 0.005);  // top at z = 0.2
+  const SceneSdf sdf(slab, 0.003);
+  EXPECT_NEAR(sdf.distance(Vec3d(0, 0, 0.203)), 0.003, 2e-4);
+  EXPECT_NEAR(sdf.distance(Vec3d(0, 0, 0.1)), -sdf.band(), 1e-6);  // deep inside: saturated, negative
+  const Mesh ball = solid("{sphere: {radius: 0.05}}", 0.002);      // centred on the origin
+  const auto offset = dropToContact(sdf, ball.positions, Vec3d(0.1, -0.2, 1.0), 0.001);
+  ASSERT_TRUE(offset);
+  EXPECT_DOUBLE_EQ(offset->x(), 0.1);
+  EXPECT_DOUBLE_EQ(offset->y(), -0.2);
+  double lowest = 1e9;
+  for (const auto& p : ball.positions) lowest = std::min(lowest, double(p.z()) + offset->z());
+  EXPECT_NEAR(lowest, 0.201, 5e-4);
+  EXPECT_NEAR(sdf.minDistance(ball.positions, *offset), 0.001, 1e-5);
+}
+
+TEST(Contact, MissesAndCollisionsAreReported) {
+  const Mesh slab = solid("{box: {size: [0.4, 0.5, 0.2], center: [0, 0, 0.1]}}", 0.005);
+  const SceneSdf sdf(slab, 0.003);
+  const Mesh ball = solid("{sphere: {radius: 0.05}}", 0.002);
+  EXPECT_FALSE(dropToContact(sdf, ball.positions, Vec3d(1.0, 0, 1.0), 0.001));       // nothing below
+  EXPECT_THROW(dropToContact(sdf, ball.positions, Vec3d(0, 0, 0.2), 0.001), Error);  // starts inside
+}
+
+std::string pairError(const std::string& name, const std::string& yaml) {
+  test::TempDir dir;
+  test::writeText(dir / (name + ".yaml"), yaml);
+  try {
+    loadPairSpec(dir / (name + ".yaml"));
+  } catch (const ConfigError& e) {
+    std::string text = e.what();
+    const std::string prefix = (dir / (name + ".yaml")).string();
+    for (auto at = text.find(prefix); at != std::string::npos; at = text.find(prefix))
+      text.replace(at, prefix.size(), "F");
+    return text;
+  }
+  return "(no error)";
+}
+
+TEST(PairSpec, ErrorsNameTheKeyAndWhatIsAllowed) {
+  EXPECT_EQ(
+      pairError("Place-mug", "pair: Place-mug\ncategory: Put\nquery: mug\nscene: wood-table\npose: {anchor: [0, 0]}\n"),
+      "F:2:11: error: pair 'Place-mug': category: 'Put' is not allowed (allowed: Fill, Hang, Place, Ride, Sit)\n"
+      "F:1:7: error: pair 'Place-mug': pair: 'Place-mug' is not named after its category and query object "
+      "(allowed: 'Put-mug')");
+  EXPECT_EQ(
+      pairError("Hang-cap",
+                "pair: Hang-cap\ncategory: Hang\nquery: cap\nscene: hanging-rack\n"
+                "pose: {anchor: [0, 0, 1], target: [0, 0], gapp: 1}\n"),
+      "F:5:43: error: pair 'Hang-cap': pose.gapp: unknown key 'gapp' (allowed: rotate, anchor, target, drop, gap); "
+      "did you mean 'gap'?\n"
+      "F:5:7: error: pair 'Hang-cap': pose: anchor and target must both give a height or neither (got 3 and 2 "
+      "coordinates)");
+  const PairSpec ok = [] {
+    test::TempDir dir;
+    test::writeText(dir / "Fill-cup.yaml",
+                    "pair: Fill-cup\ncategory: Fill\nquery: cup\nscene: sink-with-tap\n"
+                    "pose: {rotate: [0, 0, 90], anchor: [0, 0, 0], target: [0, 0.03, 0.66], gap: 0.002}\n");
+    return loadPairSpec(dir / "Fill-cup.yaml");
+  }();
+  EXPECT_TRUE(ok.pose.heightGiven);
+  EXPECT_EQ(ok.pose.rotateDegrees, Vec3d(0, 0, 90));
+  EXPECT_EQ(ok.pose.gap, 0.002);
+  EXPECT_EQ(ok.tolerance, 0.005);
+}
+
+// The shipped library: all 85 pairs get a training pose that touches without interpenetrating.
+TEST(PairPoses, EveryShippedPairTouchesItsSceneObject) {
+  test::TempDir dir;
+  StageRegistry registry;
+  registerBuiltinStages(registry);
+  const std::string config = "version: 1\nrun: {output: '" + (dir / "out").string() +
+                             "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
+                             AFF_SOURCE_DIR
+                             "/configs/objects'}\n  - tag: pairs\n    type: assets.pairs\n"
+                             "    options: {folder: '" AFF_SOURCE_DIR "/configs/affordances'}\n";
+  Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
+  ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
+  const auto files = listPairFiles(AFF_SOURCE_DIR "/configs/affordances");
+  ASSERT_EQ(files.size(), 85u);
+  for (const auto& f : files) {
+    const auto j = nlohmann::json::parse(readFile(dir / ("out/pairs/" + f.stem().string() + ".json")));
+    EXPECT_LE(j["penetration"].get<double>(), 0.002) << f;
+    EXPECT_LE(j["clearance"].get<double>(), j["tolerance"].get<double>()) << f;
+    Mat4d pose;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) pose(r, c) = j["pose"][r * 4 + c];
+    const Eigen::Matrix3d rotation = pose.topLeftCorner<3, 3>();
+    EXPECT_NEAR((rotation * rotation.transpose() - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-9) << f;
+    if (j["category"] == "Place") {
+      // Resting on the table top (z = 0.74): the query's lowest point sits just above it.
+      const Mesh query = readPly(dir / ("out/objects/" + j["query"].get<std::string>() + ".ply"));
+      double lowest = 1e9;
+      for (const auto& p : query.positions) lowest = std::min(lowest, (pose * p.cast<double>().homogeneous()).z());
+      EXPECT_NEAR(lowest, 0.741, 0.002) << f;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aff
