@@ -46,7 +46,7 @@ void ObjectLibraryStage::process(StageContext& ctx) {
   info(std::to_string(files.size()) + " objects from " + library_);
 
   struct Row {
-    std::string name, licence, attribution, line;
+    std::string name, roles, size, licence, attribution;
   };
   std::vector<Row> rows(files.size());
   Progress progress("[" + tag() + "] objects", files.size());
@@ -54,7 +54,10 @@ void ObjectLibraryStage::process(StageContext& ctx) {
     const std::string name = files[i].stem().string();
     ctx.guard(name, [&] {
       const ObjectSpec spec = loadObjectSpec(files[i]);
-      rows[i] = {name, spec.licence, spec.attribution, ""};
+      char dims[96];
+      std::snprintf(dims, sizeof dims, "%.3f x %.3f x %.3f", spec.dimensions.x(), spec.dimensions.y(),
+                    spec.dimensions.z());
+      rows[i] = {name, joinList(spec.roles), dims, spec.licence, spec.attribution};
       const std::string key = ctx.keyFor(name).file(files[i]).hex();
       const fs::path plyPath = ctx.dir() / (name + ".ply"), jsonPath = ctx.dir() / (name + ".json");
       if (ctx.reuse(name, key)) return;
@@ -97,11 +100,12 @@ void ObjectLibraryStage::process(StageContext& ctx) {
     progress.advance();
   });
 
-  std::string attribution = "# Attribution\n\nModels of the object library built by this run, with their licences.\n\n";
-  attribution += "| object | source | licence | attribution |\n|---|---|---|---|\n";
+  std::string attribution =
+      "# Attribution\n\nThe object library built by this run: source, real size (metres, x y z) and licence.\n\n";
+  attribution += "| object | roles | source | size | licence | attribution |\n|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
     if (!r.name.empty())
-      attribution += "| " + r.name + " | procedural | " + r.licence + " | " +
+      attribution += "| " + r.name + " | " + r.roles + " | procedural | " + r.size + " | " + r.licence + " | " +
                      (r.attribution.empty() ? "-" : r.attribution) + " |\n";
   const fs::path attributionPath = ctx.dir() / "ATTRIBUTION.md";
   writeFileAtomic(attributionPath, attribution);

@@ -76,23 +76,45 @@ void PairPosesStage::process(StageContext& ctx) {
   }
   info(std::to_string(files.size()) + " pairs from " + folder_);
 
-  // Load every object once; scene objects also get a signed distance field.
-  std::map<std::string, std::shared_ptr<Object>> objects;
-  std::map<std::string, std::shared_ptr<SceneSdf>> sdfs;
+  // Keys come from the pair file and the recorded mesh hashes, so unchanged pairs are skipped before
+  // any mesh is loaded or any distance field built.
   std::vector<PairSpec> specs(files.size());
-  std::vector<std::string> problems(files.size());
+  std::vector<std::string> keys(files.size()), problems(files.size());
+  std::vector<bool> todo(files.size(), false);
+  auto meshOf = [&](const std::string& object, const fs::path& file) -> const FileRecord& {
+    const ItemRecord* item = library.item(object);
+    if (!item || !item->ok() || !item->file("mesh"))
+      throw Error(file.string() + ": object '" + object + "' is not in the output of stage '" + library.tag + "'");
+    return *item->file("mesh");
+  };
   for (std::size_t i = 0; i < files.size(); ++i) {
+    const std::string name = files[i].stem().string();
     try {
       specs[i] = loadPairSpec(files[i]);
+      keys[i] = ctx.keyFor(name)
+                    .file(files[i])
+                    .text(meshOf(specs[i].query, files[i]).hash)
+                    .text(meshOf(specs[i].scene, files[i]).hash)
+                    .hex();
+      todo[i] = !ctx.reuse(name, keys[i]);
+    } catch (const std::exception& e) {
+      problems[i] = e.what();
+      todo[i] = true;
+    }
+  }
+  // Load the objects of the pairs to redo; scene objects also get a signed distance field, the
+  // expensive part, built side by side.
+  std::map<std::string, std::shared_ptr<Object>> objects;
+  std::map<std::string, std::shared_ptr<SceneSdf>> sdfs;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (!todo[i] || !problems[i].empty()) continue;
+    try {
       for (const std::string& name : {specs[i].query, specs[i].scene}) {
         if (objects.count(name)) continue;
-        const ItemRecord* item = library.item(name);
-        if (!item || !item->ok() || !item->file("mesh"))
-          throw Error(files[i].string() + ": object '" + name + "' is not in the output of stage '" + library.tag +
-                      "'");
+        const FileRecord& mesh = meshOf(name, files[i]);
         auto object = std::make_shared<Object>();
-        object->mesh = readPly(ctx.resolve(*item->file("mesh")));
-        object->hash = item->file("mesh")->hash;
+        object->mesh = readPly(ctx.resolve(mesh));
+        object->hash = mesh.hash;
         objects[name] = object;
       }
       sdfs[specs[i].scene] = nullptr;
@@ -100,7 +122,6 @@ void PairPosesStage::process(StageContext& ctx) {
       problems[i] = e.what();
     }
   }
-  // The scene objects' distance fields are the expensive part; build them side by side.
   std::vector<std::string> sceneNames;
   for (const auto& [name, sdf] : sdfs) sceneNames.push_back(name);
   tbb::parallel_for(std::size_t(0), sceneNames.size(), [&](std::size_t k) {
@@ -110,13 +131,13 @@ void PairPosesStage::process(StageContext& ctx) {
   Progress progress("[" + tag() + "] pairs", files.size());
   tbb::parallel_for(std::size_t(0), files.size(), [&](std::size_t i) {
     const std::string name = files[i].stem().string();
+    if (!todo[i]) return progress.advance();
     ctx.guard(name, [&] {
       if (!problems[i].empty()) throw Error(problems[i]);
       const PairSpec& spec = specs[i];
       const Object& query = *objects.at(spec.query);
       const Object& scene = *objects.at(spec.scene);
-      const std::string key = ctx.keyFor(name).file(files[i]).text(query.hash).text(scene.hash).hex();
-      if (ctx.reuse(name, key)) return;
+      const std::string& key = keys[i];
       const SceneSdf& sceneSdf = *sdfs.at(spec.scene);
 
       // Rotate, put the anchor over the target, then find the height.
