@@ -2,6 +2,7 @@ add_library(aff_core
   error.cpp
   hash.cpp
   mesh_measures.cpp
+  names.cpp
   types.cpp)
 target_include_directories(aff_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(aff_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::XXHASH)

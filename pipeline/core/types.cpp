@@ -1,6 +1,8 @@
 #include "pipeline/core/types.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <cmath>
 #include <cstdio>
 
 namespace aff {
@@ -18,6 +20,13 @@ void transform(Mesh& mesh, const Mat4d& m) {
       n = t.cast<float>();
     }
   }
+}
+
+Eigen::Matrix3d rotationFromDegrees(const Vec3d& d) {
+  const double k = M_PI / 180.0;
+  return (Eigen::AngleAxisd(d.z() * k, Vec3d::UnitZ()) * Eigen::AngleAxisd(d.y() * k, Vec3d::UnitY()) *
+          Eigen::AngleAxisd(d.x() * k, Vec3d::UnitX()))
+      .toRotationMatrix();
 }
 
 std::string formatBox(const Aabb& box) {

@@ -63,6 +63,9 @@ Aabb boundsOf(const Cloud& cloud) {
   return box;
 }
 
+/// The rotation about X, then Y, then Z by the given angles in degrees (R = Rz * Ry * Rx).
+Eigen::Matrix3d rotationFromDegrees(const Vec3d& degrees);
+
 /// Applies a rigid (or any affine) 4x4 transform to positions and rotates normals accordingly.
 void transform(Mesh& mesh, const Mat4d& m);
 

@@ -1,6 +1,8 @@
 #include "pipeline/engine/config_node.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <memory>
 
 namespace aff {
@@ -64,6 +66,14 @@ std::string ConfigNode::kindName() const {
       return "a map";
   }
   return {};
+}
+
+std::optional<double> ConfigNode::number() const {
+  if (!isScalar() || scalar.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(scalar.c_str(), &end);
+  if (end != scalar.c_str() + scalar.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
 }
 
 namespace {

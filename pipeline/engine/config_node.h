@@ -2,6 +2,7 @@
 // every value keeps where it came from (file:line:col) for error messages.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +45,8 @@ struct ConfigNode {
   std::string describe() const;
   /// "a scalar", "a list", "a map" or "null".
   std::string kindName() const;
+  /// The value of a scalar that is a finite number; nothing otherwise.
+  std::optional<double> number() const;
 };
 
 /// A map entry: the key, where the key is written, and its value.

@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -90,6 +91,17 @@ int removeStaleTemporaries(const fs::path& folder) {
     if (fs::remove(entry.path(), ec)) ++removed;
   }
   return removed;
+}
+
+std::vector<fs::path> listFiles(const fs::path& folder, const std::string& extension, const std::string& what) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw Error(folder.string() + ": " + what + " folder does not exist");
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(folder, ec))
+    if (e.is_regular_file() && e.path().extension() == extension) files.push_back(e.path());
+  if (ec) throw Error(folder.string() + ": cannot list folder: " + ec.message());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 std::string readFile(const fs::path& path) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace aff {
 
@@ -42,6 +43,11 @@ bool isAtomicTempName(const std::string& filename);
 /// Removes temporaries in `folder` (not recursive) left by processes that no longer run (a live
 /// process, such as a parallel shard, may still commit its own); returns how many were removed.
 int removeStaleTemporaries(const std::filesystem::path& folder);
+
+/// The regular files in `folder` whose names end in `extension` (".yaml"), sorted. Throws aff::Error
+/// "<folder>: <what> folder does not exist" when it is missing.
+std::vector<std::filesystem::path> listFiles(const std::filesystem::path& folder, const std::string& extension,
+                                             const std::string& what);
 
 /// Reads a whole file. Throws aff::Error naming the file if it cannot be read.
 std::string readFile(const std::filesystem::path& path);

@@ -1,13 +1,12 @@
 #include "pipeline/io/scannet.h"
 
-#include <fnmatch.h>
-
 #include <algorithm>
 #include <cmath>
 #include <regex>
 #include <sstream>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/names.h"
 #include "pipeline/io/atomic_file.h"
 
 namespace aff {
@@ -33,7 +32,7 @@ std::vector<std::string> findScenes(const fs::path& root, const std::vector<std:
   }
   for (const auto& pattern : patterns) {
     // A plain name is taken as it is, so a missing scene is reported as that scene's failure.
-    if (pattern.find_first_of("*?[") == std::string::npos) {
+    if (!isGlob(pattern)) {
       if (pattern.empty() || pattern == "." || pattern == ".." || pattern.find('/') != std::string::npos)
         throw Error(root.string() + ": '" + pattern + "' is not a scene folder name");
       scenes.push_back(pattern);
@@ -41,7 +40,7 @@ std::vector<std::string> findScenes(const fs::path& root, const std::vector<std:
     }
     bool matched = false;
     for (const auto& f : folders)
-      if (::fnmatch(pattern.c_str(), f.c_str(), 0) == 0) {
+      if (matchesAny(f, {pattern})) {
         matched = true;
         scenes.push_back(f);
       }

@@ -121,14 +121,7 @@ class Parser {
         break;
     }
     if (e.node.find("center")) out.center = vec3(e.node, "center", here, false);
-    if (const ConfigEntry* r = e.node.find("rotate")) {
-      const Vec3d deg = vec3(e.node, "rotate", here, false);
-      (void)r;
-      const double k = M_PI / 180.0;
-      out.rotation = (Eigen::AngleAxisd(deg.z() * k, Vec3d::UnitZ()) * Eigen::AngleAxisd(deg.y() * k, Vec3d::UnitY()) *
-                      Eigen::AngleAxisd(deg.x() * k, Vec3d::UnitX()))
-                         .toRotationMatrix();
-    }
+    if (e.node.find("rotate")) out.rotation = rotationFromDegrees(vec3(e.node, "rotate", here, false));
     return out;
   }
 
@@ -150,13 +143,9 @@ class Parser {
   }
 
   std::optional<double> number(const ConfigNode& n, const std::string& path) {
-    if (n.isScalar()) {
-      char* end = nullptr;
-      const double v = std::strtod(n.scalar.c_str(), &end);
-      if (!n.scalar.empty() && end == n.scalar.c_str() + n.scalar.size() && std::isfinite(v)) return v;
-    }
-    error(n.loc, path, n.describe() + " is not a number");
-    return std::nullopt;
+    const auto v = n.number();
+    if (!v) error(n.loc, path, n.describe() + " is not a number");
+    return v;
   }
 
   double scalarKey(const ConfigNode& map, const std::string& key, const std::string& path, double min, bool strict) {

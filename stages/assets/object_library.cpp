@@ -11,18 +11,6 @@
 namespace aff {
 namespace fs = std::filesystem;
 
-namespace {
-
-std::optional<double> numberOf(const ConfigNode& n) {
-  if (!n.isScalar()) return std::nullopt;
-  char* end = nullptr;
-  const double v = std::strtod(n.scalar.c_str(), &end);
-  if (n.scalar.empty() || end != n.scalar.c_str() + n.scalar.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-}  // namespace
-
 ObjectSpec loadObjectSpec(const fs::path& file) {
   std::string text;
   try {
@@ -79,7 +67,7 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
   if (const ConfigEntry* d = root.find("dimensions")) {
     bool ok = d->node.isSequence() && d->node.items.size() == 3;
     for (std::size_t k = 0; ok && k < 3; ++k) {
-      const auto v = numberOf(d->node.items[k]);
+      const auto v = d->node.items[k].number();
       ok = v && *v > 0;
       if (ok) spec.dimensions[int(k)] = *v;
     }
@@ -100,7 +88,7 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
         diag.error(e.keyLoc,
                    context + ": procedural." + e.key + ": unknown key '" + e.key + "' (allowed: voxel, color, shape)");
     if (const ConfigEntry* v = p.find("voxel")) {
-      const auto x = numberOf(v->node);
+      const auto x = v->node.number();
       if (!x || *x <= 0 || *x > 0.05)
         diag.error(v->node.loc, context + ": procedural.voxel: " + v->node.describe() +
                                     " is not allowed (allowed: a number > 0 and <= 0.05, metres)");
@@ -111,7 +99,7 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
       bool ok = c->node.isSequence() && c->node.items.size() == 3;
       std::array<int, 3> rgb{};
       for (std::size_t k = 0; ok && k < 3; ++k) {
-        const auto v = numberOf(c->node.items[k]);
+        const auto v = c->node.items[k].number();
         ok = v && *v >= 0 && *v <= 255 && *v == std::floor(*v);
         if (ok) rgb[k] = int(*v);
       }
@@ -133,15 +121,7 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
   return spec;
 }
 
-std::vector<fs::path> listObjectFiles(const fs::path& folder) {
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw Error(folder.string() + ": object library folder does not exist");
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(folder))
-    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
+std::vector<fs::path> listObjectFiles(const fs::path& folder) { return listFiles(folder, ".yaml", "object library"); }
 
 void toObjectFrame(Mesh& mesh) {
   const Aabb box = boundsOf(mesh);

@@ -1,6 +1,5 @@
 #include "stages/assets/objects_stage.h"
 
-#include <fnmatch.h>
 #include <tbb/parallel_for.h>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +7,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/mesh_measures.h"
+#include "pipeline/core/names.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/ply.h"
@@ -34,14 +34,10 @@ void ObjectLibraryStage::process(StageContext& ctx) {
   std::vector<fs::path> files;
   for (const auto& f : listObjectFiles(library_)) {
     const std::string name = f.stem().string();
-    if (objects_.empty() || std::any_of(objects_.begin(), objects_.end(), [&](const std::string& p) {
-          return ::fnmatch(p.c_str(), name.c_str(), 0) == 0;
-        }))
-      files.push_back(f);
+    if (matchesAny(name, objects_)) files.push_back(f);
   }
   for (const auto& p : objects_)
-    if (p.find_first_of("*?[") == std::string::npos &&
-        std::none_of(files.begin(), files.end(), [&](const fs::path& f) { return f.stem() == p; }))
+    if (!isGlob(p) && std::none_of(files.begin(), files.end(), [&](const fs::path& f) { return f.stem() == p; }))
       ctx.fail(p, library_ + ": no object file " + p + ".yaml");
   info(std::to_string(files.size()) + " objects from " + library_);
 

@@ -35,13 +35,9 @@ class Reader {
     return e->node.scalar;
   }
   std::optional<double> number(const ConfigNode& n, const std::string& path) {
-    if (n.isScalar()) {
-      char* end = nullptr;
-      const double v = std::strtod(n.scalar.c_str(), &end);
-      if (!n.scalar.empty() && end == n.scalar.c_str() + n.scalar.size() && std::isfinite(v)) return v;
-    }
-    error(n.loc, path, n.describe() + " is not a number");
-    return std::nullopt;
+    const auto v = n.number();
+    if (!v) error(n.loc, path, n.describe() + " is not a number");
+    return v;
   }
   /// [x, y] or [x, y, z]; returns the number of values read (0 on error).
   int point(const ConfigNode& n, const std::string& path, Vec3d& out) {
@@ -159,14 +155,6 @@ PairSpec loadPairSpec(const fs::path& file) {
   return spec;
 }
 
-std::vector<fs::path> listPairFiles(const fs::path& folder) {
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw Error(folder.string() + ": pair folder does not exist");
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(folder))
-    if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
+std::vector<fs::path> listPairFiles(const fs::path& folder) { return listFiles(folder, ".yaml", "pair"); }
 
 }  // namespace aff

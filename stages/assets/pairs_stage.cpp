@@ -1,6 +1,5 @@
 #include "stages/assets/pairs_stage.h"
 
-#include <fnmatch.h>
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Geometry>
@@ -10,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/names.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/ply.h"
@@ -20,13 +20,6 @@ namespace aff {
 namespace fs = std::filesystem;
 
 namespace {
-
-Eigen::Matrix3d rotationOf(const Vec3d& degrees) {
-  const double k = M_PI / 180.0;
-  return (Eigen::AngleAxisd(degrees.z() * k, Vec3d::UnitZ()) * Eigen::AngleAxisd(degrees.y() * k, Vec3d::UnitY()) *
-          Eigen::AngleAxisd(degrees.x() * k, Vec3d::UnitX()))
-      .toRotationMatrix();
-}
 
 // Every n-th point, for the drop search; the final checks use all of them.
 std::vector<Vec3f> subsample(const std::vector<Vec3f>& points, std::size_t max) {
@@ -70,9 +63,7 @@ void PairPosesStage::process(StageContext& ctx) {
   std::vector<fs::path> files;
   for (const auto& f : listPairFiles(folder_)) {
     const std::string name = f.stem().string();
-    if (pairs_.empty() || std::any_of(pairs_.begin(), pairs_.end(),
-                                      [&](const std::string& p) { return ::fnmatch(p.c_str(), name.c_str(), 0) == 0; }))
-      files.push_back(f);
+    if (matchesAny(name, pairs_)) files.push_back(f);
   }
   info(std::to_string(files.size()) + " pairs from " + folder_);
 
@@ -141,7 +132,7 @@ void PairPosesStage::process(StageContext& ctx) {
       const SceneSdf& sceneSdf = *sdfs.at(spec.scene);
 
       // Rotate, put the anchor over the target, then find the height.
-      const Eigen::Matrix3d rotation = rotationOf(spec.pose.rotateDegrees);
+      const Eigen::Matrix3d rotation = rotationFromDegrees(spec.pose.rotateDegrees);
       std::vector<Vec3f> rotated;
       rotated.reserve(query.mesh.positions.size());
       for (const auto& p : query.mesh.positions) rotated.push_back((rotation * p.cast<double>()).cast<float>());

@@ -1,10 +1,9 @@
 #include "stages/readers/scannet_reader.h"
 
-#include <fnmatch.h>
-
 #include <nlohmann/json.hpp>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/names.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/ply.h"
@@ -79,10 +78,7 @@ void ScanNetReader::process(StageContext& ctx) {
     for (const auto& input : ctx.inputs())
       for (const auto& item : input.items) {
         if (!item.ok()) continue;
-        if (!scenes_.empty() && std::none_of(scenes_.begin(), scenes_.end(), [&](const std::string& p) {
-              return ::fnmatch(p.c_str(), item.name.c_str(), 0) == 0;
-            }))
-          continue;
+        if (!matchesAny(item.name, scenes_)) continue;
         const FileRecord* mesh = item.file(role);
         if (!mesh) {
           ctx.fail(item.name, "input '" + input.tag + "' has no " + role + " file for this scene");
@@ -101,8 +97,7 @@ void ScanNetReader::process(StageContext& ctx) {
         sources.push_back(std::move(s));
       }
     for (const auto& p : scenes_)
-      if (std::none_of(sources.begin(), sources.end(),
-                       [&](const Source& s) { return ::fnmatch(p.c_str(), s.scene.c_str(), 0) == 0; }))
+      if (std::none_of(sources.begin(), sources.end(), [&](const Source& s) { return matchesAny(s.scene, {p}); }))
         ctx.fail(p, "scenes: '" + p + "' matches no scene of the input stage");
   }
   const std::vector<Source> mine = ctx.shardOf(std::move(sources));
