@@ -93,6 +93,28 @@ TEST(PairSpec, ErrorsNameTheKeyAndWhatIsAllowed) {
   EXPECT_EQ(ok.tolerance, 0.005);
 }
 
+// Objects and poses are byte-identical at any thread count.
+TEST(PairPoses, SameBytesAtAnyThreadCount) {
+  test::TempDir dir;
+  StageRegistry registry;
+  registerBuiltinStages(registry);
+  auto run = [&](const std::string& out, int threads) {
+    const std::string config = "version: 1\nrun: {output: '" + (dir / out).string() +
+                               "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
+                               AFF_SOURCE_DIR "/configs/objects', objects: [mug, coat-hanger, wood-table, hanging-rack]}\n"
+                               "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" AFF_SOURCE_DIR
+                               "/configs/affordances', pairs: [Place-mug, Hang-coat-hanger]}\n";
+    Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
+    RunOptions options;
+    options.threads = threads;
+    return runPlan(plan, options);
+  };
+  ASSERT_EQ(run("one", 1), kExitOk);
+  ASSERT_EQ(run("two", 2), kExitOk);
+  EXPECT_EQ(readFile(dir / "one/manifest.json"), readFile(dir / "two/manifest.json"));  // holds every file's hash
+  EXPECT_EQ(readFile(dir / "one/pairs/Hang-coat-hanger.json"), readFile(dir / "two/pairs/Hang-coat-hanger.json"));
+}
+
 // The shipped library: all 85 pairs get a training pose that touches without interpenetrating.
 TEST(PairPoses, EveryShippedPairTouchesItsSceneObject) {
   test::TempDir dir;
