@@ -16,8 +16,10 @@ struct SceneSdf::Grid {
   openvdb::FloatGrid::Ptr grid;
 };
 
-SceneSdf::SceneSdf(const Mesh& mesh, double voxel, double halfWidth)
-    : grid_(std::make_unique<Grid>()), voxel_(voxel), band_(voxel * halfWidth), bounds_(boundsOf(mesh)) {
+SceneSdf::SceneSdf(const Mesh& mesh, double voxel, double reach)
+    : grid_(std::make_unique<Grid>()), voxel_(voxel), bounds_(boundsOf(mesh)) {
+  const double halfWidth = std::max(4.0, std::ceil(reach / voxel) + 1.0);
+  band_ = voxel * halfWidth;
   initializeVdb();
   std::vector<openvdb::Vec3s> points;
   points.reserve(mesh.positions.size());
@@ -57,16 +59,20 @@ std::optional<Vec3d> dropToContact(const SceneSdf& scene, const std::vector<Vec3
   if (startDistance <= gap)
     throw Error("the start position already touches the scene object (distance " + std::to_string(startDistance) +
                 " m, gap " + std::to_string(gap) + " m)");
-  // The band is several voxels wide, so steps of half a voxel cannot jump over a surface.
+  if (gap >= scene.band()) throw Error("the gap is wider than the distance field's band");
   const double step = scene.voxel() * 0.5;
   double lowest = std::numeric_limits<double>::infinity();
   for (const auto& p : points) lowest = std::min(lowest, double(p.z()));
   const double floorZ = scene.bounds().min.z() - scene.band();
+  // Sphere tracing: the field never overstates the distance by more than its interpolation error, so
+  // moving by most of the current distance cannot pass through a surface; half a voxel at least.
   Vec3d free = start, offset = start;
+  double distance = startDistance;
   while (true) {
-    offset.z() -= step;
+    offset.z() -= std::max(step, 0.8 * (distance - gap));
     if (lowest + offset.z() < floorZ - scene.band()) return std::nullopt;  // fell past the bottom untouched
-    if (scene.minDistance(points, offset) <= gap) break;
+    distance = scene.minDistance(points, offset);
+    if (distance <= gap) break;
     free = offset;
   }
   Vec3d touching = offset;

@@ -15,14 +15,17 @@ namespace aff {
 /// the band the magnitude saturates at band() with the correct sign.
 class SceneSdf {
  public:
-  /// `voxel` is the grid resolution in metres; the band is `halfWidth` voxels on each side.
-  SceneSdf(const Mesh& mesh, double voxel, double halfWidth = 4.0);
+  /// `voxel` is the grid resolution in metres; the band reaches `reach` metres (at least 4 voxels) on
+  /// each side of the surface: distances beyond it read as band().
+  SceneSdf(const Mesh& mesh, double voxel, double reach = 0.0);
   ~SceneSdf();
   SceneSdf(const SceneSdf&) = delete;
   SceneSdf& operator=(const SceneSdf&) = delete;
 
   /// Trilinear distance at `p`. Thread-safe.
   double distance(const Vec3d& p) const;
+  /// True if `d`, a value read from this field, is a real distance rather than "beyond the band".
+  bool inBand(double d) const { return std::abs(d) < band_ * (1 - 1e-6); }
   /// The smallest distance over `points` shifted by `offset`.
   double minDistance(const std::vector<Vec3f>& points, const Vec3d& offset = Vec3d::Zero()) const;
   double voxel() const { return voxel_; }

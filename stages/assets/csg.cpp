@@ -90,7 +90,7 @@ class Parser {
       case Kind::Box:
         out.size = vec3(e.node, "size", here, true);
         out.radius = e.node.find("round") ? nonNegative(e.node, "round", here) : 0.0;
-        if (out.radius * 2 > out.size.minCoeff())
+        if (e.node.find("round") && out.size.minCoeff() > 0 && out.radius * 2 > out.size.minCoeff())
           error(e.node.find("round")->node.loc, here + ".round", "rounding is larger than half the smallest side");
         break;
       case Kind::Cylinder:

@@ -21,6 +21,12 @@ Mesh meshCsg(const CsgNode& solid, double voxel) {
   const Aabb box = solid.bounds();
   if (box.empty()) throw Error("the CSG solid is empty (its bounds are empty)");
   const double band = 3.0 * voxel;
+  // Check the extent in doubles before anything becomes an int (garbage sizes would overflow).
+  const Vec3d cells = box.size() / voxel;
+  if (!box.min.allFinite() || !box.max.allFinite() || cells.maxCoeff() > 20000 || cells.prod() > 4e8)
+    throw Error("the CSG solid spans " + std::to_string(box.size().x()) + " x " + std::to_string(box.size().y()) +
+                " x " + std::to_string(box.size().z()) + " m, too many voxels of " + std::to_string(voxel) +
+                " m (check the units: metres)");
   const openvdb::Coord lo(int(std::floor(box.min.x() / voxel)) - 4, int(std::floor(box.min.y() / voxel)) - 4,
                           int(std::floor(box.min.z() / voxel)) - 4);
   const openvdb::Coord hi(int(std::ceil(box.max.x() / voxel)) + 4, int(std::ceil(box.max.y() / voxel)) + 4,

@@ -7,6 +7,7 @@
 #include "pipeline/core/error.h"
 #include "pipeline/engine/config.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/obj.h"
 
 namespace aff {
 namespace fs = std::filesystem;
@@ -28,8 +29,8 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
     diag.error(root.loc, context + ": the file is " + root.kindName() + ", not a map");
     diag.throwIfAny();
   }
-  const std::vector<std::string> allowed = {"name",    "roles",       "description", "dimensions",
-                                            "licence", "attribution", "procedural"};
+  const std::vector<std::string> allowed = {"real",       "name",    "roles",       "description",
+                                            "dimensions", "licence", "attribution", "procedural"};
   for (const auto& e : root.entries)
     if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end()) {
       const std::string near = closestMatch(e.key, allowed);
@@ -89,9 +90,9 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
                    context + ": procedural." + e.key + ": unknown key '" + e.key + "' (allowed: voxel, color, shape)");
     if (const ConfigEntry* v = p.find("voxel")) {
       const auto x = v->node.number();
-      if (!x || *x <= 0 || *x > 0.05)
+      if (!x || *x < 0.0001 || *x > 0.05)
         diag.error(v->node.loc, context + ": procedural.voxel: " + v->node.describe() +
-                                    " is not allowed (allowed: a number > 0 and <= 0.05, metres)");
+                                    " is not allowed (allowed: a number >= 0.0001 and <= 0.05, metres)");
       else
         spec.voxel = *x;
     }
@@ -114,6 +115,50 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
     else
       diag.error(p.loc, context + ": procedural.shape: required key is missing (allowed: a CSG node)");
   }
+  if (const ConfigEntry* real = root.find("real")) {
+    const ConfigNode& r = real->node;
+    const std::vector<std::string> keys = {"package", "archive", "path", "up", "rotation", "licence", "creator"};
+    if (!r.isMap()) {
+      diag.error(r.loc, context + ": real: " + r.describe() + " is not a map (allowed: {" + joinList(keys) + "})");
+    } else {
+      RealModel m;
+      for (const auto& e : r.entries) {
+        if (std::find(keys.begin(), keys.end(), e.key) == keys.end()) {
+          diag.error(e.keyLoc,
+                     context + ": real." + e.key + ": unknown key '" + e.key + "' (allowed: " + joinList(keys) + ")");
+          continue;
+        }
+        if (e.key == "rotation") {
+          bool ok = e.node.isSequence() && e.node.items.size() == 9;
+          for (std::size_t k = 0; ok && k < 9; ++k) {
+            const auto v = e.node.items[k].number();
+            ok = v.has_value();
+            if (ok) m.rotation(int(k / 3), int(k % 3)) = *v;
+          }
+          if (!ok)
+            diag.error(e.node.loc, context + ": real.rotation: " + e.node.describe() +
+                                       " is not allowed (allowed: 9 numbers, a row-major 3x3 rotation)");
+          continue;
+        }
+        if (!e.node.isScalar()) {
+          diag.error(e.node.loc, context + ": real." + e.key + ": " + e.node.describe() + " is not a string");
+          continue;
+        }
+        std::string* field = e.key == "package"   ? &m.package
+                             : e.key == "archive" ? &m.archive
+                             : e.key == "path"    ? &m.path
+                             : e.key == "up"      ? &m.up
+                             : e.key == "licence" ? &m.licence
+                                                  : &m.creator;
+        *field = e.node.scalar;
+      }
+      if (m.path.empty()) diag.error(r.loc, context + ": real.path: required key is missing");
+      if (m.licence.empty()) diag.error(r.loc, context + ": real.licence: required key is missing");
+      if (m.up != "y" && m.up != "z")
+        diag.error(r.find("up")->node.loc, context + ": real.up: '" + m.up + "' is not allowed (allowed: y, z)");
+      spec.real = m;
+    }
+  }
   // Default resolution: about 150 voxels across the largest side, at most 1 cm.
   if (spec.voxel == 0 && spec.dimensions.maxCoeff() > 0)
     spec.voxel = std::min(0.01, spec.dimensions.maxCoeff() / 150.0);
@@ -129,6 +174,33 @@ void toObjectFrame(Mesh& mesh) {
   const Vec3f shift(float(-(box.min.x() + box.max.x()) / 2), float(-(box.min.y() + box.max.y()) / 2),
                     float(-box.min.z()));
   for (auto& p : mesh.positions) p += shift;
+}
+
+fs::path realModelFile(const RealModel& real, const fs::path& cache) {
+  if (real.archive.empty()) return real.path;
+  return cache / fs::path(real.archive).stem() / real.path;
+}
+
+Mesh buildReal(const ObjectSpec& spec, const fs::path& cache) {
+  if (!spec.real) throw Error(spec.file + ": object '" + spec.name + "' has no real model");
+  const RealModel& real = *spec.real;
+  const fs::path file = realModelFile(real, cache);
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec))
+    throw Error(file.string() + ": real model of '" + spec.name + "' is not installed (from package " +
+                (real.package.empty() ? std::string("?") : real.package) + "; run scripts/fetch-models.sh)");
+  Mesh mesh = readObj(file);
+  // Y-up models face +Z; turning them +Z up is a rotation of +90 degrees about X.
+  const Eigen::Matrix3d up = real.up == "y" ? rotationFromDegrees(Vec3d(90, 0, 0)) : Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d r = up * real.rotation;
+  for (auto& p : mesh.positions) p = (r * p.cast<double>()).cast<float>();
+  const Vec3d size = boundsOf(mesh).size();
+  if ((size.array() <= 0).any()) throw Error(file.string() + ": the model is flat along an axis; cannot scale it");
+  const Vec3d scale = spec.dimensions.cwiseQuotient(size);
+  for (auto& p : mesh.positions) p = p.cast<double>().cwiseProduct(scale).cast<float>();
+  toObjectFrame(mesh);
+  mesh.colors.assign(mesh.positions.size(), spec.color);
+  return mesh;
 }
 
 Mesh buildProcedural(const ObjectSpec& spec) {

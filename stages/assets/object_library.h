@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,18 @@
 #include "stages/assets/csg.h"
 
 namespace aff {
+
+/// A real CAD model installed from a Debian package: an OBJ file, either on disk or inside a ZIP
+/// archive (Sweet Home 3D's .sh3f) that scripts/fetch-models.sh extracts into the model cache.
+struct RealModel {
+  std::string package;                                     // the Debian package that ships it
+  std::string archive;                                     // the .sh3f archive, or empty for a plain file
+  std::string path;                                        // inside the archive, or the absolute path of the OBJ
+  std::string up = "y";                                    // the model's up axis: y (Sweet Home 3D, MuJoCo) or z
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // the catalogue's modelRotation, applied first
+  std::string licence;
+  std::string creator;
+};
 
 struct ObjectSpec {
   std::string file;                // the YAML it came from
@@ -23,6 +36,7 @@ struct ObjectSpec {
   CsgNode shape;     // the procedural model
   double voxel = 0;  // meshing resolution in metres
   Rgba8 color{200, 200, 200, 255};
+  std::optional<RealModel> real;  // a real model, when one was found
 };
 
 /// Loads and checks one object YAML. Throws ConfigError listing every problem with file:line:col.
@@ -33,6 +47,15 @@ std::vector<std::filesystem::path> listObjectFiles(const std::filesystem::path& 
 
 /// Meshes the procedural model in the object frame, coloured. Throws aff::Error naming the object.
 Mesh buildProcedural(const ObjectSpec& spec);
+
+/// Where the OBJ of `real` is: `<cache>/<archive name without .sh3f>/<path>` for archived models,
+/// `path` itself for plain files.
+std::filesystem::path realModelFile(const RealModel& real, const std::filesystem::path& cache);
+
+/// Reads the real model, turns it +Z up, stretches its bounding box to the object's `dimensions`
+/// (CAD units are arbitrary; the catalogue gives real sizes) and moves it into the object frame.
+/// Throws aff::Error naming the file when it is missing or unreadable.
+Mesh buildReal(const ObjectSpec& spec, const std::filesystem::path& cache);
 
 /// Moves a mesh into the object frame: bounding box centred on x = y = 0, bottom at z = 0.
 void toObjectFrame(Mesh& mesh);

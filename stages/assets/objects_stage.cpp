@@ -23,11 +23,17 @@ StageInfo ObjectLibraryStage::registration() {
 
 void ObjectLibraryStage::declareOptions(OptionTable& o) {
   o.add("library", &library_, "configs/objects", "Folder of object YAMLs, one per object.").nonEmpty();
-  o.add("objects", &objects_, {}, "Object names or shell globs (mug, coat-*); empty: every object in the library.");
+  o.add("objects", &objects_, {}, "Object names or shell globs (mug, coat-*); empty: every object in the library.")
+      .selectsItems();
   o.add("size_tolerance", &sizeTolerance_, 0.05,
         "Largest allowed relative difference between a built object's bounding box and its `dimensions`.")
       .greaterThan(0)
       .atMost(1);
+  o.add("source", &source_, "procedural",
+        "Which model of each object: procedural (the CSG model), real (the CAD model from a Debian package where "
+        "the object lists one, procedural otherwise) or auto (real where installed, procedural otherwise).")
+      .oneOf({"procedural", "real", "auto"});
+  o.add("models", &models_, ".cache/models", "Folder that scripts/fetch-models.sh extracts archived real models into.");
 }
 
 void ObjectLibraryStage::process(StageContext& ctx) {
@@ -42,7 +48,7 @@ void ObjectLibraryStage::process(StageContext& ctx) {
   info(std::to_string(files.size()) + " objects from " + library_);
 
   struct Row {
-    std::string name, roles, size, licence, attribution;
+    std::string name, roles, source, size, licence, attribution;
   };
   std::vector<Row> rows(files.size());
   Progress progress("[" + tag() + "] objects", files.size());
@@ -53,11 +59,24 @@ void ObjectLibraryStage::process(StageContext& ctx) {
       char dims[96];
       std::snprintf(dims, sizeof dims, "%.3f x %.3f x %.3f", spec.dimensions.x(), spec.dimensions.y(),
                     spec.dimensions.z());
-      rows[i] = {name, joinList(spec.roles), dims, spec.licence, spec.attribution};
-      const std::string key = ctx.keyFor(name).file(files[i]).hex();
+      // Which model: the real one where asked for and available, the procedural one otherwise.
+      const fs::path realFile = spec.real ? realModelFile(*spec.real, models_) : fs::path();
+      std::error_code ec;
+      const bool installed = spec.real && fs::is_regular_file(realFile, ec);
+      const bool useReal = spec.real && (source_ == "real" || (source_ == "auto" && installed));
+      if (source_ == "auto" && spec.real && !installed)
+        info(name + ": real model " + realFile.string() + " is not installed; using the procedural model");
+      const std::string licence = useReal ? spec.real->licence : spec.licence;
+      const std::string credit = useReal ? spec.real->creator : spec.attribution;
+      rows[i] = {
+          name,  joinList(spec.roles), useReal ? "real (" + spec.real->package + ")" : "procedural", dims, licence,
+          credit};
+      Hasher key = ctx.keyFor(name);
+      key.file(files[i]).text(useReal ? "real" : "procedural");
+      if (useReal && installed) key.file(realFile);
       const fs::path plyPath = ctx.dir() / (name + ".ply"), jsonPath = ctx.dir() / (name + ".json");
-      if (ctx.reuse(name, key)) return;
-      const Mesh mesh = buildProcedural(spec);
+      if (ctx.reuse(name, key.hex())) return;
+      const Mesh mesh = useReal ? buildReal(spec, models_) : buildProcedural(spec);
       const MeshMeasures m = measure(mesh);
       const Vec3d size = boundsOf(mesh).size();
       const Vec3d deviation = (size - spec.dimensions).cwiseQuotient(spec.dimensions);
@@ -73,10 +92,11 @@ void ObjectLibraryStage::process(StageContext& ctx) {
       const nlohmann::json summary = {{"name", name},
                                       {"roles", spec.roles},
                                       {"description", spec.description},
-                                      {"source", "procedural"},
-                                      {"source_file", files[i].generic_string()},
-                                      {"licence", spec.licence},
-                                      {"attribution", spec.attribution},
+                                      {"source", useReal ? "real" : "procedural"},
+                                      {"source_file", useReal ? realFile.generic_string() : files[i].generic_string()},
+                                      {"package", useReal ? spec.real->package : ""},
+                                      {"licence", licence},
+                                      {"attribution", credit},
                                       {"dimensions", {spec.dimensions.x(), spec.dimensions.y(), spec.dimensions.z()}},
                                       {"size", {size.x(), size.y(), size.z()}},
                                       {"voxel", spec.voxel},
@@ -87,10 +107,11 @@ void ObjectLibraryStage::process(StageContext& ctx) {
                                       {"closed", m.closed()},
                                       {"boundary_edges", m.boundaryEdges}};
       writeFileAtomic(jsonPath, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-      ctx.done(name, key, {{"mesh", plyPath}, {"summary", jsonPath}});
-      char line[256];
-      std::snprintf(line, sizeof line, "%s: procedural, %.3f x %.3f x %.3f m, %.2f l, %s, %s", name.c_str(), size.x(),
-                    size.y(), size.z(), m.volume * 1000, m.closed() ? "closed" : "open", spec.licence.c_str());
+      ctx.done(name, key.hex(), {{"mesh", plyPath}, {"summary", jsonPath}});
+      char line[320];
+      std::snprintf(line, sizeof line, "%s: %s, %.3f x %.3f x %.3f m, %.2f l, %s, %s", name.c_str(),
+                    useReal ? "real" : "procedural", size.x(), size.y(), size.z(), m.volume * 1000,
+                    m.closed() ? "closed" : (std::to_string(m.boundaryEdges) + " open edges").c_str(), licence.c_str());
       info(line);
     });
     progress.advance();
@@ -101,7 +122,7 @@ void ObjectLibraryStage::process(StageContext& ctx) {
   attribution += "| object | roles | source | size | licence | attribution |\n|---|---|---|---|---|---|\n";
   for (const auto& r : rows)
     if (!r.name.empty())
-      attribution += "| " + r.name + " | " + r.roles + " | procedural | " + r.size + " | " + r.licence + " | " +
+      attribution += "| " + r.name + " | " + r.roles + " | " + r.source + " | " + r.size + " | " + r.licence + " | " +
                      (r.attribution.empty() ? "-" : r.attribution) + " |\n";
   const fs::path attributionPath = ctx.dir() / "ATTRIBUTION.md";
   writeFileAtomic(attributionPath, attribution);

@@ -22,6 +22,8 @@ class ObjectLibraryStage : public Stage {
   std::string library_;               // folder of object YAMLs
   std::vector<std::string> objects_;  // names or globs; empty = all
   double sizeTolerance_ = 0.05;       // allowed relative deviation of the built size from `dimensions`
+  std::string source_;                // procedural, real or auto
+  std::string models_;                // cache of extracted real models
 };
 
 }  // namespace aff

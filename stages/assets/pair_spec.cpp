@@ -40,12 +40,19 @@ class Reader {
     return v;
   }
   /// [x, y] or [x, y, z]; returns the number of values read (0 on error).
-  int point(const ConfigNode& n, const std::string& path, Vec3d& out) {
+  int point(const ConfigNode& n, const std::string& path, Vec3d& out, double limit = 10.0) {
     if (!n.isSequence() || n.items.size() < 2 || n.items.size() > 3) {
       error(n.loc, path, n.describe() + " is not allowed (allowed: [x, y] or [x, y, z] in metres)");
       return 0;
     }
-    for (std::size_t k = 0; k < n.items.size(); ++k) out[int(k)] = number(n.items[k], path).value_or(0);
+    for (std::size_t k = 0; k < n.items.size(); ++k) {
+      out[int(k)] = number(n.items[k], path).value_or(0);
+      if (std::abs(out[int(k)]) > limit)
+        error(n.items[k].loc, path,
+              n.items[k].describe() + (limit == 10.0
+                                           ? " is out of range (allowed: coordinates within 10 m; metres, not mm)"
+                                           : " is out of range (allowed: angles within 360 degrees)"));
+    }
     return int(n.items.size());
   }
   void error(const SourceLoc& loc, const std::string& path, const std::string& message) {
@@ -103,7 +110,7 @@ PairSpec loadPairSpec(const fs::path& file) {
         target = *v;
     }
   };
-  positive("tolerance", spec.tolerance, 0.1);
+  positive("tolerance", spec.tolerance, 0.02);
   positive("max_penetration", spec.maxPenetration, 0.01);
   if (const ConfigEntry* e = root.find("reference")) {
     Vec3d p = Vec3d::Zero();
@@ -122,7 +129,7 @@ PairSpec loadPairSpec(const fs::path& file) {
     r.keys(p, "pose.", {"rotate", "anchor", "target", "drop", "gap"});
     PoseRecipe& recipe = spec.pose;
     if (const ConfigEntry* e = p.find("rotate")) {
-      if (r.point(e->node, "pose.rotate", recipe.rotateDegrees) != 3 && e->node.isSequence() &&
+      if (r.point(e->node, "pose.rotate", recipe.rotateDegrees, 360.0) != 3 && e->node.isSequence() &&
           e->node.items.size() == 2)
         r.error(e->node.loc, "pose.rotate", "needs three angles (allowed: [about X, about Y, about Z] in degrees)");
     }
@@ -144,9 +151,9 @@ PairSpec loadPairSpec(const fs::path& file) {
       r.error(p.loc, "pose", "without drop, anchor and target must give heights (allowed: [x, y, z] for both)");
     if (const ConfigEntry* e = p.find("gap")) {
       const auto v = r.number(e->node, "pose.gap");
-      if (v && (*v < 0 || *v > 0.05))
+      if (v && (*v < 0 || *v > 0.01))
         r.error(e->node.loc, "pose.gap",
-                e->node.describe() + " is out of range (allowed: a number >= 0 and <= 0.05, metres)");
+                e->node.describe() + " is out of range (allowed: a number >= 0 and <= 0.01, metres)");
       else if (v)
         recipe.gap = *v;
     }

@@ -35,6 +35,12 @@ struct Object {
   std::string hash;
 };
 
+// How far a distance field must see for a pair's checks: beyond its tolerance, gap and allowed
+// penetration (plus interpolation margin), so that no check reads a saturated value.
+double reachFor(const PairSpec& spec, double voxel) {
+  return std::max({spec.tolerance, 2 * spec.pose.gap, spec.maxPenetration}) + 2 * voxel;
+}
+
 }  // namespace
 
 StageInfo PairPosesStage::registration() {
@@ -115,9 +121,25 @@ void PairPosesStage::process(StageContext& ctx) {
   }
   std::vector<std::string> sceneNames;
   for (const auto& [name, sdf] : sdfs) sceneNames.push_back(name);
+  std::vector<std::shared_ptr<SceneSdf>> built(sceneNames.size());
+  std::vector<double> reach(sceneNames.size(), 0.0);
+  for (std::size_t i = 0; i < files.size(); ++i)
+    for (std::size_t k = 0; k < sceneNames.size(); ++k)
+      if (todo[i] && problems[i].empty() && specs[i].scene == sceneNames[k])
+        reach[k] = std::max(reach[k], reachFor(specs[i], voxel_));
+  std::vector<std::string> buildErrors(sceneNames.size());
   tbb::parallel_for(std::size_t(0), sceneNames.size(), [&](std::size_t k) {
-    sdfs[sceneNames[k]] = std::make_shared<SceneSdf>(objects.at(sceneNames[k])->mesh, voxel_);
+    try {
+      built[k] = std::make_shared<SceneSdf>(objects.at(sceneNames[k])->mesh, voxel_, reach[k]);
+    } catch (const std::exception& e) {
+      buildErrors[k] = "distance field of '" + sceneNames[k] + "': " + e.what();
+    }
   });
+  for (std::size_t k = 0; k < sceneNames.size(); ++k) sdfs[sceneNames[k]] = built[k];
+  for (std::size_t i = 0; i < files.size(); ++i)
+    for (std::size_t k = 0; k < sceneNames.size(); ++k)
+      if (todo[i] && problems[i].empty() && specs[i].scene == sceneNames[k] && !buildErrors[k].empty())
+        problems[i] = buildErrors[k];
 
   Progress progress("[" + tag() + "] pairs", files.size());
   tbb::parallel_for(std::size_t(0), files.size(), [&](std::size_t i) {
@@ -159,16 +181,23 @@ void PairPosesStage::process(StageContext& ctx) {
       // query's own field; only scene vertices within reach of the query are tested.
       const double queryVoxel = std::min(voxel_, boundsOf(posedQuery).size().minCoeff() / 8);
       Aabb reach = boundsOf(posedQuery);
-      reach.min.array() -= spec.tolerance + 4 * queryVoxel;
-      reach.max.array() += spec.tolerance + 4 * queryVoxel;
+      const double queryReach = reachFor(spec, queryVoxel);
+      reach.min.array() -= queryReach;
+      reach.max.array() += queryReach;
       std::vector<Vec3f> nearby;
       for (const auto& p : scene.mesh.positions)
         if ((p.cast<double>().array() >= reach.min.array()).all() &&
             (p.cast<double>().array() <= reach.max.array()).all())
           nearby.push_back(p);
-      const double sceneToQuery = nearby.empty() ? std::numeric_limits<double>::infinity()
-                                                 : SceneSdf(posedQuery, queryVoxel).minDistance(nearby);
-      const double clearance = std::min(queryToScene, sceneToQuery);
+      double sceneToQuery = std::numeric_limits<double>::infinity();
+      if (!nearby.empty()) {
+        const SceneSdf querySdf(posedQuery, queryVoxel, queryReach);
+        sceneToQuery = querySdf.minDistance(nearby);
+        if (!querySdf.inBand(sceneToQuery)) sceneToQuery = std::numeric_limits<double>::infinity();
+      }
+      // A value at the edge of the band only says "at least this far".
+      const double clearance = std::min(
+          sceneSdf.inBand(queryToScene) ? queryToScene : std::numeric_limits<double>::infinity(), sceneToQuery);
       const double penetration = std::max(0.0, -clearance);
       char measured[160];
       std::snprintf(measured, sizeof measured, "clearance %.2f mm, penetration %.2f mm", clearance * 1000,

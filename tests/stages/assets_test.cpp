@@ -46,6 +46,21 @@ TEST(Csg, PrimitiveDistancesAreExact) {
   const CsgNode cone = csg("{cone: {radius_bottom: 1, radius_top: 0, height: 2}}");
   EXPECT_NEAR(cone.distance(Vec3d(0, 0, -2)), 1.0, 1e-12);
   EXPECT_LT(cone.distance(Vec3d(0, 0, 0)), 0.0);
+  // The slanted side of a cone, from both ends: the nearest point of the side line is inside the segment.
+  EXPECT_NEAR(cone.distance(Vec3d(1, 0, 1)), std::sqrt(0.8), 1e-12);
+  const CsgNode inverted = csg("{cone: {radius_bottom: 0, radius_top: 1, height: 2}}");
+  EXPECT_NEAR(inverted.distance(Vec3d(0, 1, -1)), std::sqrt(0.8), 1e-12);
+  const CsgNode ellipsoid = csg("{ellipsoid: {radii: [0.3, 0.2, 0.1]}}");
+  EXPECT_NEAR(ellipsoid.distance(Vec3d(0.3, 0, 0)), 0.0, 1e-12);
+  EXPECT_NEAR(ellipsoid.distance(Vec3d(0, 0, 0.1)), 0.0, 1e-12);
+  const CsgNode rounded = csg("{box: {size: [1, 1, 1], round: 0.1}}");
+  EXPECT_NEAR(rounded.distance(Vec3d(1, 1, 0)), std::sqrt(2 * 0.6 * 0.6) - 0.1, 1e-12);
+  const CsgNode both = csg("{intersection: [{sphere: {radius: 1}}, {box: {size: [4, 4, 1]}}]}");
+  EXPECT_NEAR(both.distance(Vec3d(0, 0, 0.9)), 0.4, 1e-12);
+  const Aabb turned = csg("{box: {size: [0.1, 0.02, 0.04], rotate: [0, 0, 90]}}").bounds();
+  EXPECT_NEAR(turned.max.x(), 0.01, 1e-12);
+  EXPECT_NEAR(turned.max.y(), 0.05, 1e-12);
+  EXPECT_NEAR(turned.max.z(), 0.02, 1e-12);
   const CsgNode ring = csg("{difference: [{sphere: {radius: 2}}, {sphere: {radius: 1}}]}");
   EXPECT_NEAR(ring.distance(Vec3d(0, 0, 0)), 1.0, 1e-12);
   EXPECT_NEAR(ring.distance(Vec3d(1.5, 0, 0)), -0.5, 1e-12);
@@ -62,6 +77,9 @@ TEST(Csg, MeshesHaveTheAnalyticVolumeAndAreClosed) {
       {"{box: {size: [0.1, 0.06, 0.04]}}", 0.1 * 0.06 * 0.04, 2 * (0.1 * 0.06 + 0.1 * 0.04 + 0.06 * 0.04)},
       {"{cylinder: {radius: 0.03, height: 0.1}}", pi * 0.03 * 0.03 * 0.1, 2 * pi * 0.03 * (0.03 + 0.1)},
       {"{torus: {major: 0.05, minor: 0.01}}", 2 * pi * pi * 0.05 * 0.01 * 0.01, 4 * pi * pi * 0.05 * 0.01},
+      {"{capsule: {a: [0, 0, 0], b: [0.03, 0.04, 0], radius: 0.01}}", pi * 1e-4 * 0.05 + 4.0 / 3.0 * pi * 1e-6,
+       2 * pi * 0.01 * 0.05 + 4 * pi * 1e-4},
+      {"{ellipsoid: {radii: [0.05, 0.03, 0.02]}}", 4.0 / 3.0 * pi * 0.05 * 0.03 * 0.02, 0.0},
       {"{shell: {thickness: 0.005, of: {sphere: {radius: 0.05}}}}",
        4.0 / 3.0 * pi * (std::pow(0.05, 3) - std::pow(0.045, 3)), 4 * pi * (0.05 * 0.05 + 0.045 * 0.045)},
   };
@@ -70,7 +88,7 @@ TEST(Csg, MeshesHaveTheAnalyticVolumeAndAreClosed) {
     const MeshMeasures m = measure(mesh);
     EXPECT_TRUE(m.closed()) << c.yaml;
     EXPECT_NEAR(m.volume / c.volume, 1.0, 0.02) << c.yaml;
-    EXPECT_NEAR(m.area / c.area, 1.0, 0.05) << c.yaml;  // a faceted surface is a little larger
+    if (c.area > 0) EXPECT_NEAR(m.area / c.area, 1.0, 0.05) << c.yaml;  // a faceted surface is a little larger
   }
 }
 
@@ -86,8 +104,21 @@ TEST(Csg, ParseErrorsNameThePathAndLocation) {
   EXPECT_EQ(csgError("{union: [{sphere: {radius: 1, centre: [0, 0, 0]}}]}"),
             "s.yaml:1:31: error: object 't': shape.union[0].sphere.centre: unknown key 'centre' (allowed: radius, "
             "center, rotate)");
+  EXPECT_EQ(
+      csgError("{box: {size: [-0.1, 0.1, 0.1]}}"),
+      "s.yaml:1:15: error: object 't': shape.box.size: [-0.1, 0.1, 0.1] has a value <= 0 (allowed: three numbers > 0)");
   EXPECT_EQ(csgError("{cylinder: {radius: 1}}"),
             "s.yaml:1:12: error: object 't': shape.cylinder.height: required key is missing");
+}
+
+TEST(Csg, SizesInTheWrongUnitsAreAClearError) {
+  try {
+    meshCsg(csg("{box: {size: [1200, 800, 740]}}"), 0.001);  // millimetres by mistake
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("too many voxels of 0.001000 m (check the units: metres)"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Csg, EmptySolidIsAnError) {
@@ -106,6 +137,7 @@ TEST(ObjectLibrary, EveryObjectBuildsAtItsRealSize) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(size[k] / spec.dimensions[k], 1.0, 0.05) << spec.name << " axis " << k;
     EXPECT_NEAR(box.min.z(), 0.0, 1e-6) << spec.name;  // object frame: bottom at z = 0
     EXPECT_NEAR(box.min.x() + box.max.x(), 0.0, 1e-6) << spec.name;
+    EXPECT_NEAR(box.min.y() + box.max.y(), 0.0, 1e-6) << spec.name;
     const MeshMeasures m = measure(mesh);
     EXPECT_GT(m.volume, 0.0) << spec.name;
     EXPECT_TRUE(m.closed()) << spec.name << ": " << m.boundaryEdges << " boundary edges";

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/engine/config.h"
+#include "pipeline/engine/log.h"
 #include "pipeline/engine/runner.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/ply.h"
@@ -101,7 +102,8 @@ TEST(PairPoses, SameBytesAtAnyThreadCount) {
   auto run = [&](const std::string& out, int threads) {
     const std::string config = "version: 1\nrun: {output: '" + (dir / out).string() +
                                "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
-                               AFF_SOURCE_DIR "/configs/objects', objects: [mug, coat-hanger, wood-table, hanging-rack]}\n"
+                               AFF_SOURCE_DIR
+                               "/configs/objects', objects: [mug, coat-hanger, wood-table, hanging-rack]}\n"
                                "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" AFF_SOURCE_DIR
                                "/configs/affordances', pairs: [Place-mug, Hang-coat-hanger]}\n";
     Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
@@ -110,9 +112,41 @@ TEST(PairPoses, SameBytesAtAnyThreadCount) {
     return runPlan(plan, options);
   };
   ASSERT_EQ(run("one", 1), kExitOk);
-  ASSERT_EQ(run("two", 2), kExitOk);
-  EXPECT_EQ(readFile(dir / "one/manifest.json"), readFile(dir / "two/manifest.json"));  // holds every file's hash
-  EXPECT_EQ(readFile(dir / "one/pairs/Hang-coat-hanger.json"), readFile(dir / "two/pairs/Hang-coat-hanger.json"));
+  ASSERT_EQ(run("eight", 8), kExitOk);  // more threads than cores still splits the work differently
+  EXPECT_EQ(readFile(dir / "one/manifest.json"), readFile(dir / "eight/manifest.json"));  // every file's hash
+  EXPECT_EQ(readFile(dir / "one/pairs/Hang-coat-hanger.json"), readFile(dir / "eight/pairs/Hang-coat-hanger.json"));
+  EXPECT_EQ(readFile(dir / "one/objects/ATTRIBUTION.md"), readFile(dir / "eight/objects/ATTRIBUTION.md"));
+}
+
+// Poses that float above or sink into the table are rejected with the measured numbers.
+TEST(PairPoses, FloatingAndSinkingPosesAreRejected) {
+  test::TempDir dir;
+  StageRegistry registry;
+  registerBuiltinStages(registry);
+  // A fork (4 mm thick) held 6 mm above the table top (z = 0.74), and one pushed 5 mm into it.
+  for (const auto& [name, z] : {std::pair<std::string, double>{"Place-fork", 0.746}, {"Place-knife", 0.735}}) {
+    const std::string query = name.substr(6);
+    test::writeText(dir / ("pairs/" + name + ".yaml"),
+                    "pair: " + name + "\ncategory: Place\nquery: " + query +
+                        "\nscene: wood-table\npose: {anchor: [0, 0, 0], target: [0, 0, " + std::to_string(z) +
+                        "], drop: false}\n");
+  }
+  const std::string config = "version: 1\nrun: {output: '" + (dir / "out").string() +
+                             "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
+                             AFF_SOURCE_DIR
+                             "/configs/objects', objects: [fork, knife, wood-table]}\n"
+                             "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" +
+                             (dir / "pairs").string() + "'}\n";
+  Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
+  log::Capture capture;
+  EXPECT_EQ(runPlan(plan, RunOptions{}), kExitItemsFailed);
+  const std::string log = capture.text();
+  EXPECT_NE(log.find("Place-fork.yaml: the objects do not touch at the training pose (clearance 6.00 mm"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("Place-knife.yaml: the objects interpenetrate at the training pose (clearance -"),
+            std::string::npos)
+      << log;
 }
 
 // The shipped library: all 85 pairs get a training pose that touches without interpenetrating.
