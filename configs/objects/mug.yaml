@@ -13,3 +13,10 @@ procedural:
           - cylinder: {radius: 0.0447, height: 0.0719, center: [0, 0, 0.03595]}
           - torus: {major: 0.0275, minor: 0.0055, center: [0.0447, 0, 0.036], rotate: [90, 0, 0]}
       - cylinder: {radius: 0.0412, height: 0.0719, center: [0, 0, 0.04195]}
+real:
+  package: libmujoco-samples
+  path: /usr/share/mujoco/model/mug/mug.obj
+  up: y
+  size: [0.1232, 0.0894, 0.0719]
+  licence: Apache-2.0
+  creator: "MuJoCo sample model (mug), DeepMind"

@@ -117,7 +117,8 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
   }
   if (const ConfigEntry* real = root.find("real")) {
     const ConfigNode& r = real->node;
-    const std::vector<std::string> keys = {"package", "archive", "path", "up", "rotation", "licence", "creator"};
+    const std::vector<std::string> keys = {"package",  "archive", "path",    "up",
+                                           "rotation", "size",    "licence", "creator"};
     if (!r.isMap()) {
       diag.error(r.loc, context + ": real: " + r.describe() + " is not a map (allowed: {" + joinList(keys) + "})");
     } else {
@@ -126,6 +127,21 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
         if (std::find(keys.begin(), keys.end(), e.key) == keys.end()) {
           diag.error(e.keyLoc,
                      context + ": real." + e.key + ": unknown key '" + e.key + "' (allowed: " + joinList(keys) + ")");
+          continue;
+        }
+        if (e.key == "size") {
+          bool ok = e.node.isSequence() && e.node.items.size() == 3;
+          Vec3d size = Vec3d::Zero();
+          for (std::size_t k = 0; ok && k < 3; ++k) {
+            const auto v = e.node.items[k].number();
+            ok = v && *v > 0 && *v < 20;
+            if (ok) size[int(k)] = *v;
+          }
+          if (ok)
+            m.size = size;
+          else
+            diag.error(e.node.loc, context + ": real.size: " + e.node.describe() +
+                                       " is not allowed (allowed: [x, y, z] in metres, each > 0)");
           continue;
         }
         if (e.key == "rotation") {
@@ -181,6 +197,8 @@ fs::path realModelFile(const RealModel& real, const fs::path& cache) {
   return cache / fs::path(real.archive).stem() / real.path;
 }
 
+Vec3d realSize(const ObjectSpec& spec) { return spec.real && spec.real->size ? *spec.real->size : spec.dimensions; }
+
 Mesh buildReal(const ObjectSpec& spec, const fs::path& cache) {
   if (!spec.real) throw Error(spec.file + ": object '" + spec.name + "' has no real model");
   const RealModel& real = *spec.real;
@@ -196,7 +214,7 @@ Mesh buildReal(const ObjectSpec& spec, const fs::path& cache) {
   for (auto& p : mesh.positions) p = (r * p.cast<double>()).cast<float>();
   const Vec3d size = boundsOf(mesh).size();
   if ((size.array() <= 0).any()) throw Error(file.string() + ": the model is flat along an axis; cannot scale it");
-  const Vec3d scale = spec.dimensions.cwiseQuotient(size);
+  const Vec3d scale = realSize(spec).cwiseQuotient(size);
   for (auto& p : mesh.positions) p = p.cast<double>().cwiseProduct(scale).cast<float>();
   toObjectFrame(mesh);
   mesh.colors.assign(mesh.positions.size(), spec.color);

@@ -21,6 +21,7 @@ struct RealModel {
   std::string path;                                        // inside the archive, or the absolute path of the OBJ
   std::string up = "y";                                    // the model's up axis: y (Sweet Home 3D, MuJoCo) or z
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // the catalogue's modelRotation, applied first
+  std::optional<Vec3d> size;  // the catalogue's real size in metres (x, y, z); default: the object's dimensions
   std::string licence;
   std::string creator;
 };
@@ -52,7 +53,10 @@ Mesh buildProcedural(const ObjectSpec& spec);
 /// `path` itself for plain files.
 std::filesystem::path realModelFile(const RealModel& real, const std::filesystem::path& cache);
 
-/// Reads the real model, turns it +Z up, stretches its bounding box to the object's `dimensions`
+/// The size the real model is scaled to: its catalogue size, or the object's dimensions.
+Vec3d realSize(const ObjectSpec& spec);
+
+/// Reads the real model, turns it +Z up, stretches its bounding box to realSize()
 /// (CAD units are arbitrary; the catalogue gives real sizes) and moves it into the object frame.
 /// Throws aff::Error naming the file when it is missing or unreadable.
 Mesh buildReal(const ObjectSpec& spec, const std::filesystem::path& cache);

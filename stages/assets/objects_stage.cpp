@@ -79,13 +79,14 @@ void ObjectLibraryStage::process(StageContext& ctx) {
       const Mesh mesh = useReal ? buildReal(spec, models_) : buildProcedural(spec);
       const MeshMeasures m = measure(mesh);
       const Vec3d size = boundsOf(mesh).size();
-      const Vec3d deviation = (size - spec.dimensions).cwiseQuotient(spec.dimensions);
+      const Vec3d target = useReal ? realSize(spec) : spec.dimensions;
+      const Vec3d deviation = (size - target).cwiseQuotient(target);
       if (deviation.cwiseAbs().maxCoeff() > sizeTolerance_) {
         std::ostringstream s;
         s.precision(4);
         s << spec.file << ": object '" << name << "': built size " << size.x() << " x " << size.y() << " x " << size.z()
-          << " m differs from dimensions " << spec.dimensions.x() << " x " << spec.dimensions.y() << " x "
-          << spec.dimensions.z() << " m by more than " << sizeTolerance_ * 100 << " %";
+          << " m differs from " << (useReal ? "its catalogue size " : "dimensions ") << target.x() << " x "
+          << target.y() << " x " << target.z() << " m by more than " << sizeTolerance_ * 100 << " %";
         throw Error(s.str());
       }
       writePly(plyPath, mesh);
@@ -97,7 +98,7 @@ void ObjectLibraryStage::process(StageContext& ctx) {
                                       {"package", useReal ? spec.real->package : ""},
                                       {"licence", licence},
                                       {"attribution", credit},
-                                      {"dimensions", {spec.dimensions.x(), spec.dimensions.y(), spec.dimensions.z()}},
+                                      {"dimensions", {target.x(), target.y(), target.z()}},
                                       {"size", {size.x(), size.y(), size.z()}},
                                       {"voxel", spec.voxel},
                                       {"vertices", mesh.positions.size()},

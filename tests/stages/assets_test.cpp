@@ -6,8 +6,12 @@
 
 #include "pipeline/core/mesh_measures.h"
 #include "pipeline/engine/config.h"
+#include "pipeline/engine/log.h"
+#include "pipeline/engine/runner.h"
+#include "pipeline/io/obj.h"
 #include "stages/assets/csg.h"
 #include "stages/assets/object_library.h"
+#include "stages/builtin.h"
 #include "tests/test_util.h"
 
 namespace aff {
@@ -164,6 +168,115 @@ TEST(ObjectLibrary, SpecErrorsNameTheFileAndKey) {
             "0)\n" +
             f + ":5:47: error: object 'cup': procedural.colour: unknown key 'colour' (allowed: voxel, color, shape)");
   }
+}
+
+}  // namespace
+}  // namespace aff
+
+namespace aff {
+namespace {
+
+// A wedge in Y-up model units (cm): 20 wide (x), 10 tall (y), 40 deep (z), with a quad face.
+const char* kWedgeObj =
+    "# test model\nmtllib none.mtl\nv 0 0 0\nv 20 0 0\nv 20 0 40\nv 0 0 40\nv 0 10 0\nv 20 10 0\n"
+    "f 1 2 3 4\nf 1 5 6 2\nf 4 3 6 5\nf 1 4 5\nf 2 6 3\n";
+
+TEST(RealModels, ObjIsTurnedZUpAndScaledToItsCatalogueSize) {
+  test::TempDir dir;
+  test::writeText(dir / "wedge.obj", kWedgeObj);
+  const Mesh raw = readObj(dir / "wedge.obj");
+  EXPECT_EQ(raw.positions.size(), 6u);
+  EXPECT_EQ(raw.faces.size(), 8u);  // the quads become two triangles each
+  ObjectSpec spec;
+  spec.name = "wedge";
+  spec.dimensions = Vec3d(1, 1, 1);
+  spec.real = RealModel{};
+  spec.real->path = (dir / "wedge.obj").string();
+  spec.real->size = Vec3d(0.2, 0.4, 0.1);  // width, depth, height in metres
+  const Mesh mesh = buildReal(spec, dir.path());
+  const Aabb box = boundsOf(mesh);
+  EXPECT_NEAR(box.size().x(), 0.2, 1e-6);
+  EXPECT_NEAR(box.size().y(), 0.4, 1e-6);  // the model's depth (z) is our y
+  EXPECT_NEAR(box.size().z(), 0.1, 1e-6);  // the model's height (y) is our z
+  EXPECT_NEAR(box.min.z(), 0.0, 1e-7);
+  EXPECT_NEAR(box.min.y() + box.max.y(), 0.0, 1e-6);
+  // The tall edge of the wedge is at the model's back (z = 0), which faces -Z there and +Y here.
+  for (const auto& p : mesh.positions)
+    if (p.z() > 0.05) EXPECT_NEAR(p.y(), 0.2, 1e-6);
+}
+
+TEST(RealModels, MissingOrBrokenModelsAreClearErrors) {
+  test::TempDir dir;
+  ObjectSpec spec;
+  spec.file = "o.yaml";
+  spec.name = "cup";
+  spec.dimensions = Vec3d(0.1, 0.1, 0.1);
+  spec.real = RealModel{};
+  spec.real->package = "sweethome3d-furniture";
+  spec.real->archive = "/usr/share/sweethome3d/furniture/Scopia.sh3f";
+  spec.real->path = "scopia/cup/cup.obj";
+  try {
+    buildReal(spec, dir.path());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "Scopia/scopia/cup/cup.obj").string() +
+                                         ": real model of 'cup' is not installed (from package sweethome3d-furniture; "
+                                         "run scripts/fetch-models.sh)");
+  }
+  test::writeText(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+  EXPECT_THROW(readObj(dir / "bad.obj"), Error);
+  test::writeText(dir / "empty.obj", "# nothing\n");
+  EXPECT_THROW(readObj(dir / "empty.obj"), Error);
+}
+
+TEST(RealModels, AutoFallsBackToProceduralAndSaysSo) {
+  test::TempDir dir;
+  test::writeText(dir / "lib/ball.yaml",
+                  "name: ball\nroles: [query]\ndimensions: [0.1, 0.1, 0.1]\nlicence: CC0-1.0\n"
+                  "procedural: {shape: {sphere: {radius: 0.05}}}\n"
+                  "real: {package: none, path: /nonexistent/ball.obj, size: [0.1, 0.1, 0.1], licence: CC0-1.0}\n");
+  StageRegistry registry;
+  registerBuiltinStages(registry);
+  auto run = [&](const std::string& source) {
+    const std::string config = "version: 1\nrun: {output: '" + (dir / "out").string() +
+                               "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
+                               (dir / "lib").string() + "', source: " + source + "}\n";
+    Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
+    return runPlan(plan, RunOptions{});
+  };
+  log::Capture capture;
+  EXPECT_EQ(run("auto"), kExitOk);
+  EXPECT_NE(capture.text().find("ball: real model /nonexistent/ball.obj is not installed; using the procedural model"),
+            std::string::npos);
+  EXPECT_EQ(run("real"), kExitItemsFailed);
+  EXPECT_NE(capture.text().find("/nonexistent/ball.obj: real model of 'ball' is not installed"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace aff
+
+namespace aff {
+namespace {
+
+// The real models listed in configs/objects, where scripts/fetch-models.sh has installed them.
+TEST(RealModels, EveryInstalledModelBuildsAtItsCatalogueSize) {
+  const std::filesystem::path cache = AFF_SOURCE_DIR "/.cache/models";
+  int built = 0, listed = 0;
+  for (const auto& f : listObjectFiles(AFF_SOURCE_DIR "/configs/objects")) {
+    const ObjectSpec spec = loadObjectSpec(f);
+    if (!spec.real) continue;
+    ++listed;
+    if (!std::filesystem::exists(realModelFile(*spec.real, cache))) continue;
+    const Mesh mesh = buildReal(spec, cache);
+    const Vec3d size = boundsOf(mesh).size();
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(size[k] / realSize(spec)[k], 1.0, 1e-4) << spec.name;
+    // Stretched to the catalogue size, and that size is close to the object's real dimensions.
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(realSize(spec)[k] / spec.dimensions[k], 1.0, 0.25) << spec.name;
+    EXPECT_FALSE(spec.real->licence.empty()) << spec.name;
+    ++built;
+  }
+  EXPECT_GE(listed, 24);
+  if (built == 0) GTEST_SKIP() << listed << " real models listed, none installed (run scripts/fetch-models.sh)";
 }
 
 }  // namespace
