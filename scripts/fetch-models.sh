@@ -7,21 +7,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(sweethome3d-furniture libmujoco-samples unzip)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "fetch-models: installing ${missing[*]}"
-  sudo=()
-  [ "$(id -u)" -ne 0 ] && sudo=(sudo)
-  export DEBIAN_FRONTEND=noninteractive
-  "${sudo[@]}" apt-get update -q >/dev/null
-  "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" >/tmp/affordance-models-apt.log 2>&1 || {
-    tail -20 /tmp/affordance-models-apt.log >&2
-    exit 1
-  }
-fi
+# shellcheck source=lib/packages.sh
+. scripts/lib/packages.sh
+install_missing "${packages[@]}"
 cache=.cache/models
 count=0
 for yaml in configs/objects/*.yaml; do

@@ -11,24 +11,9 @@ packages=(
   nlohmann-json3-dev libxxhash-dev libgtest-dev libgmock-dev libbenchmark-dev python3-matplotlib
 )
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
-  sudo=()
-  if [ "$(id -u)" -ne 0 ]; then
-    command -v sudo >/dev/null || { echo "setup: need root or sudo to install packages" >&2; exit 1; }
-    sudo=(sudo)
-  fi
-  export DEBIAN_FRONTEND=noninteractive
-  "${sudo[@]}" apt-get update -q >/dev/null
-  "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" >/tmp/affordance-setup-apt.log 2>&1 || {
-    tail -20 /tmp/affordance-setup-apt.log >&2
-    exit 1
-  }
-fi
+# shellcheck source=lib/packages.sh
+. scripts/lib/packages.sh
+install_missing "${packages[@]}"
 
 jobs="${JOBS:-$(nproc)}"
 if [ ! -f build/CMakeCache.txt ]; then

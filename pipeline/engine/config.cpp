@@ -383,17 +383,28 @@ PipelineConfig parseConfig(const std::string& text, const std::string& file,
   return config;
 }
 
-PipelineConfig loadConfig(const std::filesystem::path& path, const std::vector<ConfigOverride>& overrides) {
-  std::string text;
+namespace {
+std::string readYamlText(const std::filesystem::path& file, const std::string& what) {
   try {
-    text = readFile(path);
+    return readFile(file);
   } catch (const Error& e) {
-    const std::string what = e.what();
-    const auto colon = what.rfind(": ");
-    throw ConfigError({{{path.string(), 0, 0},
-                        "cannot read the config file" + (colon == std::string::npos ? "" : what.substr(colon))}});
+    const std::string reason = e.what();
+    const auto colon = reason.rfind(": ");
+    throw ConfigError(
+        {{{file.string(), 0, 0},
+          "cannot read the " + what + " file" + (colon == std::string::npos ? "" : reason.substr(colon))}});
   }
-  return parseConfig(text, path.string(), overrides);
+}
+}  // namespace
+
+ConfigNode loadYamlMap(const std::filesystem::path& file, const std::string& what) {
+  ConfigNode root = parseYaml(readYamlText(file, what), file.string());
+  if (!root.isMap()) throw ConfigError({{root.loc, "the " + what + " file is " + root.kindName() + ", not a map"}});
+  return root;
+}
+
+PipelineConfig loadConfig(const std::filesystem::path& path, const std::vector<ConfigOverride>& overrides) {
+  return parseConfig(readYamlText(path, "config"), path.string(), overrides);
 }
 
 }  // namespace aff

@@ -50,6 +50,11 @@ struct ConfigOverride {
 /// Parses `text` as YAML into a ConfigNode tree; `file` names it in locations. Throws ConfigError.
 ConfigNode parseYaml(const std::string& text, const std::string& file);
 
+/// Reads and parses a YAML file that must be a map (a config, an object, a pair). Throws ConfigError
+/// "<file>: error: cannot read the <what> file: <reason>", or one naming the YAML error or the
+/// document's kind.
+ConfigNode loadYamlMap(const std::filesystem::path& file, const std::string& what);
+
 /// Loads and structurally checks a config, after applying `overrides`. Problems go into
 /// `problems`; ConfigError is thrown only when nothing more can be checked (unreadable file, YAML
 /// syntax error, a document that is not a map).

@@ -13,22 +13,12 @@ namespace aff {
 namespace fs = std::filesystem;
 
 ObjectSpec loadObjectSpec(const fs::path& file) {
-  std::string text;
-  try {
-    text = readFile(file);
-  } catch (const Error&) {
-    throw ConfigError({{{file.string(), 0, 0}, "cannot read the object file"}});
-  }
-  const ConfigNode root = parseYaml(text, file.string());
+  const ConfigNode root = loadYamlMap(file, "object");
   Diagnostics diag;
   ObjectSpec spec;
   spec.file = file.string();
   const std::string stem = file.stem().string();
   const std::string context = "object '" + stem + "'";
-  if (!root.isMap()) {
-    diag.error(root.loc, context + ": the file is " + root.kindName() + ", not a map");
-    diag.throwIfAny();
-  }
   const std::vector<std::string> allowed = {"real",       "name",    "roles",       "description",
                                             "dimensions", "licence", "attribution", "procedural"};
   for (const auto& e : root.entries)

@@ -67,23 +67,13 @@ class Reader {
 }  // namespace
 
 PairSpec loadPairSpec(const fs::path& file) {
-  std::string content;
-  try {
-    content = readFile(file);
-  } catch (const Error&) {
-    throw ConfigError({{{file.string(), 0, 0}, "cannot read the pair file"}});
-  }
-  const ConfigNode root = parseYaml(content, file.string());
+  const ConfigNode root = loadYamlMap(file, "pair");
   Diagnostics diag;
   PairSpec spec;
   spec.file = file.string();
   const std::string stem = file.stem().string();
   const std::string context = "pair '" + stem + "'";
   Reader r(context, diag);
-  if (!root.isMap()) {
-    diag.error(root.loc, context + ": the file is " + root.kindName() + ", not a map");
-    diag.throwIfAny();
-  }
   r.keys(root, "", {"pair", "category", "query", "scene", "pose", "tolerance", "max_penetration", "reference"});
   spec.pair = r.text(root, "pair", "");
   if (!spec.pair.empty() && spec.pair != stem)
