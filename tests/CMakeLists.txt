@@ -35,3 +35,8 @@ endif()
 add_test(NAME demo COMMAND run_pipeline ${CMAKE_SOURCE_DIR}/configs/demo.yaml
                            --set run.output=${CMAKE_BINARY_DIR}/test-demo-out --force
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# docs/stages.md is generated from the option declarations; this fails when it is out of date
+# (regenerate: build/bin/run_pipeline --stage-reference > docs/stages.md).
+add_test(NAME stage_reference
+         COMMAND sh -c "$<TARGET_FILE:run_pipeline> --stage-reference | diff -u ${CMAKE_SOURCE_DIR}/docs/stages.md -")

@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
   app.add_option("--shard", shardText, "Process only shard I of N of the scenes (0-based I/N)");
   app.add_flag("--list-stages", listStages, "List the stage types");
   app.add_option("--help-stage", helpStage, "Print the options of a stage type");
+  bool stageReference = false;
+  app.add_flag("--stage-reference", stageReference, "Print every stage type's options as Markdown (docs/stages.md)");
   app.add_option("--log-level", logLevel, "debug, info, warn, error or off");
   app.add_flag("--version", showVersion, "Print versions of the program and its libraries");
   try {
@@ -97,6 +99,10 @@ int main(int argc, char** argv) {
   }
   if (listStages) {
     for (const auto* info : registry.all()) std::cout << info->type << "  " << info->summary << "\n";
+    return 0;
+  }
+  if (stageReference) {
+    std::cout << aff::stageReferenceMarkdown(registry);
     return 0;
   }
   if (!helpStage.empty()) {

@@ -26,4 +26,7 @@ class StageRegistry {
 /// The reference printed by `run_pipeline --help-stage TYPE`.
 std::string stageHelp(const StageInfo& info);
 
+/// Every stage type's options as Markdown (docs/stages.md), from the same declarations.
+std::string stageReferenceMarkdown(const StageRegistry& registry);
+
 }  // namespace aff
