@@ -6,6 +6,8 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cstdio>
 #include <mutex>
 #include <sstream>
 
@@ -28,13 +30,35 @@ std::shared_ptr<spdlog::logger> logger() {
 
 std::shared_ptr<spdlog::sinks::sink> fileSink;
 std::mutex fileMutex;
+std::atomic<bool> progressLine{false};
+
+void clearProgressLine() {
+  if (progressLine.exchange(false)) {
+    std::fputs("\r\033[K", stderr);
+    std::fflush(stderr);
+  }
+}
 
 }  // namespace
 
-void debug(const std::string& m) { logger()->debug(m); }
-void info(const std::string& m) { logger()->info(m); }
-void warn(const std::string& m) { logger()->warn(m); }
-void error(const std::string& m) { logger()->error(m); }
+void debug(const std::string& m) {
+  if (logger()->should_log(spdlog::level::debug)) clearProgressLine();
+  logger()->debug(m);
+}
+void info(const std::string& m) {
+  clearProgressLine();
+  logger()->info(m);
+}
+void warn(const std::string& m) {
+  clearProgressLine();
+  logger()->warn(m);
+}
+void error(const std::string& m) {
+  clearProgressLine();
+  logger()->error(m);
+}
+
+void setProgressLineShown(bool shown) { progressLine = shown; }
 
 void setLevel(Level level) {
   static const spdlog::level::level_enum map[] = {spdlog::level::debug, spdlog::level::info, spdlog::level::warn,

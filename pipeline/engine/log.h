@@ -21,6 +21,10 @@ Level parseLevel(const std::string& text);
 /// True when stderr is a terminal (progress bars) rather than a file or pipe (plain log lines).
 bool stderrIsTerminal();
 
+/// Progress bars say whether their line is on the terminal, so that a log message first clears it
+/// instead of being glued to the bar's end.
+void setProgressLineShown(bool shown);
+
 /// Also appends every message to `path` (the run's log file) until closeFile(). Throws aff::Error
 /// naming the file if it cannot be opened.
 void openFile(const std::string& path);

@@ -70,6 +70,7 @@ void Progress::print(bool final) {
     }
     std::fprintf(stderr, "\r\033[K%s%s%s", bar.c_str(), text.c_str(), final ? "\n" : "");
     std::fflush(stderr);
+    log::setProgressLineShown(!final);
   } else if (!final || seconds >= 10) {
     log::info(text);
   }
