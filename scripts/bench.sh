@@ -5,3 +5,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 build/bin/io_bench "$@"
+build/bin/spatial_bench "$@"

@@ -8,6 +8,7 @@ add_executable(unit_tests
   io/ply_test.cpp
   io/scannet_test.cpp
   io/vdb_store_test.cpp
+  spatial/nn_index_test.cpp
   spatial/voxel_downsample_test.cpp
   engine/config_test.cpp
   engine/options_test.cpp
@@ -29,6 +30,8 @@ if(AFF_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(io_bench bench/io_bench.cpp)
   target_link_libraries(io_bench PRIVATE aff_io aff_spatial benchmark::benchmark)
+  add_executable(spatial_bench bench/spatial_bench.cpp)
+  target_link_libraries(spatial_bench PRIVATE aff_spatial benchmark::benchmark)
 endif()
 
 # The shipped demo config runs end to end (into a scratch folder, not out/).

@@ -1,4 +1,4 @@
-# Spatial algorithms over the core types. Header templates for now (voxel merging); the Embree
-# nearest-neighbour index and ray caster join this target as .cpp files.
-add_library(aff_spatial INTERFACE)
-target_link_libraries(aff_spatial INTERFACE aff_io TBB::tbb)
+# Spatial algorithms over the core types: voxel merging (a header template) and the Embree
+# nearest-neighbour index. The ray caster joins this target later.
+add_library(aff_spatial nn_index.cpp)
+target_link_libraries(aff_spatial PUBLIC aff_io TBB::tbb PRIVATE embree)

@@ -1,0 +1,42 @@
+// Exact nearest-neighbour queries over a point set with Embree point queries: the points are Embree
+// user geometry (a bounds callback per point), the query state travels in the query's userPtr, and
+// the point-query callback measures each candidate itself and only ever shrinks the search radius.
+// Thread-safe for queries; used for provenance vectors (training) and test vectors (prediction).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "pipeline/core/types.h"
+
+namespace aff {
+
+class NearestNeighbourIndex {
+ public:
+  /// Builds the BVH over `points` (copied). Throws aff::Error if Embree fails.
+  explicit NearestNeighbourIndex(std::vector<Vec3f> points);
+  ~NearestNeighbourIndex();
+  NearestNeighbourIndex(const NearestNeighbourIndex&) = delete;
+  NearestNeighbourIndex& operator=(const NearestNeighbourIndex&) = delete;
+
+  struct Hit {
+    bool found = false;
+    std::uint32_t index = 0;  // of the nearest point; ties go to the lowest index
+    float distance = std::numeric_limits<float>::infinity();
+  };
+
+  /// The nearest point to `query` no further than `maxRadius`, or found = false.
+  Hit nearest(const Vec3f& query, float maxRadius = std::numeric_limits<float>::infinity()) const;
+
+  std::size_t size() const { return points_.size(); }
+  const Vec3f& position(std::size_t i) const { return points_[i]; }
+
+ private:
+  struct Embree;
+  std::vector<Vec3f> points_;
+  std::unique_ptr<Embree> embree_;
+};
+
+}  // namespace aff
