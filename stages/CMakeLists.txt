@@ -9,7 +9,8 @@ add_library(aff_stages
   assets/pairs_stage.cpp
   builtin.cpp
   readers/scannet_reader.cpp
-  synthesize/scenes.cpp)
+  synthesize/scenes.cpp
+  train/ibs.cpp)
 target_link_libraries(aff_stages
   PUBLIC aff_engine
-  PRIVATE nlohmann_json::nlohmann_json TBB::tbb OpenVDB::openvdb)
+  PRIVATE nlohmann_json::nlohmann_json TBB::tbb OpenVDB::openvdb CGAL::CGAL)

@@ -9,11 +9,13 @@ add_executable(unit_tests
   io/scannet_test.cpp
   io/vdb_store_test.cpp
   spatial/nn_index_test.cpp
+  spatial/surface_sampling_test.cpp
   spatial/voxel_downsample_test.cpp
   engine/config_test.cpp
   engine/options_test.cpp
   engine/runner_test.cpp
   stages/assets_test.cpp
+  stages/ibs_test.cpp
   stages/pairs_test.cpp
   stages/scannet_reader_test.cpp
   stages/synthesize_test.cpp)
