@@ -10,7 +10,8 @@ add_library(aff_stages
   builtin.cpp
   readers/scannet_reader.cpp
   synthesize/scenes.cpp
-  train/ibs.cpp)
+  train/ibs.cpp
+  train/interaction_tensor.cpp)
 target_link_libraries(aff_stages
-  PUBLIC aff_engine
+  PUBLIC aff_engine aff_spatial
   PRIVATE nlohmann_json::nlohmann_json TBB::tbb OpenVDB::openvdb CGAL::CGAL)

@@ -16,6 +16,7 @@ add_executable(unit_tests
   engine/runner_test.cpp
   stages/assets_test.cpp
   stages/ibs_test.cpp
+  stages/interaction_tensor_test.cpp
   stages/pairs_test.cpp
   stages/scannet_reader_test.cpp
   stages/synthesize_test.cpp)

@@ -1,0 +1,218 @@
+#include "stages/train/interaction_tensor.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <random>
+
+#include "pipeline/core/error.h"
+#include "pipeline/core/hash.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/spatial/nn_index.h"
+#include "pipeline/spatial/surface_sampling.h"
+#include "stages/train/ibs.h"
+
+namespace aff {
+namespace {
+
+double unit(std::mt19937_64& rng) { return double(rng() >> 11) * (1.0 / 9007199254740992.0); }
+
+std::uint64_t seedFor(std::uint64_t seed, const char* what) {
+  return std::stoull(Hasher().u64(seed).text(what).hex().substr(0, 16), nullptr, 16);
+}
+
+// The scene faces that can hold samples within `radius` of `center`: only they matter for the IBS.
+Mesh sceneNear(const Mesh& scene, const Vec3d& center, double radius) {
+  Mesh near;
+  near.positions = scene.positions;
+  for (const auto& f : scene.faces) {
+    Aabb box;
+    for (auto v : f) box.extend(scene.positions[v].cast<double>());
+    const Vec3d closest = center.cwiseMax(box.min).cwiseMin(box.max);
+    if ((closest - center).norm() <= radius) near.faces.push_back(f);
+  }
+  return near;
+}
+
+// N distinct indices, with probability proportional to weight (Efraimidis-Spirakis keys u^(1/w)),
+// or uniformly; ties in the keys are broken by index, so the choice depends on the seed only.
+std::vector<std::uint32_t> chooseKeypoints(const std::vector<float>& weights, std::size_t n, bool weighted,
+                                           std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::pair<double, std::uint32_t>> keys(weights.size());
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const double u = unit(rng);
+    const double w = weighted ? double(weights[i]) : 1.0;
+    // log(u) / w orders like u^(1/w); weight 0 points come last.
+    keys[i] = {w > 0 ? std::log(std::max(u, 1e-300)) / w : -std::numeric_limits<double>::infinity(), std::uint32_t(i)};
+  }
+  n = std::min(n, keys.size());
+  std::partial_sort(keys.begin(), keys.begin() + std::ptrdiff_t(n), keys.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  std::vector<std::uint32_t> chosen;
+  for (std::size_t i = 0; i < n; ++i) chosen.push_back(keys[i].second);
+  std::sort(chosen.begin(), chosen.end());
+  return chosen;
+}
+
+}  // namespace
+
+InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene, const TrainOptions& o,
+                                           const Vec3f* reference) {
+  if (query.faces.empty()) throw Error("the query object's mesh has no faces");
+  if (scene.faces.empty()) throw Error("the scene object's mesh has no faces");
+  InteractionTensor it;
+  const Aabb qbox = boundsOf(query);
+  it.queryDiagonal = qbox.size().norm();
+  const SurfaceSamples qs = sampleSurface(query, o.querySamples, seedFor(o.seed, "query"));
+  Vec3d centroid = Vec3d::Zero();
+  for (const auto& p : qs.positions) centroid += p.cast<double>();
+  centroid /= double(qs.positions.size());
+  it.queryCentroid = centroid.cast<float>();
+  it.radius = o.radiusScale * it.queryDiagonal;
+  if (!(it.radius > 0)) throw Error("the query object is flat or empty (bounding-box diagonal 0)");
+  const Mesh near = sceneNear(scene, centroid, it.radius * 1.5);
+  if (near.faces.empty())
+    throw Error("no part of the scene object lies within " + std::to_string(it.radius * 1.5) +
+                " m of the query object; the objects are too far apart");
+  const SurfaceSamples ss = sampleSurface(near, o.sceneSamples, seedFor(o.seed, "scene"));
+
+  IbsOptions ibsOptions;
+  ibsOptions.center = centroid;
+  ibsOptions.radius = it.radius;
+  it.ibs = interactionBisectorSurface(qs.positions, ss.positions, ibsOptions);
+
+  // Provenance vectors: from each IBS point to its nearest scene sample.
+  const NearestNeighbourIndex sceneIndex(ss.positions);
+  it.provenance.resize(it.ibs.size());
+  std::vector<float> lengths(it.ibs.size());
+  for (std::size_t i = 0; i < it.ibs.size(); ++i) {
+    const auto hit = sceneIndex.nearest(it.ibs[i]);
+    it.provenance[i] = ss.positions[hit.index] - it.ibs[i];
+    lengths[i] = hit.distance;
+  }
+  it.minProvenance = *std::min_element(lengths.begin(), lengths.end());
+  it.maxProvenance = *std::max_element(lengths.begin(), lengths.end());
+  if (!(it.maxProvenance > 0)) throw Error("every IBS point lies on the scene object (coincident samples?)");
+  it.weights.resize(lengths.size());
+  for (std::size_t i = 0; i < lengths.size(); ++i) it.weights[i] = 1.0f - lengths[i] / it.maxProvenance;
+
+  // Reference point: the scene sample closest to the query object, unless the pair sets one.
+  if (reference) {
+    it.reference = *reference;
+  } else {
+    const NearestNeighbourIndex queryIndex(qs.positions);
+    float best = std::numeric_limits<float>::infinity();
+    for (std::size_t i = 0; i < ss.positions.size(); ++i) {
+      const auto hit = queryIndex.nearest(ss.positions[i], best);
+      if (hit.found && hit.distance < best) {
+        best = hit.distance;
+        it.reference = ss.positions[i];
+      }
+    }
+  }
+
+  it.selected = chooseKeypoints(it.weights, o.keypoints, o.weightedSampling, seedFor(o.seed, "keypoints"));
+  it.orientations = o.orientations;
+  it.keypoints.reserve(std::size_t(o.orientations) * it.selected.size());
+  for (int k = 0; k < o.orientations; ++k) {
+    const Eigen::Matrix3f r =
+        Eigen::AngleAxisf(float(2.0 * M_PI * k / o.orientations), Vec3f::UnitZ()).toRotationMatrix();
+    for (const auto i : it.selected)
+      it.keypoints.push_back({r * (it.ibs[i] - it.reference), r * it.provenance[i], it.weights[i]});
+  }
+  return it;
+}
+
+Descriptor descriptorOf(const InteractionTensor& it, const std::string& pair, const std::string& category) {
+  Descriptor d;
+  d.pair = pair;
+  d.category = category;
+  d.reference = it.reference;
+  d.orientations = it.orientations;
+  d.perOrientation = std::uint32_t(it.selected.size());
+  d.keypoints = it.keypoints;
+  return d;
+}
+
+namespace {
+constexpr char kMagic[8] = {'A', 'F', 'F', 'D', 'E', 'S', 'C', '\n'};
+
+template <class T>
+void put(std::string& out, const T& v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+void putText(std::string& out, const std::string& s) {
+  put(out, std::uint32_t(s.size()));
+  out += s;
+}
+}  // namespace
+
+void writeDescriptor(const std::filesystem::path& path, const Descriptor& d) {
+  std::string out(kMagic, sizeof kMagic);
+  put(out, Descriptor::kVersion);
+  putText(out, d.pair);
+  putText(out, d.category);
+  for (int k = 0; k < 3; ++k) put(out, d.reference[k]);
+  put(out, std::uint32_t(d.orientations));
+  put(out, d.perOrientation);
+  for (const auto& kp : d.keypoints) {
+    for (int k = 0; k < 3; ++k) put(out, kp.position[k]);
+    for (int k = 0; k < 3; ++k) put(out, kp.provenance[k]);
+    put(out, kp.weight);
+  }
+  writeFileAtomic(path, out);
+}
+
+Descriptor readDescriptor(const std::filesystem::path& path) {
+  const std::string in = readFile(path);
+  std::size_t pos = 0;
+  auto need = [&](std::size_t n) {
+    if (in.size() - pos < n) throw Error(path.string() + ": truncated descriptor");
+  };
+  auto get = [&](auto& v) {
+    need(sizeof v);
+    std::memcpy(&v, in.data() + pos, sizeof v);
+    pos += sizeof v;
+  };
+  auto getText = [&]() {
+    std::uint32_t n = 0;
+    get(n);
+    need(n);
+    std::string s = in.substr(pos, n);
+    pos += n;
+    return s;
+  };
+  if (in.size() < sizeof kMagic || std::memcmp(in.data(), kMagic, sizeof kMagic) != 0)
+    throw Error(path.string() + ": not an affordance descriptor (wrong magic)");
+  pos = sizeof kMagic;
+  std::uint32_t version = 0;
+  get(version);
+  if (version != Descriptor::kVersion)
+    throw Error(path.string() + ": descriptor version " + std::to_string(version) +
+                " is not supported (this build reads " + std::to_string(Descriptor::kVersion) + "); retrain it");
+  Descriptor d;
+  d.pair = getText();
+  d.category = getText();
+  for (int k = 0; k < 3; ++k) get(d.reference[k]);
+  std::uint32_t orientations = 0;
+  get(orientations);
+  get(d.perOrientation);
+  d.orientations = int(orientations);
+  const std::uint64_t count = std::uint64_t(orientations) * d.perOrientation;
+  if (count * 28 != in.size() - pos)
+    throw Error(path.string() + ": descriptor holds " + std::to_string(in.size() - pos) +
+                " bytes of keypoints, expected " + std::to_string(count * 28));
+  d.keypoints.resize(count);
+  for (auto& kp : d.keypoints) {
+    for (int k = 0; k < 3; ++k) get(kp.position[k]);
+    for (int k = 0; k < 3; ++k) get(kp.provenance[k]);
+    get(kp.weight);
+  }
+  return d;
+}
+
+}  // namespace aff
