@@ -1,5 +1,6 @@
-# The demo: the object library, the training poses of one pair per category, and two small synthetic
-# ScanNet-format scenes read back like real ScanNet folders and stored as OpenVDB points grids.
+# The demo: the object library, the training poses and Interaction Tensors of one pair per category,
+# and two small synthetic ScanNet-format scenes read back like real ScanNet folders and stored as
+# OpenVDB points grids.
 # Runs in well under a minute once built: `scripts/run.sh configs/demo.yaml`.
 version: 1
 run:
@@ -13,6 +14,9 @@ stages:
     type: assets.pairs            # pose each query object against its scene object, check contact
     options:
       pairs: [Place-mug, Fill-glass, Hang-coat-hanger, Sit-human-sitting, Ride-human-riding]
+  - tag: train
+    type: train.interaction       # the Interaction Tensor of each posed pair
+    inputs: [objects, pairs]
   - tag: scenes
     type: synthesize.scenes
     inputs: []

@@ -11,7 +11,8 @@ add_library(aff_stages
   readers/scannet_reader.cpp
   synthesize/scenes.cpp
   train/ibs.cpp
-  train/interaction_tensor.cpp)
+  train/interaction_tensor.cpp
+  train/train_stage.cpp)
 target_link_libraries(aff_stages
   PUBLIC aff_engine aff_spatial
   PRIVATE nlohmann_json::nlohmann_json TBB::tbb OpenVDB::openvdb CGAL::CGAL)

@@ -4,6 +4,7 @@
 #include "stages/assets/pairs_stage.h"
 #include "stages/readers/scannet_reader.h"
 #include "stages/synthesize/scenes.h"
+#include "stages/train/train_stage.h"
 
 namespace aff {
 
@@ -12,6 +13,7 @@ void registerBuiltinStages(StageRegistry& registry) {
   registry.add(PairPosesStage::registration());
   registry.add(ScanNetReader::registration());
   registry.add(SyntheticScenes::registration());
+  registry.add(TrainStage::registration());
 }
 
 }  // namespace aff

@@ -568,6 +568,26 @@ std::string encodePly(const Mesh& mesh, const PlyWriteOptions& options) {
   return out.str() + body;
 }
 
+void writePointsPly(const std::filesystem::path& path, const std::vector<Vec3f>& positions,
+                    const std::vector<PlyScalar>& scalars) {
+  for (const auto& s : scalars)
+    if (s.values.size() != positions.size())
+      throw Error(path.string() + ": property '" + s.name + "' has " + std::to_string(s.values.size()) +
+                  " values for " + std::to_string(positions.size()) + " points");
+  std::ostringstream header;
+  header << "ply\nformat binary_little_endian 1.0\nelement vertex " << positions.size()
+         << "\nproperty float x\nproperty float y\nproperty float z\n";
+  for (const auto& s : scalars) header << "property float " << s.name << "\n";
+  header << "end_header\n";
+  std::string body;
+  body.reserve(positions.size() * 4 * (3 + scalars.size()));
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    body.append(reinterpret_cast<const char*>(positions[i].data()), 12);
+    for (const auto& s : scalars) body.append(reinterpret_cast<const char*>(&s.values[i]), 4);
+  }
+  writeFileAtomic(path, header.str() + body);
+}
+
 void writePly(const std::filesystem::path& path, const Mesh& mesh, const PlyWriteOptions& options) {
   writeFileAtomic(path, encodePly(mesh, options));
 }

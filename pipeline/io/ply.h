@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "pipeline/core/types.h"
 
@@ -29,6 +30,17 @@ struct PlyWriteOptions {
 /// Writes `mesh` in ScanNet's layout: float x y z [float nx ny nz], uchar red green blue alpha (white
 /// when the mesh has no colours), faces as `list uchar int vertex_indices`. Atomic.
 void writePly(const std::filesystem::path& path, const Mesh& mesh, const PlyWriteOptions& options = {});
+
+/// A named per-point scalar for writePointsPly.
+struct PlyScalar {
+  std::string name;
+  std::vector<float> values;  // one per point
+};
+
+/// Writes a point set (no faces) as binary little-endian PLY with float x y z and the given float
+/// properties, which viewers such as CloudCompare show as scalar fields. Atomic.
+void writePointsPly(const std::filesystem::path& path, const std::vector<Vec3f>& positions,
+                    const std::vector<PlyScalar>& scalars);
 
 /// The same bytes writePly would write.
 std::string encodePly(const Mesh& mesh, const PlyWriteOptions& options = {});

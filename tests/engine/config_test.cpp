@@ -118,7 +118,7 @@ TEST(Config, UnknownStageType) {
             "c.yaml:4:11: error: stage 'read': type: 'readers.scanet' is not a stage type (allowed: assets.objects, "
             "assets.pairs, "
             "readers.scannet, "
-            "synthesize.scenes); did you mean 'readers.scannet'?");
+            "synthesize.scenes, train.interaction); did you mean 'readers.scannet'?");
 }
 
 TEST(Config, DuplicateAndUndefinedTagsAndCycles) {

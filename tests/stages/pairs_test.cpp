@@ -15,6 +15,7 @@
 #include "stages/assets/csg.h"
 #include "stages/assets/pair_spec.h"
 #include "stages/builtin.h"
+#include "stages/train/interaction_tensor.h"
 #include "tests/test_util.h"
 
 namespace aff {
@@ -105,7 +106,9 @@ TEST(PairPoses, SameBytesAtAnyThreadCount) {
                                AFF_SOURCE_DIR
                                "/configs/objects', objects: [mug, coat-hanger, wood-table, hanging-rack]}\n"
                                "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" AFF_SOURCE_DIR
-                               "/configs/affordances', pairs: [Place-mug, Hang-coat-hanger]}\n";
+                               "/configs/affordances', pairs: [Place-mug, Hang-coat-hanger]}\n"
+                               "  - tag: train\n    type: train.interaction\n    inputs: [objects, pairs]\n"
+                               "    options: {query_samples: 3000, scene_samples: 6000, keypoints: 64}\n";
     Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
     RunOptions options;
     options.threads = threads;
@@ -116,6 +119,21 @@ TEST(PairPoses, SameBytesAtAnyThreadCount) {
   EXPECT_EQ(readFile(dir / "one/manifest.json"), readFile(dir / "eight/manifest.json"));  // every file's hash
   EXPECT_EQ(readFile(dir / "one/pairs/Hang-coat-hanger.json"), readFile(dir / "eight/pairs/Hang-coat-hanger.json"));
   EXPECT_EQ(readFile(dir / "one/objects/ATTRIBUTION.md"), readFile(dir / "eight/objects/ATTRIBUTION.md"));
+  EXPECT_EQ(readFile(dir / "one/train/Place-mug.desc"), readFile(dir / "eight/train/Place-mug.desc"));
+  // The trained descriptor: 8 orientations of 64 keypoints, readable, with its metadata.
+  const Descriptor d = readDescriptor(dir / "one/train/Hang-coat-hanger.desc");
+  EXPECT_EQ(d.pair, "Hang-coat-hanger");
+  EXPECT_EQ(d.category, "Hang");
+  EXPECT_EQ(d.orientations, 8);
+  EXPECT_EQ(d.perOrientation, 64u);
+  const auto meta = nlohmann::json::parse(readFile(dir / "one/train/Hang-coat-hanger.json"));
+  EXPECT_EQ(meta["scene"], "hanging-rack");
+  EXPECT_GT(meta["ibs_points"].get<int>(), 1000);
+  EXPECT_NEAR(meta["rad"].get<double>(), meta["query_bbox_diagonal"].get<double>(), 1e-9);
+  // The reference point is on the rack's bar (z = 1.235 +- its 15 mm radius), under the hook.
+  EXPECT_NEAR(d.reference.z(), 1.235f + 0.015f, 0.004f);
+  EXPECT_TRUE(std::filesystem::exists(dir / "one/train/Hang-coat-hanger_keypoints.ply"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "one/train/Hang-coat-hanger_it.ply"));
 }
 
 // Poses that float above or sink into the table are rejected with the measured numbers.

@@ -1,0 +1,34 @@
+// train.interaction: the Interaction Tensor of every affordance-object pair (paper III-A). For each
+// pair posed by an assets.pairs stage it samples both objects' surfaces, computes the IBS, provenance
+// vectors, weights, the reference point and the keypoints in every orientation, and writes
+// `<pair>.desc` (the versioned binary descriptor), `<pair>_keypoints.ply`, `<pair>_it.ply` (the full
+// iT) and `<pair>.json` (metadata); the seconds each pair took go to `timings.json` and the log.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pipeline/engine/stage.h"
+
+namespace aff {
+
+class TrainStage : public Stage {
+ public:
+  static StageInfo registration();
+
+ private:
+  void declareOptions(OptionTable& options) override;
+  void checkOptions(StageCheck& check) override;
+  void process(StageContext& ctx) override;
+
+  std::int64_t querySamples_ = 100000;
+  std::int64_t sceneSamples_ = 300000;
+  std::int64_t keypoints_ = 512;
+  std::int64_t orientations_ = 8;
+  std::string sampling_;  // weighted or uniform
+  double radiusScale_ = 1.0;
+  std::vector<std::string> pairs_;  // names or globs; empty = every pair of the input
+};
+
+}  // namespace aff
