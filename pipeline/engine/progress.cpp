@@ -71,9 +71,10 @@ void Progress::print(bool final) {
     std::fprintf(stderr, "\r\033[K%s%s%s", bar.c_str(), text.c_str(), final ? "\n" : "");
     std::fflush(stderr);
     log::setProgressLineShown(!final);
-  } else if (!final || seconds >= 10) {
+  } else if ((!final || seconds >= 10) && done_.load() != printed_) {
     log::info(text);
   }
+  printed_ = done_.load();
 }
 
 }  // namespace aff

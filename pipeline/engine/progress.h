@@ -36,6 +36,7 @@ class Progress {
   std::mutex mutex_;
   bool terminal_;
   bool finished_ = false;
+  std::uint64_t printed_ = ~std::uint64_t(0);  // the count shown by the last line
 };
 
 }  // namespace aff
