@@ -14,6 +14,7 @@ add_executable(unit_tests
   engine/config_test.cpp
   engine/options_test.cpp
   engine/runner_test.cpp
+  stages/agglomeration_test.cpp
   stages/assets_test.cpp
   stages/ibs_test.cpp
   stages/interaction_tensor_test.cpp

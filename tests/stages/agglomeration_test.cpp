@@ -1,0 +1,86 @@
+// Algorithm 1 against a brute-force reference: in every cell, per key, the kept keypoint is the one
+// closest to the cell centre; centroids are means; counts and independence of input order.
+#include "stages/agglomerate/agglomeration.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+
+#include "pipeline/core/error.h"
+
+namespace aff {
+namespace {
+
+Descriptor randomDescriptor(const std::string& name, unsigned seed, int orientations, std::uint32_t n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-0.1f, 0.1f);
+  Descriptor d;
+  d.pair = name;
+  d.orientations = orientations;
+  d.perOrientation = n;
+  for (std::uint32_t i = 0; i < std::uint32_t(orientations) * n; ++i)
+    d.keypoints.push_back({Vec3f(u(rng), u(rng), u(rng)), Vec3f(0, 0, -u(rng)), 0.5f});
+  return d;
+}
+
+TEST(Agglomeration, KeepsTheKeypointClosestToEachCellCentrePerKey) {
+  const std::vector<Descriptor> ds = {randomDescriptor("a", 1, 8, 64), randomDescriptor("b", 2, 8, 64),
+                                      randomDescriptor("c", 3, 8, 64)};
+  const double e = 0.02;
+  for (auto kind : {AgglomerationKey::Affordance, AgglomerationKey::AffordanceOrientation}) {
+    const Agglomerated a = agglomerate(ds, e, kind);
+    EXPECT_EQ(a.keypointsBefore, 3u * 8 * 64);
+    // Brute force: group every keypoint by (cell, key) and find the closest to the cell centre.
+    Vec3f lo = Vec3f::Constant(1e9f);
+    for (const auto& d : ds)
+      for (const auto& k : d.keypoints) lo = lo.cwiseMin(k.position);
+    std::map<std::tuple<long, long, long, int>, std::pair<double, Vec3f>> best;
+    for (int p = 0; p < 3; ++p)
+      for (std::size_t i = 0; i < ds[p].keypoints.size(); ++i) {
+        const Vec3f x = ds[p].keypoints[i].position;
+        const long cx = long(std::floor((x.x() - lo.x()) / e)), cy = long(std::floor((x.y() - lo.y()) / e)),
+                   cz = long(std::floor((x.z() - lo.z()) / e));
+        const Vec3d centre = lo.cast<double>() + e * Vec3d(cx + 0.5, cy + 0.5, cz + 0.5);
+        const int key = kind == AgglomerationKey::Affordance ? p : p * 100 + int(i / 64);
+        const double d = (x.cast<double>() - centre).norm();
+        auto [it, inserted] = best.emplace(std::make_tuple(cx, cy, cz, key), std::make_pair(d, x));
+        if (!inserted && d < it->second.first) it->second = {d, x};
+      }
+    ASSERT_EQ(a.kept.size(), best.size());
+    std::set<std::array<float, 3>> want, got;
+    for (const auto& [k, v] : best) want.insert({v.second.x(), v.second.y(), v.second.z()});
+    for (const auto& k : a.kept) got.insert({k.position.x(), k.position.y(), k.position.z()});
+    EXPECT_EQ(got, want);
+    // Centroids: the mean of their kept keypoints, one per non-empty cell.
+    std::size_t total = 0;
+    for (const auto& c : a.centroids) {
+      Vec3d mean = Vec3d::Zero();
+      for (std::uint32_t k = c.first; k < c.first + c.count; ++k) mean += a.kept[k].position.cast<double>();
+      EXPECT_LT((mean / c.count - c.position.cast<double>()).norm(), 1e-6);
+      total += c.count;
+    }
+    EXPECT_EQ(total, a.kept.size());
+  }
+  EXPECT_GT(agglomerate(ds, e, AgglomerationKey::AffordanceOrientation).kept.size(),
+            agglomerate(ds, e, AgglomerationKey::Affordance).kept.size());
+  EXPECT_LT(agglomerate(ds, 0.05, AgglomerationKey::Affordance).centroids.size(),
+            agglomerate(ds, 0.01, AgglomerationKey::Affordance).centroids.size());
+}
+
+TEST(Agglomeration, IndependentOfKeypointOrderAndChecksItsInput) {
+  std::vector<Descriptor> ds = {randomDescriptor("a", 4, 1, 300), randomDescriptor("b", 5, 1, 300)};
+  const Agglomerated a = agglomerate(ds, 0.02, AgglomerationKey::Affordance);
+  std::reverse(ds[0].keypoints.begin(), ds[0].keypoints.end());
+  const Agglomerated b = agglomerate(ds, 0.02, AgglomerationKey::Affordance);
+  ASSERT_EQ(a.kept.size(), b.kept.size());
+  for (std::size_t i = 0; i < a.kept.size(); ++i) EXPECT_EQ(a.kept[i].position, b.kept[i].position);
+  EXPECT_THROW(agglomerate(ds, 0.0, AgglomerationKey::Affordance), Error);
+  ds[1].keypoints.clear();
+  EXPECT_THROW(agglomerate(ds, 0.01, AgglomerationKey::Affordance), Error);
+}
+
+}  // namespace
+}  // namespace aff
