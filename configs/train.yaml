@@ -1,6 +1,7 @@
 # Training of every affordance-object pair at the authors' densities (100k query and 300k scene
 # samples, 512 keypoints, 8 orientations): the object library, all 85 training poses and all 85
-# Interaction Tensors. `scripts/run.sh configs/train.yaml`; train/timings.json has seconds per pair.
+# Interaction Tensors, then their agglomeration at the paper's three cell sizes (Fig. 7).
+# `scripts/run.sh configs/train.yaml`; train/timings.json has seconds per pair.
 version: 1
 run:
   output: out/train
@@ -14,3 +15,7 @@ stages:
   - tag: train
     type: train.interaction
     inputs: [objects, pairs]
+  - tag: agglomerate
+    type: agglomerate.descriptors
+    options:
+      cell_sizes: [0.005, 0.0075, 0.01]

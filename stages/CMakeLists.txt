@@ -10,6 +10,7 @@ add_library(aff_stages
   builtin.cpp
   readers/scannet_reader.cpp
   synthesize/scenes.cpp
+  agglomerate/agglomerate_stage.cpp
   agglomerate/agglomeration.cpp
   train/ibs.cpp
   train/interaction_tensor.cpp

@@ -1,5 +1,6 @@
 #include "stages/builtin.h"
 
+#include "stages/agglomerate/agglomerate_stage.h"
 #include "stages/assets/objects_stage.h"
 #include "stages/assets/pairs_stage.h"
 #include "stages/readers/scannet_reader.h"
@@ -9,6 +10,7 @@
 namespace aff {
 
 void registerBuiltinStages(StageRegistry& registry) {
+  registry.add(AgglomerateStage::registration());
   registry.add(ObjectLibraryStage::registration());
   registry.add(PairPosesStage::registration());
   registry.add(ScanNetReader::registration());

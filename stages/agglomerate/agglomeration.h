@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,23 @@ struct Agglomerated {
   std::vector<KeptKeypoint> kept;
   std::size_t keypointsBefore = 0;
 };
+
+/// The agglomerated descriptor as later stages load it: the grid result plus, per pair, its name and
+/// category and, per (pair, orientation), the normaliser (the sum of the kept keypoints' weights).
+struct AgglomeratedDescriptor {
+  static constexpr std::uint32_t kVersion = 1;
+  std::string key;  // "affordance" or "affordance_orientation"
+  std::vector<std::string> pairs, categories;
+  std::vector<int> orientations;                 // per pair
+  std::vector<std::vector<double>> normalisers;  // per pair, per orientation
+  Agglomerated grid;
+};
+
+AgglomeratedDescriptor makeAgglomeratedDescriptor(const std::vector<Descriptor>& descriptors, Agglomerated grid,
+                                                  AgglomerationKey key);
+void writeAgglomerated(const std::filesystem::path& path, const AgglomeratedDescriptor& d);
+/// Throws aff::Error naming the file for a wrong magic, another version or inconsistent contents.
+AgglomeratedDescriptor readAgglomerated(const std::filesystem::path& path);
 
 /// Algorithm 1 over `descriptors` with cell size `cell` (> 0). Ties in the distance to the cell centre
 /// go to the lower (pair, orientation, index), so the result does not depend on input order within

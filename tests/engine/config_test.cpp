@@ -115,7 +115,8 @@ TEST(Config, StageChecksNameBothValues) {
 
 TEST(Config, UnknownStageType) {
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scanet\n    options: {root: r}\n"),
-            "c.yaml:4:11: error: stage 'read': type: 'readers.scanet' is not a stage type (allowed: assets.objects, "
+            "c.yaml:4:11: error: stage 'read': type: 'readers.scanet' is not a stage type (allowed: "
+            "agglomerate.descriptors, assets.objects, "
             "assets.pairs, "
             "readers.scannet, "
             "synthesize.scenes, train.interaction); did you mean 'readers.scannet'?");

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
+#include <fstream>
 #include <map>
 #include <random>
 #include <set>
@@ -80,6 +82,53 @@ TEST(Agglomeration, IndependentOfKeypointOrderAndChecksItsInput) {
   EXPECT_THROW(agglomerate(ds, 0.0, AgglomerationKey::Affordance), Error);
   ds[1].keypoints.clear();
   EXPECT_THROW(agglomerate(ds, 0.01, AgglomerationKey::Affordance), Error);
+}
+
+}  // namespace
+}  // namespace aff
+
+namespace aff {
+namespace {
+
+TEST(Agglomeration, BinaryRoundTripAndErrors) {
+  const std::vector<Descriptor> ds = {randomDescriptor("Place-a", 6, 8, 32), randomDescriptor("Hang-b", 7, 8, 32)};
+  const auto d =
+      makeAgglomeratedDescriptor(ds, agglomerate(ds, 0.01, AgglomerationKey::Affordance), AgglomerationKey::Affordance);
+  // Normalisers: the kept keypoints' weights per (pair, orientation).
+  double sum = 0;
+  for (const auto& n : d.normalisers)
+    for (double x : n) sum += x;
+  EXPECT_NEAR(sum, 0.5 * double(d.grid.kept.size()), 1e-9);
+  const auto dir = std::filesystem::temp_directory_path() / ("aff-agg-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  writeAgglomerated(dir / "a.bin", d);
+  const auto back = readAgglomerated(dir / "a.bin");
+  EXPECT_EQ(back.pairs, d.pairs);
+  EXPECT_EQ(back.key, "affordance");
+  EXPECT_EQ(back.normalisers, d.normalisers);
+  EXPECT_EQ(back.grid.keypointsBefore, 2u * 8 * 32);
+  ASSERT_EQ(back.grid.centroids.size(), d.grid.centroids.size());
+  ASSERT_EQ(back.grid.kept.size(), d.grid.kept.size());
+  for (std::size_t i = 0; i < d.grid.kept.size(); ++i) {
+    EXPECT_EQ(back.grid.kept[i].position, d.grid.kept[i].position);
+    EXPECT_EQ(back.grid.kept[i].pair, d.grid.kept[i].pair);
+    EXPECT_EQ(back.grid.kept[i].orientation, d.grid.kept[i].orientation);
+  }
+  std::string bytes;
+  {
+    std::ifstream in(dir / "a.bin", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(dir / "short.bin", std::ios::binary) << bytes.substr(0, bytes.size() - 3);
+  std::ofstream(dir / "magic.bin", std::ios::binary) << "AFFDESC\n" << bytes.substr(8);
+  EXPECT_THROW(readAgglomerated(dir / "short.bin"), Error);
+  try {
+    readAgglomerated(dir / "magic.bin");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "magic.bin").string() + ": not an agglomerated descriptor (wrong magic)");
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -108,7 +108,9 @@ TEST(PairPoses, SameBytesAtAnyThreadCount) {
                                "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" AFF_SOURCE_DIR
                                "/configs/affordances', pairs: [Place-mug, Hang-coat-hanger]}\n"
                                "  - tag: train\n    type: train.interaction\n    inputs: [objects, pairs]\n"
-                               "    options: {query_samples: 3000, scene_samples: 6000, keypoints: 64}\n";
+                               "    options: {query_samples: 3000, scene_samples: 6000, keypoints: 64}\n"
+                               "  - tag: agglomerate\n    type: agglomerate.descriptors\n"
+                               "    options: {cell_sizes: [0.005, 0.01]}\n";
     Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
     RunOptions options;
     options.threads = threads;
@@ -120,6 +122,8 @@ TEST(PairPoses, SameBytesAtAnyThreadCount) {
   EXPECT_EQ(readFile(dir / "one/pairs/Hang-coat-hanger.json"), readFile(dir / "eight/pairs/Hang-coat-hanger.json"));
   EXPECT_EQ(readFile(dir / "one/objects/ATTRIBUTION.md"), readFile(dir / "eight/objects/ATTRIBUTION.md"));
   EXPECT_EQ(readFile(dir / "one/train/Place-mug.desc"), readFile(dir / "eight/train/Place-mug.desc"));
+  EXPECT_EQ(readFile(dir / "one/agglomerate/agglomerated_0.0050.bin"),
+            readFile(dir / "eight/agglomerate/agglomerated_0.0050.bin"));
   // The trained descriptor: 8 orientations of 64 keypoints, readable, with its metadata.
   const Descriptor d = readDescriptor(dir / "one/train/Hang-coat-hanger.desc");
   EXPECT_EQ(d.pair, "Hang-coat-hanger");
