@@ -9,6 +9,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/binary.h"
 
 namespace aff {
 
@@ -90,116 +91,93 @@ AgglomeratedDescriptor makeAgglomeratedDescriptor(const std::vector<Descriptor>&
 
 namespace {
 constexpr char kMagic[8] = {'A', 'F', 'F', 'A', 'G', 'G', 'L', '\n'};
-template <class T>
-void put(std::string& out, const T& v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-void putText(std::string& out, const std::string& s) {
-  put(out, std::uint32_t(s.size()));
-  out += s;
-}
 }  // namespace
 
 void writeAgglomerated(const std::filesystem::path& path, const AgglomeratedDescriptor& d) {
-  std::string out(kMagic, sizeof kMagic);
-  put(out, AgglomeratedDescriptor::kVersion);
-  putText(out, d.key);
-  put(out, d.grid.cellSize);
-  for (int a = 0; a < 3; ++a) put(out, d.grid.origin[a]);
-  put(out, std::uint64_t(d.grid.keypointsBefore));
-  put(out, std::uint32_t(d.pairs.size()));
+  BinaryWriter out;
+  out.raw(kMagic, sizeof kMagic);
+  out.put(AgglomeratedDescriptor::kVersion);
+  out.text(d.key);
+  out.put(d.grid.cellSize);
+  for (int a = 0; a < 3; ++a) out.put(d.grid.origin[a]);
+  out.put(std::uint64_t(d.grid.keypointsBefore));
+  out.put(std::uint32_t(d.pairs.size()));
   for (std::size_t p = 0; p < d.pairs.size(); ++p) {
-    putText(out, d.pairs[p]);
-    putText(out, d.categories[p]);
-    put(out, std::uint32_t(d.orientations[p]));
-    for (double n : d.normalisers[p]) put(out, n);
+    out.text(d.pairs[p]);
+    out.text(d.categories[p]);
+    out.put(std::uint32_t(d.orientations[p]));
+    for (double n : d.normalisers[p]) out.put(n);
   }
-  put(out, std::uint32_t(d.grid.centroids.size()));
+  out.put(std::uint32_t(d.grid.centroids.size()));
   for (const auto& c : d.grid.centroids) {
-    for (int a = 0; a < 3; ++a) put(out, c.position[a]);
-    put(out, c.first);
-    put(out, c.count);
+    for (int a = 0; a < 3; ++a) out.put(c.position[a]);
+    out.put(c.first);
+    out.put(c.count);
   }
-  put(out, std::uint32_t(d.grid.kept.size()));
+  out.put(std::uint32_t(d.grid.kept.size()));
   for (const auto& k : d.grid.kept) {
-    put(out, k.pair);
-    put(out, k.orientation);
-    for (int a = 0; a < 3; ++a) put(out, k.position[a]);
-    for (int a = 0; a < 3; ++a) put(out, k.provenance[a]);
-    put(out, k.weight);
+    out.put(k.pair);
+    out.put(k.orientation);
+    for (int a = 0; a < 3; ++a) out.put(k.position[a]);
+    for (int a = 0; a < 3; ++a) out.put(k.provenance[a]);
+    out.put(k.weight);
   }
-  writeFileAtomic(path, out);
+  writeFileAtomic(path, out.bytes());
 }
 
 AgglomeratedDescriptor readAgglomerated(const std::filesystem::path& path) {
-  const std::string in = readFile(path);
-  std::size_t pos = 0;
-  auto get = [&](auto& v) {
-    if (in.size() - pos < sizeof v) throw Error(path.string() + ": truncated agglomerated descriptor");
-    std::memcpy(&v, in.data() + pos, sizeof v);
-    pos += sizeof v;
-  };
-  auto getText = [&]() {
-    std::uint32_t n = 0;
-    get(n);
-    if (in.size() - pos < n) throw Error(path.string() + ": truncated agglomerated descriptor");
-    std::string s = in.substr(pos, n);
-    pos += n;
-    return s;
-  };
-  if (in.size() < sizeof kMagic || std::memcmp(in.data(), kMagic, sizeof kMagic) != 0)
-    throw Error(path.string() + ": not an agglomerated descriptor (wrong magic)");
-  pos = sizeof kMagic;
+  const std::string bytes = readFile(path);
+  BinaryReader in(bytes, path.string(), "agglomerated descriptor");
+  if (!in.magic(kMagic, sizeof kMagic)) throw Error(path.string() + ": not an agglomerated descriptor (wrong magic)");
   std::uint32_t version = 0;
-  get(version);
+  in.get(version);
   if (version != AgglomeratedDescriptor::kVersion)
     throw Error(path.string() + ": agglomerated descriptor version " + std::to_string(version) +
                 " is not supported (this build reads " + std::to_string(AgglomeratedDescriptor::kVersion) +
                 "); agglomerate again");
   AgglomeratedDescriptor d;
-  d.key = getText();
-  get(d.grid.cellSize);
-  for (int a = 0; a < 3; ++a) get(d.grid.origin[a]);
+  d.key = in.text();
+  in.get(d.grid.cellSize);
+  for (int a = 0; a < 3; ++a) in.get(d.grid.origin[a]);
   std::uint64_t before = 0;
-  get(before);
+  in.get(before);
   d.grid.keypointsBefore = std::size_t(before);
   std::uint32_t pairs = 0;
-  get(pairs);
+  in.get(pairs);
   for (std::uint32_t p = 0; p < pairs; ++p) {
-    d.pairs.push_back(getText());
-    d.categories.push_back(getText());
+    d.pairs.push_back(in.text());
+    d.categories.push_back(in.text());
     std::uint32_t o = 0;
-    get(o);
+    in.get(o);
     if (o == 0 || o > 360)
       throw Error(path.string() + ": pair " + d.pairs.back() + " has " + std::to_string(o) + " orientations");
     d.orientations.push_back(int(o));
     d.normalisers.emplace_back(o);
-    for (auto& n : d.normalisers.back()) get(n);
+    for (auto& n : d.normalisers.back()) in.get(n);
   }
   std::uint32_t centroids = 0, kept = 0;
-  get(centroids);
+  in.get(centroids);
   d.grid.centroids.resize(centroids);
   for (auto& c : d.grid.centroids) {
-    for (int a = 0; a < 3; ++a) get(c.position[a]);
-    get(c.first);
-    get(c.count);
+    for (int a = 0; a < 3; ++a) in.get(c.position[a]);
+    in.get(c.first);
+    in.get(c.count);
   }
-  get(kept);
+  in.get(kept);
   d.grid.kept.resize(kept);
   for (auto& k : d.grid.kept) {
-    get(k.pair);
-    get(k.orientation);
-    for (int a = 0; a < 3; ++a) get(k.position[a]);
-    for (int a = 0; a < 3; ++a) get(k.provenance[a]);
-    get(k.weight);
+    in.get(k.pair);
+    in.get(k.orientation);
+    for (int a = 0; a < 3; ++a) in.get(k.position[a]);
+    for (int a = 0; a < 3; ++a) in.get(k.provenance[a]);
+    in.get(k.weight);
     if (k.pair >= pairs || k.orientation >= d.orientations[k.pair])
       throw Error(path.string() + ": a kept keypoint refers to a pair or orientation that is not listed");
   }
   for (const auto& c : d.grid.centroids)
     if (std::uint64_t(c.first) + c.count > kept)
       throw Error(path.string() + ": a centroid's keypoint range is out of bounds");
-  if (pos != in.size())
-    throw Error(path.string() + ": " + std::to_string(in.size() - pos) + " unexpected trailing bytes");
+  if (in.remaining()) throw Error(path.string() + ": " + std::to_string(in.remaining()) + " unexpected trailing bytes");
   return d;
 }
 

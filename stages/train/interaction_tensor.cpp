@@ -10,6 +10,7 @@
 #include "pipeline/core/error.h"
 #include "pipeline/core/hash.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/binary.h"
 #include "pipeline/spatial/nn_index.h"
 #include "pipeline/spatial/surface_sampling.h"
 #include "stages/train/ibs.h"
@@ -140,77 +141,51 @@ Descriptor descriptorOf(const InteractionTensor& it, const std::string& pair, co
 
 namespace {
 constexpr char kMagic[8] = {'A', 'F', 'F', 'D', 'E', 'S', 'C', '\n'};
-
-template <class T>
-void put(std::string& out, const T& v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-void putText(std::string& out, const std::string& s) {
-  put(out, std::uint32_t(s.size()));
-  out += s;
-}
 }  // namespace
 
 void writeDescriptor(const std::filesystem::path& path, const Descriptor& d) {
-  std::string out(kMagic, sizeof kMagic);
-  put(out, Descriptor::kVersion);
-  putText(out, d.pair);
-  putText(out, d.category);
-  for (int k = 0; k < 3; ++k) put(out, d.reference[k]);
-  put(out, std::uint32_t(d.orientations));
-  put(out, d.perOrientation);
+  BinaryWriter out;
+  out.raw(kMagic, sizeof kMagic);
+  out.put(Descriptor::kVersion);
+  out.text(d.pair);
+  out.text(d.category);
+  for (int k = 0; k < 3; ++k) out.put(d.reference[k]);
+  out.put(std::uint32_t(d.orientations));
+  out.put(d.perOrientation);
   for (const auto& kp : d.keypoints) {
-    for (int k = 0; k < 3; ++k) put(out, kp.position[k]);
-    for (int k = 0; k < 3; ++k) put(out, kp.provenance[k]);
-    put(out, kp.weight);
+    for (int k = 0; k < 3; ++k) out.put(kp.position[k]);
+    for (int k = 0; k < 3; ++k) out.put(kp.provenance[k]);
+    out.put(kp.weight);
   }
-  writeFileAtomic(path, out);
+  writeFileAtomic(path, out.bytes());
 }
 
 Descriptor readDescriptor(const std::filesystem::path& path) {
-  const std::string in = readFile(path);
-  std::size_t pos = 0;
-  auto need = [&](std::size_t n) {
-    if (in.size() - pos < n) throw Error(path.string() + ": truncated descriptor");
-  };
-  auto get = [&](auto& v) {
-    need(sizeof v);
-    std::memcpy(&v, in.data() + pos, sizeof v);
-    pos += sizeof v;
-  };
-  auto getText = [&]() {
-    std::uint32_t n = 0;
-    get(n);
-    need(n);
-    std::string s = in.substr(pos, n);
-    pos += n;
-    return s;
-  };
-  if (in.size() < sizeof kMagic || std::memcmp(in.data(), kMagic, sizeof kMagic) != 0)
-    throw Error(path.string() + ": not an affordance descriptor (wrong magic)");
-  pos = sizeof kMagic;
+  const std::string bytes = readFile(path);
+  BinaryReader in(bytes, path.string(), "descriptor");
+  if (!in.magic(kMagic, sizeof kMagic)) throw Error(path.string() + ": not an affordance descriptor (wrong magic)");
   std::uint32_t version = 0;
-  get(version);
+  in.get(version);
   if (version != Descriptor::kVersion)
     throw Error(path.string() + ": descriptor version " + std::to_string(version) +
                 " is not supported (this build reads " + std::to_string(Descriptor::kVersion) + "); retrain it");
   Descriptor d;
-  d.pair = getText();
-  d.category = getText();
-  for (int k = 0; k < 3; ++k) get(d.reference[k]);
+  d.pair = in.text();
+  d.category = in.text();
+  for (int k = 0; k < 3; ++k) in.get(d.reference[k]);
   std::uint32_t orientations = 0;
-  get(orientations);
-  get(d.perOrientation);
+  in.get(orientations);
+  in.get(d.perOrientation);
   d.orientations = int(orientations);
   const std::uint64_t count = std::uint64_t(orientations) * d.perOrientation;
-  if (count * 28 != in.size() - pos)
-    throw Error(path.string() + ": descriptor holds " + std::to_string(in.size() - pos) +
+  if (count * 28 != in.remaining())
+    throw Error(path.string() + ": descriptor holds " + std::to_string(in.remaining()) +
                 " bytes of keypoints, expected " + std::to_string(count * 28));
   d.keypoints.resize(count);
   for (auto& kp : d.keypoints) {
-    for (int k = 0; k < 3; ++k) get(kp.position[k]);
-    for (int k = 0; k < 3; ++k) get(kp.provenance[k]);
-    get(kp.weight);
+    for (int k = 0; k < 3; ++k) in.get(kp.position[k]);
+    for (int k = 0; k < 3; ++k) in.get(kp.provenance[k]);
+    in.get(kp.weight);
   }
   return d;
 }
