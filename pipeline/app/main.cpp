@@ -127,8 +127,9 @@ int main(int argc, char** argv) {
     for (const auto& s : sets) overrides.push_back(aff::parseOverride(s));
     aff::RunOptions options;
     options.only = tagSet(only);
-    options.forceAll = forceOption->count() > 0 && force.empty();
     options.force = tagSet(force);
+    // A bare --force (CLI11 may hand it over as one empty value) redoes every stage.
+    options.forceAll = forceOption->count() > 0 && options.force.empty();
     options.threads = threads;
     if (!shardText.empty()) options.shard = parseShard(shardText);
     for (int i = 0; i < argc; ++i) options.commandLine += (i ? " " : "") + std::string(argv[i]);

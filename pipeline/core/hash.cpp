@@ -58,4 +58,8 @@ std::string hashFile(const std::filesystem::path& path) { return Hasher().file(p
 
 std::string hashText(std::string_view text) { return Hasher().text(text).hex(); }
 
+std::uint64_t deriveSeed(std::uint64_t seed, std::string_view name) {
+  return std::stoull(Hasher().u64(seed).text(name).hex().substr(0, 16), nullptr, 16);
+}
+
 }  // namespace aff

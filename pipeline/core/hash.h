@@ -41,4 +41,8 @@ std::string hashFile(const std::filesystem::path& path);
 /// Hash of a string, as 32 hex digits.
 std::string hashText(std::string_view text);
 
+/// A seed for one item's random choices, derived from the run seed and the item's name, so that an
+/// item's random numbers depend on neither the thread count nor which other items run.
+std::uint64_t deriveSeed(std::uint64_t seed, std::string_view name);
+
 }  // namespace aff

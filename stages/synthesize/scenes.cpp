@@ -230,7 +230,7 @@ void SyntheticScenes::process(StageContext& ctx) {
             if (!ctx.reuse(scene, key)) {
               // Each scene has its own generator, seeded from the run seed and the scene id only, so the
               // bytes do not depend on the thread count or on which scenes run together.
-              std::mt19937_64 rng(std::stoull(Hasher().u64(ctx.seed()).text(scene).hex().substr(0, 16), nullptr, 16));
+              std::mt19937_64 rng(deriveSeed(ctx.seed(), scene));
               const Room room = makeRoom(rng, kinds_, roomSize_[0], roomSize_[1]);
               Mesh mesh;
               for (const auto& b : room.structure) tessellateBox(mesh, b, resolution_, rng, noise_);

@@ -20,10 +20,6 @@ namespace {
 
 double unit(std::mt19937_64& rng) { return double(rng() >> 11) * (1.0 / 9007199254740992.0); }
 
-std::uint64_t seedFor(std::uint64_t seed, const char* what) {
-  return std::stoull(Hasher().u64(seed).text(what).hex().substr(0, 16), nullptr, 16);
-}
-
 // The scene faces that can hold samples within `radius` of `center`: only they matter for the IBS.
 Mesh sceneNear(const Mesh& scene, const Vec3d& center, double radius) {
   Mesh near;
@@ -68,7 +64,7 @@ InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene,
   InteractionTensor it;
   const Aabb qbox = boundsOf(query);
   it.queryDiagonal = qbox.size().norm();
-  const SurfaceSamples qs = sampleSurface(query, o.querySamples, seedFor(o.seed, "query"));
+  const SurfaceSamples qs = sampleSurface(query, o.querySamples, deriveSeed(o.seed, "query"));
   Vec3d centroid = Vec3d::Zero();
   for (const auto& p : qs.positions) centroid += p.cast<double>();
   centroid /= double(qs.positions.size());
@@ -79,7 +75,7 @@ InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene,
   if (near.faces.empty())
     throw Error("no part of the scene object lies within " + std::to_string(it.radius * 1.5) +
                 " m of the query object; the objects are too far apart");
-  const SurfaceSamples ss = sampleSurface(near, o.sceneSamples, seedFor(o.seed, "scene"));
+  const SurfaceSamples ss = sampleSurface(near, o.sceneSamples, deriveSeed(o.seed, "scene"));
 
   IbsOptions ibsOptions;
   ibsOptions.center = centroid;
@@ -116,7 +112,7 @@ InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene,
     }
   }
 
-  it.selected = chooseKeypoints(it.weights, o.keypoints, o.weightedSampling, seedFor(o.seed, "keypoints"));
+  it.selected = chooseKeypoints(it.weights, o.keypoints, o.weightedSampling, deriveSeed(o.seed, "keypoints"));
   it.orientations = o.orientations;
   it.keypoints.reserve(std::size_t(o.orientations) * it.selected.size());
   for (int k = 0; k < o.orientations; ++k) {

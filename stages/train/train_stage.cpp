@@ -91,7 +91,7 @@ void TrainStage::process(StageContext& ctx) {
       options.orientations = int(orientations_);
       options.weightedSampling = sampling_ == "weighted";
       options.radiusScale = radiusScale_;
-      options.seed = std::stoull(Hasher().u64(ctx.seed()).text(item.name).hex().substr(0, 16), nullptr, 16);
+      options.seed = deriveSeed(ctx.seed(), item.name);
       Vec3f reference;
       const bool given = pose.contains("reference");
       if (given)

@@ -71,6 +71,9 @@ check run-second 0 "[read] scene9001_00: unchanged, skipped" -- "$bin" good.yaml
 check run-force 0 "[read] finished in" -- "$bin" --force read good.yaml
 grep -q "2 done, 0 unchanged" out.txt || { echo "FAIL --force read did not redo read"; cat out.txt; failures=$((failures + 1)); }
 check force-config-first 0 "[scenes] finished in" -- "$bin" --force good.yaml
+grep -q "\[scenes\] finished in .*2 done, 0 unchanged" out.txt || { echo "FAIL --force CONFIG did not redo everything"; cat out.txt; failures=$((failures + 1)); }
+check force-last 0 "[read] finished in" -- "$bin" good.yaml --force
+grep -q "\[read\] finished in .*2 done, 0 unchanged" out.txt || { echo "FAIL a trailing --force did not redo everything"; cat out.txt; failures=$((failures + 1)); }
 for f in run1/manifest.json run1/run.json run1/read/scene9000_00.vdb run1/read/scene9000_00_mesh.ply \
          run1/scenes/scene9000_00/scene9000_00_vh_clean_2.ply run1/scenes/scene9000_00/scene9000_00.txt; do
   [ -s "$f" ] || { echo "FAIL missing output $f"; failures=$((failures + 1)); }

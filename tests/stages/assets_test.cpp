@@ -12,17 +12,13 @@
 #include "stages/assets/csg.h"
 #include "stages/assets/object_library.h"
 #include "stages/builtin.h"
+#include "tests/csg_util.h"
 #include "tests/test_util.h"
 
 namespace aff {
 namespace {
 
-CsgNode csg(const std::string& yaml) {
-  Diagnostics diag;
-  CsgNode n = parseCsg(parseYaml(yaml, "s.yaml"), "object 't'", diag);
-  diag.throwIfAny();
-  return n;
-}
+CsgNode csg(const std::string& yaml) { return test::csgFromYaml(yaml, "s.yaml", "object 't'"); }
 
 std::string csgError(const std::string& yaml) {
   try {

@@ -13,21 +13,15 @@
 #include "pipeline/engine/config.h"
 #include "pipeline/io/atomic_file.h"
 #include "stages/assets/csg.h"
+#include "tests/csg_util.h"
 #include "tests/test_util.h"
 
 namespace aff {
 namespace {
 
-CsgNode shape(const std::string& yaml) {
-  Diagnostics diag;
-  CsgNode n = parseCsg(parseYaml(yaml, "t.yaml"), "test", diag);
-  diag.throwIfAny();
-  return n;
-}
-
 struct Fixture {
-  CsgNode slabShape = shape("{box: {size: [0.6, 0.6, 0.1], center: [0, 0, 0.05]}}");   // top at z = 0.1
-  CsgNode ballShape = shape("{sphere: {radius: 0.05, center: [0.02, -0.01, 0.16]}}");  // 1 cm above
+  CsgNode slabShape = test::csgFromYaml("{box: {size: [0.6, 0.6, 0.1], center: [0, 0, 0.05]}}");   // top at z = 0.1
+  CsgNode ballShape = test::csgFromYaml("{sphere: {radius: 0.05, center: [0.02, -0.01, 0.16]}}");  // 1 cm above
   Mesh slab = meshCsg(slabShape, 0.002), ball = meshCsg(ballShape, 0.002);
   TrainOptions options;
   Fixture() {

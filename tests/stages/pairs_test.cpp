@@ -16,18 +16,14 @@
 #include "stages/assets/pair_spec.h"
 #include "stages/builtin.h"
 #include "stages/train/interaction_tensor.h"
+#include "tests/csg_util.h"
 #include "tests/test_util.h"
 
 namespace aff {
 namespace {
 namespace fs = std::filesystem;
 
-Mesh solid(const std::string& yaml, double voxel) {
-  Diagnostics diag;
-  const CsgNode n = parseCsg(parseYaml(yaml, "t.yaml"), "test", diag);
-  diag.throwIfAny();
-  return meshCsg(n, voxel);
-}
+Mesh solid(const std::string& yaml, double voxel) { return meshCsg(test::csgFromYaml(yaml), voxel); }
 
 TEST(Contact, SphereDropsOntoASlabAtTheGap) {
   const Mesh slab = solid("{box: {size: [0.4, 0.5, 0.2], center: [0, 0, 0.1]}}", 0.005);  // top at z = 0.2
