@@ -1,6 +1,7 @@
 # The demo: the object library, the training poses and Interaction Tensors of one pair per category,
-# and two small synthetic ScanNet-format scenes read back like real ScanNet folders and stored as
-# OpenVDB points grids.
+# two small synthetic ScanNet-format scenes read back like real ScanNet folders and stored as
+# OpenVDB points grids, the agglomerated descriptor, and predictions on both scenes (agglomerated and
+# the one-pair-at-a-time baseline).
 # Runs in well under a minute once built: `scripts/run.sh configs/demo.yaml`.
 version: 1
 run:
@@ -28,3 +29,16 @@ stages:
     type: readers.scannet
     options:
       voxel_size: 0.02
+  - tag: agglomerate
+    type: agglomerate.descriptors # paper Algorithm 1 over the five descriptors
+    inputs: [train]
+    options:
+      cell_sizes: [0.01]
+  - tag: predict
+    type: predict.affordances     # every pair and orientation at 1 % of each scene's points
+    inputs: [read, agglomerate]
+  - tag: predict_single
+    type: predict.affordances     # the baseline on the same test points: one pair after another
+    inputs: [read, train]
+    options:
+      mode: single

@@ -12,6 +12,9 @@ add_library(aff_stages
   synthesize/scenes.cpp
   agglomerate/agglomerate_stage.cpp
   agglomerate/agglomeration.cpp
+  predict/predict_stage.cpp
+  predict/predictor.cpp
+  predict/test_vectors.cpp
   train/ibs.cpp
   train/interaction_tensor.cpp
   train/train_stage.cpp)

@@ -3,6 +3,7 @@
 #include "stages/agglomerate/agglomerate_stage.h"
 #include "stages/assets/objects_stage.h"
 #include "stages/assets/pairs_stage.h"
+#include "stages/predict/predict_stage.h"
 #include "stages/readers/scannet_reader.h"
 #include "stages/synthesize/scenes.h"
 #include "stages/train/train_stage.h"
@@ -13,6 +14,7 @@ void registerBuiltinStages(StageRegistry& registry) {
   registry.add(AgglomerateStage::registration());
   registry.add(ObjectLibraryStage::registration());
   registry.add(PairPosesStage::registration());
+  registry.add(PredictStage::registration());
   registry.add(ScanNetReader::registration());
   registry.add(SyntheticScenes::registration());
   registry.add(TrainStage::registration());

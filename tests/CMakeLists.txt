@@ -19,6 +19,7 @@ add_executable(unit_tests
   stages/ibs_test.cpp
   stages/interaction_tensor_test.cpp
   stages/pairs_test.cpp
+  stages/predict_test.cpp
   stages/scannet_reader_test.cpp
   stages/synthesize_test.cpp)
 target_link_libraries(unit_tests PRIVATE aff_stages GTest::gtest_main nlohmann_json::nlohmann_json)

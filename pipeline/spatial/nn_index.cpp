@@ -9,12 +9,19 @@
 namespace aff {
 namespace {
 
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
 // What a query carries through Embree (its userPtr): the points and the best candidate so far.
 struct QueryState {
   const std::vector<Vec3f>* points;
   Vec3f query;
   std::uint32_t best;
   bool found;
+  float distance;  // to the best candidate so far (infinite before the first)
+  float limit;     // the caller's maxRadius
+  bool inBall;     // only points within the ball (centre, ball2) count
+  Vec3f centre;
+  float ball2;
 };
 
 void pointBounds(const RTCBoundsFunctionArguments* args) {
@@ -32,19 +39,25 @@ void noOcclusion(const RTCOccludedFunctionNArguments*) {}
 
 bool closestPoint(RTCPointQueryFunctionArguments* args) {
   auto* state = static_cast<QueryState*>(args->userPtr);
-  const float d = ((*state->points)[args->primID] - state->query).norm();
-  RTCPointQuery* q = args->query;
-  if (d < q->radius) {
-    q->radius = d;
+  const Vec3f& p = (*state->points)[args->primID];
+  if (state->inBall && (p - state->centre).squaredNorm() > state->ball2) return false;
+  const float d = (p - state->query).norm();
+  if (d > state->limit) return false;
+  if (d < state->distance) {
     state->best = args->primID;
+    state->distance = d;
     state->found = true;
-    return true;
+    // Shrink the search radius to just above d, never to d itself: Embree may cull a primitive whose
+    // bounds lie exactly at the radius, and an equally near point must still be seen for the tie rule.
+    const float widened = d + d * 1e-6f + 1e-12f;
+    if (widened < args->query->radius) {
+      args->query->radius = widened;
+      return true;
+    }
+    return false;
   }
   // Equal distances: the lowest index wins, whatever order the BVH visits them in.
-  if (d == q->radius && (!state->found || args->primID < state->best)) {
-    state->best = args->primID;
-    state->found = true;
-  }
+  if (d == state->distance && args->primID < state->best) state->best = args->primID;
   return false;
 }
 
@@ -98,9 +111,21 @@ NearestNeighbourIndex::NearestNeighbourIndex(std::vector<Vec3f> points)
 NearestNeighbourIndex::~NearestNeighbourIndex() = default;
 
 NearestNeighbourIndex::Hit NearestNeighbourIndex::nearest(const Vec3f& query, float maxRadius) const {
+  return search(QueryState{&points_, query, 0, false, kInfinity, maxRadius, false, Vec3f::Zero(), 0.f}, maxRadius);
+}
+
+NearestNeighbourIndex::Hit NearestNeighbourIndex::nearestInBall(const Vec3f& query, const Vec3f& centre,
+                                                                float ballRadius, float maxRadius) const {
+  if (!(ballRadius >= 0)) return Hit{};
+  return search(QueryState{&points_, query, 0, false, kInfinity, maxRadius, true, centre, ballRadius * ballRadius},
+                maxRadius);
+}
+
+template <class State>
+NearestNeighbourIndex::Hit NearestNeighbourIndex::search(State state, float maxRadius) const {
   Hit hit;
+  const Vec3f query = state.query;
   if (points_.empty()) return hit;
-  QueryState state{&points_, query, 0, false};
   RTCPointQuery q;
   q.x = query.x();
   q.y = query.y();

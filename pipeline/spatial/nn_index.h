@@ -30,11 +30,19 @@ class NearestNeighbourIndex {
   /// The nearest point to `query` no further than `maxRadius`, or found = false.
   Hit nearest(const Vec3f& query, float maxRadius = std::numeric_limits<float>::infinity()) const;
 
+  /// The nearest point to `query` among the points p with |p - centre|^2 <= ballRadius^2 (computed in
+  /// float, as written), no further than `maxRadius` from `query`, or found = false. Prediction's test
+  /// vectors: the search region is a ball around the test point.
+  Hit nearestInBall(const Vec3f& query, const Vec3f& centre, float ballRadius,
+                    float maxRadius = std::numeric_limits<float>::infinity()) const;
+
   std::size_t size() const { return points_.size(); }
   const Vec3f& position(std::size_t i) const { return points_[i]; }
 
  private:
   struct Embree;
+  template <class State>
+  Hit search(State state, float maxRadius) const;
   std::vector<Vec3f> points_;
   std::unique_ptr<Embree> embree_;
 };

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 
 StageInfo AgglomerateStage::registration() {
   return {"agglomerate.descriptors",
-          "Agglomerates every trained descriptor on a uniform grid (paper Algorithm 1), for each cell size", false, 1,
+          "Agglomerates every trained descriptor on a uniform grid (paper Algorithm 1), for each cell size", false, 2,
           [] { return std::make_unique<AgglomerateStage>(); }};
 }
 
@@ -70,7 +70,7 @@ void AgglomerateStage::process(StageContext& ctx) {
       std::vector<std::size_t> keptPerPair(d.pairs.size(), 0);
       for (const auto& k : d.grid.kept) ++keptPerPair[k.pair];
       for (std::size_t p = 0; p < d.pairs.size(); ++p)
-        perPair[d.pairs[p]] = {{"before", descriptors[p].keypoints.size()}, {"kept", keptPerPair[p]}};
+        perPair[d.pairs[p].name] = {{"before", descriptors[p].keypoints.size()}, {"kept", keptPerPair[p]}};
       const nlohmann::json summary = {{"cell_size", e},
                                       {"key", d.key},
                                       {"pairs", d.pairs.size()},

@@ -74,17 +74,31 @@ Agglomerated agglomerate(const std::vector<Descriptor>& descriptors, double cell
   return out;
 }
 
+AgglomeratedPair pairInfoOf(const Descriptor& desc) {
+  AgglomeratedPair p;
+  p.name = desc.pair;
+  p.category = desc.category;
+  p.query = desc.query;
+  p.orientations = desc.orientations;
+  p.reference = desc.reference;
+  p.trainingPose = desc.trainingPose;
+  p.queryDiagonal = desc.queryDiagonal;
+  p.normalisers.assign(std::size_t(std::max(desc.orientations, 1)), 0.0);
+  for (std::size_t k = 0; k < desc.keypoints.size(); ++k)
+    p.normalisers[std::min<std::size_t>(k / std::max<std::uint32_t>(desc.perOrientation, 1),
+                                        p.normalisers.size() - 1)] += desc.keypoints[k].weight;
+  return p;
+}
+
 AgglomeratedDescriptor makeAgglomeratedDescriptor(const std::vector<Descriptor>& descriptors, Agglomerated grid,
                                                   AgglomerationKey key) {
   AgglomeratedDescriptor d;
   d.key = key == AgglomerationKey::Affordance ? "affordance" : "affordance_orientation";
   for (const auto& desc : descriptors) {
-    d.pairs.push_back(desc.pair);
-    d.categories.push_back(desc.category);
-    d.orientations.push_back(desc.orientations);
-    d.normalisers.emplace_back(std::size_t(std::max(desc.orientations, 1)), 0.0);
+    d.pairs.push_back(pairInfoOf(desc));
+    std::fill(d.pairs.back().normalisers.begin(), d.pairs.back().normalisers.end(), 0.0);
   }
-  for (const auto& k : grid.kept) d.normalisers[k.pair][k.orientation] += k.weight;
+  for (const auto& k : grid.kept) d.pairs[k.pair].normalisers[k.orientation] += k.weight;
   d.grid = std::move(grid);
   return d;
 }
@@ -102,11 +116,15 @@ void writeAgglomerated(const std::filesystem::path& path, const AgglomeratedDesc
   for (int a = 0; a < 3; ++a) out.put(d.grid.origin[a]);
   out.put(std::uint64_t(d.grid.keypointsBefore));
   out.put(std::uint32_t(d.pairs.size()));
-  for (std::size_t p = 0; p < d.pairs.size(); ++p) {
-    out.text(d.pairs[p]);
-    out.text(d.categories[p]);
-    out.put(std::uint32_t(d.orientations[p]));
-    for (double n : d.normalisers[p]) out.put(n);
+  for (const auto& p : d.pairs) {
+    out.text(p.name);
+    out.text(p.category);
+    out.text(p.query);
+    out.put(std::uint32_t(p.orientations));
+    for (int a = 0; a < 3; ++a) out.put(p.reference[a]);
+    for (int k = 0; k < 16; ++k) out.put(p.trainingPose(k / 4, k % 4));
+    out.put(p.queryDiagonal);
+    for (double n : p.normalisers) out.put(n);
   }
   out.put(std::uint32_t(d.grid.centroids.size()));
   for (const auto& c : d.grid.centroids) {
@@ -144,16 +162,25 @@ AgglomeratedDescriptor readAgglomerated(const std::filesystem::path& path) {
   d.grid.keypointsBefore = std::size_t(before);
   std::uint32_t pairs = 0;
   in.get(pairs);
-  for (std::uint32_t p = 0; p < pairs; ++p) {
-    d.pairs.push_back(in.text());
-    d.categories.push_back(in.text());
+  for (std::uint32_t i = 0; i < pairs; ++i) {
+    AgglomeratedPair p;
+    p.name = in.text();
+    p.category = in.text();
+    p.query = in.text();
     std::uint32_t o = 0;
     in.get(o);
     if (o == 0 || o > 360)
-      throw Error(path.string() + ": pair " + d.pairs.back() + " has " + std::to_string(o) + " orientations");
-    d.orientations.push_back(int(o));
-    d.normalisers.emplace_back(o);
-    for (auto& n : d.normalisers.back()) in.get(n);
+      throw Error(path.string() + ": pair " + p.name + " has " + std::to_string(o) + " orientations");
+    p.orientations = int(o);
+    for (int a = 0; a < 3; ++a) in.get(p.reference[a]);
+    for (int k = 0; k < 16; ++k) in.get(p.trainingPose(k / 4, k % 4));
+    in.get(p.queryDiagonal);
+    if (!std::isfinite(p.queryDiagonal) || p.queryDiagonal < 0 || !p.trainingPose.allFinite() ||
+        !p.reference.allFinite())
+      throw Error(path.string() + ": pair " + p.name + " has a non-finite pose or reference");
+    p.normalisers.resize(o);
+    for (auto& n : p.normalisers) in.get(n);
+    d.pairs.push_back(std::move(p));
   }
   std::uint32_t centroids = 0, kept = 0;
   in.get(centroids);
@@ -171,7 +198,7 @@ AgglomeratedDescriptor readAgglomerated(const std::filesystem::path& path) {
     for (int a = 0; a < 3; ++a) in.get(k.position[a]);
     for (int a = 0; a < 3; ++a) in.get(k.provenance[a]);
     in.get(k.weight);
-    if (k.pair >= pairs || k.orientation >= d.orientations[k.pair])
+    if (k.pair >= pairs || k.orientation >= d.pairs[k.pair].orientations)
       throw Error(path.string() + ": a kept keypoint refers to a pair or orientation that is not listed");
   }
   for (const auto& c : d.grid.centroids)

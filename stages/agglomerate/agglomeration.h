@@ -37,16 +37,27 @@ struct Agglomerated {
   std::size_t keypointsBefore = 0;
 };
 
-/// The agglomerated descriptor as later stages load it: the grid result plus, per pair, its name and
-/// category and, per (pair, orientation), the normaliser (the sum of the kept keypoints' weights).
+/// What prediction needs of each agglomerated pair besides its keypoints.
+struct AgglomeratedPair {
+  std::string name, category, query;
+  int orientations = 0;
+  Vec3f reference = Vec3f::Zero();         // r, in the training scene object's frame
+  Mat4d trainingPose = Mat4d::Identity();  // query object frame -> training scene object frame
+  double queryDiagonal = 0;
+  std::vector<double> normalisers;  // per orientation: the sum of the kept keypoints' weights
+};
+
+/// The agglomerated descriptor as later stages load it: the grid result plus, per pair, its name,
+/// category, pose data and per-orientation normalisers.
 struct AgglomeratedDescriptor {
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;
   std::string key;  // "affordance" or "affordance_orientation"
-  std::vector<std::string> pairs, categories;
-  std::vector<int> orientations;                 // per pair
-  std::vector<std::vector<double>> normalisers;  // per pair, per orientation
+  std::vector<AgglomeratedPair> pairs;
   Agglomerated grid;
 };
+
+/// The pair record of one descriptor, with its normalisers over all of its keypoints.
+AgglomeratedPair pairInfoOf(const Descriptor& d);
 
 AgglomeratedDescriptor makeAgglomeratedDescriptor(const std::vector<Descriptor>& descriptors, Agglomerated grid,
                                                   AgglomerationKey key);

@@ -124,10 +124,14 @@ InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene,
   return it;
 }
 
-Descriptor descriptorOf(const InteractionTensor& it, const std::string& pair, const std::string& category) {
+Descriptor descriptorOf(const InteractionTensor& it, const std::string& pair, const std::string& category,
+                        const std::string& query, const Mat4d& trainingPose) {
   Descriptor d;
   d.pair = pair;
   d.category = category;
+  d.query = query;
+  d.trainingPose = trainingPose;
+  d.queryDiagonal = it.queryDiagonal;
   d.reference = it.reference;
   d.orientations = it.orientations;
   d.perOrientation = std::uint32_t(it.selected.size());
@@ -145,6 +149,9 @@ void writeDescriptor(const std::filesystem::path& path, const Descriptor& d) {
   out.put(Descriptor::kVersion);
   out.text(d.pair);
   out.text(d.category);
+  out.text(d.query);
+  for (int k = 0; k < 16; ++k) out.put(d.trainingPose(k / 4, k % 4));
+  out.put(d.queryDiagonal);
   for (int k = 0; k < 3; ++k) out.put(d.reference[k]);
   out.put(std::uint32_t(d.orientations));
   out.put(d.perOrientation);
@@ -168,6 +175,11 @@ Descriptor readDescriptor(const std::filesystem::path& path) {
   Descriptor d;
   d.pair = in.text();
   d.category = in.text();
+  d.query = in.text();
+  for (int k = 0; k < 16; ++k) in.get(d.trainingPose(k / 4, k % 4));
+  in.get(d.queryDiagonal);
+  if (!std::isfinite(d.queryDiagonal) || d.queryDiagonal < 0 || !d.trainingPose.allFinite())
+    throw Error(path.string() + ": descriptor has a non-finite training pose or a negative query diagonal");
   for (int k = 0; k < 3; ++k) in.get(d.reference[k]);
   std::uint32_t orientations = 0;
   in.get(orientations);

@@ -50,17 +50,22 @@ struct InteractionTensor {
 InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene, const TrainOptions& options,
                                            const Vec3f* reference = nullptr);
 
-/// The versioned binary descriptor: header, reference point, then the keypoints.
+/// The versioned binary descriptor: header, what prediction needs to turn a match into the query
+/// object's pose (reference point, training pose, query size), then the keypoints.
 struct Descriptor {
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;
   std::string pair, category;
+  std::string query;                       // the query object's name in the object library
+  Mat4d trainingPose = Mat4d::Identity();  // query object frame -> scene object frame, as trained
+  double queryDiagonal = 0;                // the query's bounding-box diagonal (sets the search region)
   Vec3f reference = Vec3f::Zero();
   int orientations = 0;
   std::uint32_t perOrientation = 0;
   std::vector<Keypoint> keypoints;  // orientations x perOrientation
 };
 
-Descriptor descriptorOf(const InteractionTensor& it, const std::string& pair, const std::string& category);
+Descriptor descriptorOf(const InteractionTensor& it, const std::string& pair, const std::string& category,
+                        const std::string& query = "", const Mat4d& trainingPose = Mat4d::Identity());
 void writeDescriptor(const std::filesystem::path& path, const Descriptor& d);
 /// Throws aff::Error naming the file for a wrong magic, another version or a truncated file.
 Descriptor readDescriptor(const std::filesystem::path& path);

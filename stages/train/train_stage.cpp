@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 StageInfo TrainStage::registration() {
   return {"train.interaction",
           "Computes each pair's Interaction Tensor (IBS, provenance vectors, weights, keypoints, orientations)", false,
-          1, [] { return std::make_unique<TrainStage>(); }};
+          2, [] { return std::make_unique<TrainStage>(); }};
 }
 
 void TrainStage::declareOptions(OptionTable& o) {
@@ -103,7 +103,7 @@ void TrainStage::process(StageContext& ctx) {
 
       const fs::path desc = ctx.dir() / (item.name + ".desc"), kp = ctx.dir() / (item.name + "_keypoints.ply"),
                      full = ctx.dir() / (item.name + "_it.ply"), meta = ctx.dir() / (item.name + ".json");
-      writeDescriptor(desc, descriptorOf(it, item.name, category));
+      writeDescriptor(desc, descriptorOf(it, item.name, category, query, training));
       // Keypoints in the scene object frame (reference added back), one block per orientation.
       std::vector<Vec3f> positions;
       PlyScalar px{"px", {}}, py{"py", {}}, pz{"pz", {}}, weight{"weight", {}}, orientation{"orientation", {}};

@@ -29,7 +29,7 @@ check() {  # check NAME EXPECTED_STATUS EXPECTED_TEXT -- command...
 check version 0 "openvdb 10.0.1" -- "$bin" --version
 check list-stages 0 "readers.scannet  Reads ScanNet scene folders" -- "$bin" --list-stages
 check help-stage 0 "  voxel_size (number, default 0.01)" -- "$bin" --help-stage readers.scannet
-check help-stage-unknown 1 "error: --help-stage: 'readers.scannet2' is not a stage type (allowed: agglomerate.descriptors, assets.objects, assets.pairs, readers.scannet, synthesize.scenes, train.interaction)" -- "$bin" --help-stage readers.scannet2
+check help-stage-unknown 1 "error: --help-stage: 'readers.scannet2' is not a stage type (allowed: agglomerate.descriptors, assets.objects, assets.pairs, predict.affordances, readers.scannet, synthesize.scenes, train.interaction)" -- "$bin" --help-stage readers.scannet2
 check no-config 1 "error: no config given" -- "$bin"
 check missing-config 1 "nope.yaml: error: cannot read the config file" -- "$bin" nope.yaml
 check bad-flag 109 "--frobnicate" -- "$bin" --frobnicate x.yaml

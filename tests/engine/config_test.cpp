@@ -117,7 +117,7 @@ TEST(Config, UnknownStageType) {
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scanet\n    options: {root: r}\n"),
             "c.yaml:4:11: error: stage 'read': type: 'readers.scanet' is not a stage type (allowed: "
             "agglomerate.descriptors, assets.objects, "
-            "assets.pairs, "
+            "assets.pairs, predict.affordances, "
             "readers.scannet, "
             "synthesize.scenes, train.interaction); did you mean 'readers.scannet'?");
 }

@@ -96,16 +96,24 @@ TEST(Agglomeration, BinaryRoundTripAndErrors) {
       makeAgglomeratedDescriptor(ds, agglomerate(ds, 0.01, AgglomerationKey::Affordance), AgglomerationKey::Affordance);
   // Normalisers: the kept keypoints' weights per (pair, orientation).
   double sum = 0;
-  for (const auto& n : d.normalisers)
-    for (double x : n) sum += x;
+  for (const auto& p : d.pairs)
+    for (double x : p.normalisers) sum += x;
   EXPECT_NEAR(sum, 0.5 * double(d.grid.kept.size()), 1e-9);
   const auto dir = std::filesystem::temp_directory_path() / ("aff-agg-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   writeAgglomerated(dir / "a.bin", d);
   const auto back = readAgglomerated(dir / "a.bin");
-  EXPECT_EQ(back.pairs, d.pairs);
+  ASSERT_EQ(back.pairs.size(), d.pairs.size());
+  for (std::size_t p = 0; p < d.pairs.size(); ++p) {
+    EXPECT_EQ(back.pairs[p].name, d.pairs[p].name);
+    EXPECT_EQ(back.pairs[p].category, d.pairs[p].category);
+    EXPECT_EQ(back.pairs[p].query, d.pairs[p].query);
+    EXPECT_EQ(back.pairs[p].reference, d.pairs[p].reference);
+    EXPECT_EQ(back.pairs[p].trainingPose, d.pairs[p].trainingPose);
+    EXPECT_EQ(back.pairs[p].queryDiagonal, d.pairs[p].queryDiagonal);
+    EXPECT_EQ(back.pairs[p].normalisers, d.pairs[p].normalisers);
+  }
   EXPECT_EQ(back.key, "affordance");
-  EXPECT_EQ(back.normalisers, d.normalisers);
   EXPECT_EQ(back.grid.keypointsBefore, 2u * 8 * 32);
   ASSERT_EQ(back.grid.centroids.size(), d.grid.centroids.size());
   ASSERT_EQ(back.grid.kept.size(), d.grid.kept.size());

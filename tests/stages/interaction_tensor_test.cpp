@@ -104,11 +104,18 @@ TEST(InteractionTensor, DeterministicAndDescriptorRoundTrip) {
   EXPECT_EQ(a.ibs, b.ibs);
   EXPECT_EQ(a.selected, b.selected);
   test::TempDir dir;
-  const Descriptor d = descriptorOf(a, "Place-ball", "Place");
+  Mat4d pose = Mat4d::Identity();
+  pose(0, 3) = 0.25;
+  pose(2, 3) = 0.75;
+  const Descriptor d = descriptorOf(a, "Place-ball", "Place", "ball", pose);
   writeDescriptor(dir / "d.desc", d);
   const Descriptor back = readDescriptor(dir / "d.desc");
   EXPECT_EQ(back.pair, "Place-ball");
   EXPECT_EQ(back.category, "Place");
+  EXPECT_EQ(back.query, "ball");
+  EXPECT_EQ(back.trainingPose, pose);
+  EXPECT_EQ(back.queryDiagonal, a.queryDiagonal);
+  EXPECT_GT(back.queryDiagonal, 0.0);
   EXPECT_EQ(back.reference, d.reference);
   EXPECT_EQ(back.orientations, 8);
   EXPECT_EQ(back.perOrientation, 256u);
@@ -134,7 +141,7 @@ TEST(InteractionTensor, DeterministicAndDescriptorRoundTrip) {
     return std::string("(no error)");
   };
   EXPECT_EQ(error("magic.desc"), ": not an affordance descriptor (wrong magic)");
-  EXPECT_EQ(error("version.desc"), ": descriptor version 9 is not supported (this build reads 1); retrain it");
+  EXPECT_EQ(error("version.desc"), ": descriptor version 9 is not supported (this build reads 2); retrain it");
   EXPECT_EQ(error("short.desc").substr(0, 18), ": descriptor holds");
 }
 

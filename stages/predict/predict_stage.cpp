@@ -1,0 +1,344 @@
+#include "stages/predict/predict_stage.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "pipeline/core/error.h"
+#include "pipeline/core/names.h"
+#include "pipeline/engine/progress.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/io/ply.h"
+#include "pipeline/io/vdb_store.h"
+#include "stages/predict/predictor.h"
+
+namespace aff {
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kSceneStage = "readers.scannet";
+const char* kAgglomerateStage = "agglomerate.descriptors";
+const char* kTrainStage = "train.interaction";
+
+// Colours of the predictions PLY, by category; grey for test points with no match.
+Rgba8 categoryColour(const std::string& category) {
+  static const std::map<std::string, Rgba8> colours = {{"Place", {40, 170, 60, 255}},
+                                                       {"Hang", {240, 140, 20, 255}},
+                                                       {"Fill", {30, 110, 230, 255}},
+                                                       {"Sit", {210, 40, 40, 255}},
+                                                       {"Ride", {150, 60, 200, 255}}};
+  const auto it = colours.find(category);
+  return it == colours.end() ? Rgba8{255, 255, 0, 255} : it->second;
+}
+
+std::string cellName(double e) {
+  char name[32];
+  std::snprintf(name, sizeof name, "agglomerated_%.4f", e);
+  return name;
+}
+
+}  // namespace
+
+// What every scene is scored with: one compiled model (agglomerated) or one per pair (single).
+struct PredictStage::Model {
+  std::vector<PredictorModel> models;
+  std::vector<AgglomeratedPair> pairs;  // all pairs, in slot order
+  std::vector<std::uint32_t> slotOffset;
+  std::uint32_t slots = 0;
+  float searchRadius = 0;
+  std::string descriptorKey;  // hashes of the descriptor files
+};
+
+StageInfo PredictStage::registration() {
+  return {"predict.affordances",
+          "Scores every pair and orientation at random test points of each scene (agglomerated or one pair at a "
+          "time) and writes the matches with the query object's pose",
+          true, 1, [] { return std::make_unique<PredictStage>(); }};
+}
+
+void PredictStage::declareOptions(OptionTable& o) {
+  o.add("mode", &mode_, "agglomerated",
+        "agglomerated: one pass of the agglomerated descriptor (input: an agglomerate.descriptors stage); single: "
+        "the baseline, every pair's own keypoints one pair after another (input: a train.interaction stage).")
+      .oneOf({"agglomerated", "single"});
+  o.add("cell_size", &cellSize_, 0.01, "Which agglomerated descriptor to use, by its cell size e in metres.")
+      .atLeast(0.0005)
+      .atMost(0.1);
+  o.add("pairs", &pairs_, {}, "single mode: pair names or shell globs; empty: every trained pair.");
+  o.add("test_fraction", &testFraction_, 0.01,
+        "Fraction of the scene's points drawn (seeded, uniformly) as test points (the authors: 1 %).")
+      .greaterThan(0)
+      .atMost(1);
+  o.add("test_points", &testPoints_, 0, "If > 0: draw this many test points instead of test_fraction.")
+      .atLeast(0)
+      .atMost(100000000);
+  o.add("threshold", &threshold_, 0.7,
+        "Score at or above which a (pair, orientation) is afforded (the paper's human-validated 0.7; the authors' "
+        "code ships 0.5).")
+      .atLeast(0)
+      .atMost(1);
+  o.add("kernel", &kernel_, "authors",
+        "authors: sigma = 0.4 (1 + w), bounded in [0, 1]; paper: Eq. 3 with sigma = w clamped at paper_min_sigma, "
+        "normalised by its largest value.")
+      .oneOf({"authors", "paper"});
+  o.add("paper_min_sigma", &paperMinSigma_, 0.05, "The paper kernel's lower clamp on sigma = w.")
+      .greaterThan(0)
+      .atMost(10);
+  o.add("search_radius_scale", &radiusScale_, 0.5,
+        "Search region: a ball around the test point of this times the largest query bounding-box diagonal (the "
+        "authors' code: 0.5).")
+      .greaterThan(0)
+      .atMost(10);
+  o.add("backend", &backend_, "embree",
+        "Nearest-neighbour search for the test vectors, all exact: embree (point queries), brute_force (the "
+        "reference; slow) or kdtree (nanoflann, the authors' scheme: a tree over the search region per test "
+        "point).")
+      .oneOf({"embree", "brute_force", "kdtree"});
+  o.add("write_all_scores", &writeAllScores_, false,
+        "Write every (test point, pair, orientation) score to the CSV, not only those at or above the threshold "
+        "(for ROC curves; large).");
+  o.add("scenes", &scenes_, {}, "Scene names or shell globs; empty: every scene of the input.").selectsItems();
+}
+
+void PredictStage::checkOptions(StageCheck& check) {
+  int scenes = 0, agglomerated = 0, trained = 0;
+  for (const auto& t : check.inputTypes()) {
+    if (t == kSceneStage)
+      ++scenes;
+    else if (t == kAgglomerateStage)
+      ++agglomerated;
+    else if (t == kTrainStage)
+      ++trained;
+    else
+      check.inputError("a " + t + " stage is not an input of predict.affordances (allowed: " + kSceneStage + ", " +
+                       kAgglomerateStage + ", " + kTrainStage + ")");
+  }
+  if (scenes != 1)
+    check.inputError(std::string("needs exactly one ") + kSceneStage + " input (got " + std::to_string(scenes) + ")");
+  if (mode_ == "agglomerated" && agglomerated != 1)
+    check.error("mode", std::string("'agglomerated' needs exactly one ") + kAgglomerateStage + " input (got " +
+                            std::to_string(agglomerated) + ")");
+  if (mode_ == "single" && trained != 1)
+    check.error("mode", std::string("'single' needs exactly one ") + kTrainStage + " input (got " +
+                            std::to_string(trained) + ")");
+  if (mode_ == "agglomerated" && check.given("pairs"))
+    check.error("pairs", "applies to mode 'single' only; choose the agglomerated pairs in the agglomerate stage");
+}
+
+void PredictStage::process(StageContext& ctx) {
+  ScoreOptions score;
+  score.kernel = kernel_ == "paper" ? ScoreKernel::Paper : ScoreKernel::Authors;
+  score.paperMinSigma = paperMinSigma_;
+  score.radiusScale = radiusScale_;
+  Model model;
+  Hasher descriptors = ctx.keyFor("descriptors");
+  for (const auto& in : ctx.inputs()) {
+    if (mode_ == "agglomerated" && in.type == kAgglomerateStage) {
+      const std::string name = cellName(cellSize_);
+      const ItemRecord* item = in.item(name);
+      if (!item || !item->ok() || !item->file("agglomerated")) {
+        std::vector<std::string> have;
+        for (const auto& i : in.items)
+          if (i.ok()) have.push_back(i.name.substr(i.name.find('_') + 1));
+        throw Error("cell_size " + std::to_string(cellSize_).substr(0, 6) + ": stage '" + in.tag +
+                    "' has no agglomerated descriptor of that cell size (it has: " +
+                    (have.empty() ? std::string("none") : joinList(have)) + ")");
+      }
+      descriptors.text(item->file("agglomerated")->hash);
+      const AgglomeratedDescriptor d = readAgglomerated(ctx.resolve(*item->file("agglomerated")));
+      model.models.push_back(compileAgglomerated(d, score));
+      model.pairs = model.models.back().pairs;
+      model.searchRadius = model.models.back().searchRadius;
+    }
+    if (mode_ == "single" && in.type == kTrainStage) {
+      std::vector<Descriptor> ds;
+      for (const auto& item : in.items)
+        if (item.ok() && item.file("descriptor") && matchesAny(item.name, pairs_)) {
+          descriptors.text(item.name).text(item.file("descriptor")->hash);
+          ds.push_back(readDescriptor(ctx.resolve(*item.file("descriptor"))));
+        }
+      if (ds.empty())
+        throw Error("no trained descriptor matches pairs " + joinList(pairs_) + " (input '" + in.tag + "')");
+      // One search region for every pair, as in the agglomerated mode, so the two differ only in
+      // the agglomeration.
+      double diagonal = 0;
+      for (const auto& d : ds) diagonal = std::max(diagonal, d.queryDiagonal);
+      for (const auto& d : ds) {
+        model.models.push_back(compileSingle(d, score, float(radiusScale_ * diagonal)));
+        model.pairs.push_back(model.models.back().pairs.at(0));
+      }
+      model.searchRadius = float(radiusScale_ * diagonal);
+    }
+  }
+  for (const auto& p : model.pairs) {
+    model.slotOffset.push_back(model.slots);
+    model.slots += std::uint32_t(p.orientations);
+  }
+  model.descriptorKey = descriptors.hex();
+  std::size_t centroids = 0, keypoints = 0;
+  for (const auto& m : model.models) centroids += m.centroids.size(), keypoints += m.keypoints();
+  info(std::to_string(model.pairs.size()) + " pairs, " + std::to_string(centroids) + " centroids holding " +
+       std::to_string(keypoints) + " keypoints, search radius " + std::to_string(model.searchRadius).substr(0, 5) +
+       " m");
+
+  struct SceneItem {
+    std::string name, points, key;
+  };
+  std::vector<SceneItem> scenes;
+  for (const auto& in : ctx.inputs()) {
+    if (in.type != kSceneStage) continue;
+    for (const auto& item : in.items) {
+      if (!item.ok() || !matchesAny(item.name, scenes_)) continue;
+      const FileRecord* points = item.file("points");
+      if (!points) {
+        ctx.fail(item.name, "input '" + in.tag + "' has no points file for this scene");
+        continue;
+      }
+      scenes.push_back({item.name, ctx.resolve(*points).string(),
+                        ctx.keyFor(item.name).text(points->hash).text(model.descriptorKey).hex()});
+    }
+  }
+  for (const auto& p : scenes_)
+    if (std::none_of(scenes.begin(), scenes.end(), [&](const SceneItem& s) { return matchesAny(s.name, {p}); }))
+      ctx.fail(p, "scenes: '" + p + "' matches no scene of the input stage");
+  const auto mine = ctx.shardOf(std::move(scenes));
+  fs::create_directories(ctx.dir() / "timings");
+  for (const auto& s : mine)
+    ctx.guard(s.name, [&] {
+      if (!ctx.reuse(s.name, s.key)) predictScene(ctx, model, s.name, s.points, s.key);
+    });
+}
+
+void PredictStage::predictScene(StageContext& ctx, const Model& model, const std::string& scene,
+                                const std::string& pointsPath, const std::string& key) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const ScenePoints stored = readScenePoints(pointsPath);
+  const std::vector<Vec3f>& points = stored.points.positions;
+  if (points.empty()) throw Error(pointsPath + ": the scene has no points");
+  const auto search = makeTestVectorSearch(searchBackendFromName(backend_), points);
+  const std::size_t count =
+      testPoints_ > 0 ? std::size_t(testPoints_)
+                      : std::max<std::size_t>(1, std::size_t(std::llround(testFraction_ * double(points.size()))));
+  if (testPoints_ > 0 && std::size_t(testPoints_) > points.size())
+    warn(scene + ": test_points " + std::to_string(testPoints_) + " exceeds the scene's " +
+         std::to_string(points.size()) + " points; using every point");
+  const std::vector<std::uint32_t> tests = selectTestPoints(points.size(), count, deriveSeed(ctx.seed(), scene));
+  const auto t1 = Clock::now();
+
+  // scores[test point][slot]; each test point is scored on its own, so any thread count and any
+  // split give the same numbers.
+  std::vector<float> scores(tests.size() * model.slots, 0.f);
+  tbb::enumerable_thread_specific<ScoreScratch> scratch;
+  std::vector<double> secondsPerModel;
+  Progress progress("[" + tag() + "] " + scene + " test points", tests.size() * model.models.size());
+  for (std::size_t m = 0; m < model.models.size(); ++m) {
+    const PredictorModel& pm = model.models[m];
+    const std::uint32_t offset = model.models.size() == 1 ? 0 : model.slotOffset[m];
+    const auto start = Clock::now();
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, tests.size(), 4), [&](const tbb::blocked_range<std::size_t>& r) {
+          ScoreScratch& s = scratch.local();
+          for (std::size_t i = r.begin(); i != r.end(); ++i)
+            scoreTestPoint(pm, *search, points[tests[i]], tests[i], s, scores.data() + i * model.slots + offset);
+          progress.advance(r.size());
+        });
+    secondsPerModel.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  progress.finish();
+  const auto t2 = Clock::now();
+
+  // Outputs: the CSV rows in (test point, pair, orientation) order.
+  std::string csv =
+      "scene,test_point,point_index,x,y,z,pair,category,orientation,angle,score,"
+      "m00,m01,m02,m03,m10,m11,m12,m13,m20,m21,m22,m23,m30,m31,m32,m33\n";
+  std::size_t matches = 0, pointsWithMatch = 0;
+  std::map<std::string, std::size_t> perCategory, perPair;
+  Mesh ply;
+  char buffer[512];
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    const Vec3f& t = points[tests[i]];
+    float best = -1;
+    std::string bestCategory;
+    for (std::size_t p = 0; p < model.pairs.size(); ++p) {
+      const AgglomeratedPair& pair = model.pairs[p];
+      for (int o = 0; o < pair.orientations; ++o) {
+        const float s = scores[i * model.slots + model.slotOffset[p] + std::uint32_t(o)];
+        const bool match = s >= float(threshold_);
+        if (match) {
+          ++matches;
+          ++perCategory[pair.category];
+          ++perPair[pair.name];
+          if (s > best) best = s, bestCategory = pair.category;
+        }
+        if (!match && !writeAllScores_) continue;
+        const Mat4d pose = predictedPose(pair, o, t);
+        int n = std::snprintf(buffer, sizeof buffer, "%s,%zu,%u,%.6f,%.6f,%.6f,%s,%s,%d,%.3f,%.6f", scene.c_str(), i,
+                              tests[i], t.x(), t.y(), t.z(), pair.name.c_str(), pair.category.c_str(), o,
+                              360.0 * o / pair.orientations, s);
+        csv.append(buffer, std::size_t(std::min<int>(n, int(sizeof buffer) - 1)));
+        for (int k = 0; k < 16; ++k) {
+          n = std::snprintf(buffer, sizeof buffer, ",%.6f", pose(k / 4, k % 4));
+          csv.append(buffer, std::size_t(n));
+        }
+        csv += '\n';
+      }
+    }
+    ply.positions.push_back(t);
+    ply.colors.push_back(best >= 0 ? categoryColour(bestCategory) : Rgba8{128, 128, 128, 255});
+    if (best >= 0) ++pointsWithMatch;
+  }
+  const fs::path csvPath = ctx.dir() / (scene + ".csv"), plyPath = ctx.dir() / (scene + "_predictions.ply"),
+                 jsonPath = ctx.dir() / (scene + ".json");
+  writeFileAtomic(csvPath, csv);
+  writePly(plyPath, ply);
+  std::size_t centroids = 0, keypoints = 0;
+  for (const auto& m : model.models) centroids += m.centroids.size(), keypoints += m.keypoints();
+  const nlohmann::json summary = {{"scene", scene},
+                                  {"mode", mode_},
+                                  {"cell_size", mode_ == "agglomerated" ? nlohmann::json(cellSize_) : nlohmann::json()},
+                                  {"backend", backend_},
+                                  {"kernel", kernel_},
+                                  {"threshold", threshold_},
+                                  {"scene_points", points.size()},
+                                  {"test_points", tests.size()},
+                                  {"search_radius", model.searchRadius},
+                                  {"pairs", model.pairs.size()},
+                                  {"centroids", centroids},
+                                  {"keypoints", keypoints},
+                                  {"matches", matches},
+                                  {"test_points_with_a_match", pointsWithMatch},
+                                  {"matches_per_category", perCategory},
+                                  {"matches_per_pair", perPair}};
+  writeFileAtomic(jsonPath, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  const double scoring = std::chrono::duration<double>(t2 - t1).count();
+  nlohmann::json timing = {{"scene", scene},
+                           {"threads", ctx.threads()},
+                           {"load_and_index_seconds", std::chrono::duration<double>(t1 - t0).count()},
+                           {"scoring_seconds", scoring},
+                           {"ms_per_test_point", tests.empty() ? 0.0 : 1e3 * scoring / double(tests.size())},
+                           {"test_points_per_second", scoring > 0 ? double(tests.size()) / scoring : 0.0}};
+  if (mode_ == "single") {
+    nlohmann::json perPairSeconds = nlohmann::json::object();
+    for (std::size_t m = 0; m < model.pairs.size(); ++m) perPairSeconds[model.pairs[m].name] = secondsPerModel[m];
+    timing["seconds_per_pair"] = perPairSeconds;
+  }
+  writeFileAtomic(ctx.dir() / "timings" / (scene + ".json"), timing.dump(2) + "\n");
+  ctx.done(scene, key, {{"predictions", csvPath}, {"points", plyPath}, {"summary", jsonPath}});
+  if (matches == 0)
+    warn(scene + ": no (pair, orientation) scored at or above the threshold " +
+         std::to_string(threshold_).substr(0, 4) + " at any of " + std::to_string(tests.size()) + " test points");
+  std::snprintf(buffer, sizeof buffer,
+                "%s: %zu points, %zu test points, %zu matches at %zu of them, %.2f ms per test point", scene.c_str(),
+                points.size(), tests.size(), matches, pointsWithMatch,
+                tests.empty() ? 0.0 : 1e3 * scoring / double(tests.size()));
+  info(buffer);
+}
+
+}  // namespace aff

@@ -1,0 +1,44 @@
+// predict.affordances: paper III-C over every scene of a readers.scannet stage. Per scene: seeded
+// random test points, the descriptor (agglomerated, or each pair's own in the `single` baseline)
+// scored at every test point in every orientation, and the matches at or above the threshold with
+// the query object's pose. Writes `<scene>.csv` (one row per match, or per score with
+// write_all_scores), `<scene>_predictions.ply` (test points coloured by their best category),
+// `<scene>.json` (counts) and `timings/<scene>.json` (seconds, kept apart so the rest is
+// byte-identical run to run).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pipeline/engine/stage.h"
+
+namespace aff {
+
+class PredictStage : public Stage {
+ public:
+  static StageInfo registration();
+
+ private:
+  struct Model;
+  void declareOptions(OptionTable& options) override;
+  void checkOptions(StageCheck& check) override;
+  void process(StageContext& ctx) override;
+  void predictScene(StageContext& ctx, const Model& model, const std::string& scene, const std::string& points,
+                    const std::string& key);
+
+  std::string mode_;                // agglomerated | single
+  double cellSize_ = 0.01;          // which agglomerated descriptor
+  std::vector<std::string> pairs_;  // single mode: which pairs
+  double testFraction_ = 0.01;      // of the scene points
+  std::int64_t testPoints_ = 0;     // > 0: this many instead
+  double threshold_ = 0.7;
+  std::string kernel_;  // authors | paper
+  double paperMinSigma_ = 0.05;
+  double radiusScale_ = 0.5;
+  std::string backend_;  // embree | brute_force | kdtree
+  bool writeAllScores_ = false;
+  std::vector<std::string> scenes_;  // names or globs
+};
+
+}  // namespace aff

@@ -1,0 +1,71 @@
+// One-shot multiple-affordance scoring (paper III-C). A descriptor (the agglomerated one, or a single
+// pair's own keypoints for the baseline) is compiled once into flat arrays; then, for a test point
+// t, every centroid c gets its test vector v = n - (t + c) from the nearest scene point n in the
+// search region, every keypoint k kept at c compares v with its provenance vector p_k, and every
+// (pair, orientation) slot sums its keypoints' kernel values:
+//   D_k = |v - p_k| / |p_k|,  s = sum_k a_k exp(-b_k D_k^2) / sum_k a_k.
+// The authors' kernel: a_k = w_k, b_k = 1 / (2 sigma_k^2), sigma_k = 0.4 (1 + w_k).
+// The paper's printed Eq. 3: sigma_k = max(w_k, min_sigma), a_k = w_k / (sqrt(2 pi) sigma_k), so each
+// term is the Gaussian density and the score is that sum over its largest possible value.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "pipeline/core/types.h"
+#include "stages/agglomerate/agglomeration.h"
+#include "stages/predict/test_vectors.h"
+
+namespace aff {
+
+enum class ScoreKernel { Authors, Paper };
+
+struct ScoreOptions {
+  ScoreKernel kernel = ScoreKernel::Authors;
+  double paperMinSigma = 0.05;  // the paper kernel's clamp on sigma = w (undefined at w = 0)
+  double radiusScale = 0.5;     // search region radius = radiusScale * the largest query diagonal
+};
+
+/// A descriptor compiled for scoring. Slots number the (pair, orientation) combinations.
+struct PredictorModel {
+  std::vector<AgglomeratedPair> pairs;
+  std::vector<std::uint32_t> slotOffset;  // per pair: its first slot; slot = offset + orientation
+  std::uint32_t slots = 0;
+  std::vector<Vec3f> centroids;      // relative to the reference point
+  std::vector<std::uint32_t> begin;  // centroids.size() + 1: each centroid's keypoint range
+  // Per kept keypoint, in centroid order.
+  std::vector<Vec3f> provenance;
+  std::vector<float> invLength;    // 1 / |p_k|
+  std::vector<float> coefficient;  // a_k
+  std::vector<float> rate;         // b_k
+  std::vector<std::uint32_t> slot;
+  std::vector<double> normaliser;  // per slot: sum of a_k (0: the slot can never score)
+  float searchRadius = 0;
+  std::size_t keypoints() const { return provenance.size(); }
+};
+
+/// Compiles the agglomerated descriptor. Throws aff::Error if it has no centroids.
+PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreOptions& options);
+/// Compiles one pair's own keypoints (the `single` baseline: each keypoint is its own centroid).
+/// `searchRadius` > 0 replaces the one derived from the pair's own query diagonal.
+PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, float searchRadius = 0);
+
+/// Reusable per-thread buffers for scoreTestPoint.
+struct ScoreScratch {
+  std::vector<std::uint32_t> nearest;
+  std::vector<double> sums;
+};
+
+/// The score of every slot at test point t (scene point `self`), written to scores[0 .. slots).
+void scoreTestPoint(const PredictorModel& model, const TestVectorSearch& search, const Vec3f& t, std::uint32_t self,
+                    ScoreScratch& scratch, float* scores);
+
+/// The query object's pose for a match of `pair` in orientation `o` at test point t:
+/// Translate(t) * RotZ(2 pi o / orientations) * Translate(-r) * T_train.
+Mat4d predictedPose(const AgglomeratedPair& pair, int orientation, const Vec3f& t);
+
+/// `count` distinct indices in [0, n), drawn uniformly with the seed (partial Fisher-Yates on raw
+/// mt19937_64 output, so every platform draws the same), returned in ascending order.
+std::vector<std::uint32_t> selectTestPoints(std::size_t n, std::size_t count, std::uint64_t seed);
+
+}  // namespace aff

@@ -1,0 +1,145 @@
+#include "stages/predict/test_vectors.h"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "pipeline/core/error.h"
+#include "pipeline/spatial/nn_index.h"
+
+namespace aff {
+
+SearchBackend searchBackendFromName(const std::string& name) {
+  if (name == "embree") return SearchBackend::Embree;
+  if (name == "brute_force") return SearchBackend::BruteForce;
+  if (name == "kdtree") return SearchBackend::KdTree;
+  throw Error("unknown test-vector search backend '" + name + "' (expected embree, brute_force or kdtree)");
+}
+
+namespace {
+
+// The points strictly as the ball test is written everywhere: |p - t|^2 <= r^2 in float.
+bool inBall(const Vec3f& p, const Vec3f& t, float r2) { return (p - t).squaredNorm() <= r2; }
+
+class EmbreeSearch final : public TestVectorSearch {
+ public:
+  explicit EmbreeSearch(const std::vector<Vec3f>& points) : index_(points) {}
+
+  void nearest(const Vec3f& t, std::uint32_t self, float radius, const Vec3f* offsets, std::size_t n,
+               std::uint32_t* out) const override {
+    // Consecutive centroids are neighbours on the agglomeration grid, so the previous answer, which
+    // is in the ball, bounds this one's distance tightly: the BVH walk stays local.
+    std::uint32_t hint = self;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3f q = t + offsets[i];
+      const float bound = (index_.position(hint) - q).norm();
+      // Widened a little so that Embree's culling can never drop the hint itself.
+      const auto hit = index_.nearestInBall(q, t, radius, bound * (1.f + 1e-5f) + 1e-7f);
+      out[i] = hint = hit.found ? hit.index : hint;
+    }
+  }
+  std::size_t size() const override { return index_.size(); }
+  const Vec3f& position(std::size_t i) const override { return index_.position(i); }
+
+ private:
+  NearestNeighbourIndex index_;
+};
+
+class BruteForceSearch final : public TestVectorSearch {
+ public:
+  explicit BruteForceSearch(const std::vector<Vec3f>& points) : points_(points) {}
+
+  void nearest(const Vec3f& t, std::uint32_t, float radius, const Vec3f* offsets, std::size_t n,
+               std::uint32_t* out) const override {
+    const float r2 = radius * radius;
+    std::vector<std::uint32_t> ball;
+    for (std::size_t j = 0; j < points_.size(); ++j)
+      if (inBall(points_[j], t, r2)) ball.push_back(std::uint32_t(j));
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3f q = t + offsets[i];
+      float best = std::numeric_limits<float>::infinity();
+      std::uint32_t arg = 0;
+      for (const auto j : ball) {
+        const float d = (points_[j] - q).norm();
+        if (d < best) best = d, arg = j;
+      }
+      out[i] = arg;
+    }
+  }
+  std::size_t size() const override { return points_.size(); }
+  const Vec3f& position(std::size_t i) const override { return points_[i]; }
+
+ private:
+  std::vector<Vec3f> points_;
+};
+
+// nanoflann's dataset concept over a subset of the scene points.
+struct Cloud {
+  const std::vector<Vec3f>* points;
+  const std::vector<std::uint32_t>* subset;  // null: all points
+  std::size_t kdtree_get_point_count() const { return subset ? subset->size() : points->size(); }
+  float kdtree_get_pt(std::size_t i, std::size_t d) const { return (*points)[subset ? (*subset)[i] : i][int(d)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Cloud>, Cloud, 3, std::uint32_t>;
+
+// The authors' scheme with a KD-tree library: gather the search region with a radius search on a
+// tree over the whole scene, build a tree over that region, then one 1-NN query per centroid.
+class KdTreeSearch final : public TestVectorSearch {
+ public:
+  explicit KdTreeSearch(const std::vector<Vec3f>& points)
+      : points_(points), cloud_{&points_, nullptr}, tree_(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
+
+  void nearest(const Vec3f& t, std::uint32_t, float radius, const Vec3f* offsets, std::size_t n,
+               std::uint32_t* out) const override {
+    std::vector<std::pair<std::uint32_t, float>> found;
+    nanoflann::SearchParams params;
+    params.sorted = false;
+    // nanoflann's radius test is strict; widen it and apply the project's inclusive test.
+    const float r2 = radius * radius;
+    tree_.radiusSearch(t.data(), std::nextafter(r2, std::numeric_limits<float>::infinity()), found, params);
+    std::vector<std::uint32_t> ball;
+    ball.reserve(found.size());
+    for (const auto& f : found)
+      if (inBall(points_[f.first], t, r2)) ball.push_back(f.first);
+    std::sort(ball.begin(), ball.end());
+    const Cloud local{&points_, &ball};
+    KdTree tree(3, local, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3f q = t + offsets[i];
+      std::uint32_t index = 0;
+      float d2 = 0;
+      tree.knnSearch(q.data(), 1, &index, &d2);
+      out[i] = ball[index];
+    }
+  }
+  std::size_t size() const override { return points_.size(); }
+  const Vec3f& position(std::size_t i) const override { return points_[i]; }
+
+ private:
+  std::vector<Vec3f> points_;
+  Cloud cloud_;
+  KdTree tree_;
+};
+
+}  // namespace
+
+std::unique_ptr<TestVectorSearch> makeTestVectorSearch(SearchBackend backend, const std::vector<Vec3f>& points) {
+  if (points.size() > std::numeric_limits<std::uint32_t>::max()) throw Error("too many scene points for the search");
+  switch (backend) {
+    case SearchBackend::Embree:
+      return std::make_unique<EmbreeSearch>(points);
+    case SearchBackend::BruteForce:
+      return std::make_unique<BruteForceSearch>(points);
+    case SearchBackend::KdTree:
+      return std::make_unique<KdTreeSearch>(points);
+  }
+  throw Error("unknown test-vector search backend");
+}
+
+}  // namespace aff

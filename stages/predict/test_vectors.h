@@ -1,0 +1,40 @@
+// Test-vector searches (paper III-C): for a test point t and a batch of offsets c (the descriptor's
+// centroids), the scene point nearest to t + c among the scene points inside the search region, a
+// ball around t. The test point is itself a scene point inside that ball, so every query has an
+// answer. Backends: Embree point queries (the default, exact), a brute-force scan (the reference
+// the tests compare with) and a nanoflann KD-tree (what a peer would pick; for benchmarks).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pipeline/core/types.h"
+
+namespace aff {
+
+enum class SearchBackend { Embree, BruteForce, KdTree };
+
+/// "embree", "brute_force" or "kdtree".
+SearchBackend searchBackendFromName(const std::string& name);
+
+class TestVectorSearch {
+ public:
+  virtual ~TestVectorSearch() = default;
+
+  /// For i < n: out[i] = the index of the scene point nearest to t + offsets[i] (summed in float)
+  /// among the points p with |p - t|^2 <= radius^2. `self` is the index of t among the scene
+  /// points. Ties go to the lowest index (Embree, brute force; the KD-tree keeps nanoflann's
+  /// choice). Thread-safe.
+  virtual void nearest(const Vec3f& t, std::uint32_t self, float radius, const Vec3f* offsets, std::size_t n,
+                       std::uint32_t* out) const = 0;
+
+  virtual std::size_t size() const = 0;
+  virtual const Vec3f& position(std::size_t i) const = 0;
+};
+
+/// Builds the backend's index over `points` (copied). Throws aff::Error if the index cannot be built.
+std::unique_ptr<TestVectorSearch> makeTestVectorSearch(SearchBackend backend, const std::vector<Vec3f>& points);
+
+}  // namespace aff

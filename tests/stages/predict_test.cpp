@@ -1,0 +1,371 @@
+// Prediction (paper III-C): the test-vector searches against brute force, the scores against a plain
+// reference written from the formulas, analytic cases (a descriptor of the space above a plane scores
+// 1 on a floor and low on a wall), poses, test-point draws, and the stage: same bytes at any thread
+// count and shard split, the baseline on the same test points, and clear errors.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+
+#include "pipeline/engine/runner.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/io/vdb_store.h"
+#include "stages/builtin.h"
+#include "stages/predict/predictor.h"
+#include "tests/test_util.h"
+
+namespace aff {
+namespace {
+namespace fs = std::filesystem;
+
+// A floor (z = 0, a 5 mm grid over 1 x 1 m), a box-like bump and random clutter above it.
+std::vector<Vec3f> clutteredScene(unsigned seed, std::size_t clutter) {
+  std::vector<Vec3f> points;
+  for (int i = 0; i < 200; ++i)
+    for (int j = 0; j < 200; ++j) points.emplace_back(0.005f * float(i), 0.005f * float(j), 0.f);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  for (std::size_t i = 0; i < clutter; ++i) points.emplace_back(u(rng), u(rng), 0.3f * u(rng));
+  return points;
+}
+
+// Keypoints of the space above a plane: at height h, provenance straight down, some far away.
+Descriptor planeDescriptor(const std::string& name, unsigned seed, int orientations, std::uint32_t n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1.f, 1.f), h(0.02f, 0.12f);
+  Descriptor d;
+  d.pair = name;
+  d.category = "Place";
+  d.query = "thing";
+  d.queryDiagonal = 0.6;
+  d.orientations = orientations;
+  d.perOrientation = n;
+  std::vector<Keypoint> base;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const float height = h(rng);
+    const float spread = i % 8 == 0 ? 0.8f : 0.15f;  // every eighth reaches beyond the search region
+    base.push_back({Vec3f(spread * u(rng), spread * u(rng), height), Vec3f(0.001f * u(rng), 0.001f * u(rng), -height),
+                    1.f - height / 0.12f});
+  }
+  for (int o = 0; o < orientations; ++o) {
+    const Eigen::Matrix3f r = Eigen::AngleAxisf(float(2 * M_PI * o / orientations), Vec3f::UnitZ()).toRotationMatrix();
+    for (const auto& k : base) d.keypoints.push_back({r * k.position, r * k.provenance, k.weight});
+  }
+  return d;
+}
+
+// The plain reference: brute-force nearest neighbours in the ball, the formulas in double, straight
+// from the agglomerated descriptor's kept keypoints.
+std::vector<double> referenceScores(const AgglomeratedDescriptor& d, const std::vector<Vec3f>& points,
+                                    std::uint32_t self, float radius, ScoreKernel kernel, double minSigma) {
+  const Vec3f t = points[self];
+  std::vector<std::size_t> offset;
+  std::size_t slots = 0;
+  for (const auto& p : d.pairs) offset.push_back(slots), slots += std::size_t(p.orientations);
+  std::vector<double> num(slots, 0.0), den(slots, 0.0);
+  for (const auto& c : d.grid.centroids) {
+    const Vec3f q = t + c.position;
+    float best = INFINITY;
+    std::size_t arg = 0;
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      if ((points[j] - t).squaredNorm() > radius * radius) continue;
+      const float dist = (points[j] - q).norm();
+      if (dist < best) best = dist, arg = j;
+    }
+    const Eigen::Vector3d v = (points[arg] - q).cast<double>();
+    for (std::uint32_t i = c.first; i < c.first + c.count; ++i) {
+      const KeptKeypoint& k = d.grid.kept[i];
+      const Eigen::Vector3d p = k.provenance.cast<double>();
+      const double D = (v - p).norm() / p.norm(), w = k.weight;
+      double a, sigma;
+      if (kernel == ScoreKernel::Authors) {
+        sigma = 0.4 * (1 + w);
+        a = w;
+      } else {
+        sigma = std::max(w, minSigma);
+        a = w / (std::sqrt(2 * M_PI) * sigma);
+      }
+      num[offset[k.pair] + k.orientation] += a * std::exp(-D * D / (2 * sigma * sigma));
+      den[offset[k.pair] + k.orientation] += a;
+    }
+  }
+  for (std::size_t s = 0; s < slots; ++s) num[s] = den[s] > 0 ? num[s] / den[s] : 0.0;
+  return num;
+}
+
+TEST(TestVectorSearch, EveryBackendAnswersTheBruteForceNearestInTheBall) {
+  const std::vector<Vec3f> points = clutteredScene(3, 5000);
+  const auto brute = makeTestVectorSearch(SearchBackend::BruteForce, points);
+  const auto embree = makeTestVectorSearch(SearchBackend::Embree, points);
+  const auto kdtree = makeTestVectorSearch(SearchBackend::KdTree, points);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-0.6f, 0.6f);
+  std::vector<Vec3f> offsets(3000);
+  for (auto& o : offsets) o = Vec3f(u(rng), u(rng), 0.5f * u(rng));
+  std::size_t outside = 0;
+  for (std::uint32_t self : {0u, 20100u, 39999u, 40000u + 17u, 44999u}) {
+    const float radius = 0.35f;
+    std::vector<std::uint32_t> a(offsets.size()), b(offsets.size()), c(offsets.size());
+    brute->nearest(points[self], self, radius, offsets.data(), offsets.size(), a.data());
+    embree->nearest(points[self], self, radius, offsets.data(), offsets.size(), b.data());
+    kdtree->nearest(points[self], self, radius, offsets.data(), offsets.size(), c.data());
+    for (std::size_t i = 0; i < offsets.size(); ++i) {
+      const Vec3f q = points[self] + offsets[i];
+      ASSERT_LE((points[a[i]] - points[self]).squaredNorm(), radius * radius);
+      EXPECT_EQ(a[i], b[i]) << "query " << i;
+      EXPECT_EQ((points[a[i]] - q).norm(), (points[c[i]] - q).norm()) << "query " << i;
+      if ((q - points[self]).norm() > radius) ++outside;
+    }
+  }
+  EXPECT_GT(outside, 1000u);  // many queries lie outside the ball, so the constraint is exercised
+}
+
+TEST(TestVectorSearch, EmbreeTiesGoToTheLowestIndex) {
+  // Four points at the same distance from every query on the z axis; the test point is the last.
+  const std::vector<Vec3f> points = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, -2}};
+  const auto embree = makeTestVectorSearch(SearchBackend::Embree, points);
+  const std::vector<Vec3f> offsets = {{0, 0, 2}, {0, 0, 2.5f}, {0, 0, 3}};
+  std::vector<std::uint32_t> out(3);
+  embree->nearest(points[4], 4, 10.f, offsets.data(), 3, out.data());
+  EXPECT_EQ(out, (std::vector<std::uint32_t>{0, 0, 0}));
+}
+
+TEST(Predictor, ScoresEqualThePlainReference) {
+  const std::vector<Vec3f> points = clutteredScene(7, 300);
+  const std::vector<Descriptor> ds = {planeDescriptor("Place-a", 1, 8, 96), planeDescriptor("Place-b", 2, 8, 96),
+                                      planeDescriptor("Place-c", 3, 4, 64)};
+  for (auto key : {AgglomerationKey::Affordance, AgglomerationKey::AffordanceOrientation})
+    for (auto kernel : {ScoreKernel::Authors, ScoreKernel::Paper}) {
+      const AgglomeratedDescriptor d = makeAgglomeratedDescriptor(ds, agglomerate(ds, 0.01, key), key);
+      ScoreOptions o;
+      o.kernel = kernel;
+      o.paperMinSigma = 0.05;
+      const PredictorModel m = compileAgglomerated(d, o);
+      EXPECT_FLOAT_EQ(m.searchRadius, 0.3f);
+      ASSERT_EQ(m.slots, 20u);
+      const auto search = makeTestVectorSearch(SearchBackend::Embree, points);
+      ScoreScratch scratch;
+      std::vector<float> scores(m.slots);
+      double highest = 0, lowest = 1;
+      for (std::uint32_t self : {20100u, 5u, 40000u + 3u, 41234u}) {
+        scoreTestPoint(m, *search, points[self], self, scratch, scores.data());
+        const auto ref = referenceScores(d, points, self, m.searchRadius, kernel, 0.05);
+        for (std::uint32_t s = 0; s < m.slots; ++s) {
+          EXPECT_NEAR(scores[s], ref[s], 1e-5) << "slot " << s << " at point " << self;
+          highest = std::max(highest, ref[s]);
+          lowest = std::min(lowest, ref[s]);
+        }
+      }
+      EXPECT_GT(highest, kernel == ScoreKernel::Authors ? 0.6 : 0.4);  // covers high and low scores alike
+      EXPECT_LT(lowest, 0.5);
+    }
+}
+
+TEST(Predictor, SingleModeScoresEachPairFromItsOwnKeypoints) {
+  const std::vector<Vec3f> points = clutteredScene(9, 2000);
+  const Descriptor d = planeDescriptor("Place-a", 4, 8, 64);
+  // The single model equals an "agglomeration" that keeps every keypoint in its own cell.
+  AgglomeratedDescriptor one;
+  one.pairs = {pairInfoOf(d)};
+  for (std::size_t k = 0; k < d.keypoints.size(); ++k) {
+    one.grid.centroids.push_back({d.keypoints[k].position, std::uint32_t(k), 1});
+    one.grid.kept.push_back(
+        {0, std::uint16_t(k / 64), d.keypoints[k].position, d.keypoints[k].provenance, d.keypoints[k].weight});
+  }
+  const PredictorModel m = compileSingle(d, ScoreOptions{});
+  const auto search = makeTestVectorSearch(SearchBackend::BruteForce, points);
+  ScoreScratch scratch;
+  std::vector<float> scores(m.slots);
+  scoreTestPoint(m, *search, points[30303], 30303, scratch, scores.data());
+  const auto ref = referenceScores(one, points, 30303, m.searchRadius, ScoreKernel::Authors, 0.05);
+  for (std::uint32_t s = 0; s < 8; ++s) EXPECT_NEAR(scores[s], ref[s], 1e-5);
+}
+
+// Keypoints on a 1 cm lattice above the reference point with provenance straight down: on a floor
+// sampled on the same lattice every test vector equals its provenance vector (score 1); on a wall
+// the vectors point sideways and nothing reaches the threshold.
+TEST(Predictor, AnalyticFloorAndWall) {
+  Descriptor d;
+  d.pair = "Place-slab";
+  d.category = "Place";
+  d.queryDiagonal = 0.4;
+  d.orientations = 4;  // quarter turns keep the lattice
+  d.perOrientation = 0;
+  std::vector<Keypoint> base;
+  for (int i = -5; i <= 5; ++i)
+    for (int j = -5; j <= 5; ++j) {
+      const float h = 0.01f * float(1 + (i + j + 20) % 6);
+      base.push_back({Vec3f(0.01f * float(i), 0.01f * float(j), h), Vec3f(0, 0, -h), 1.f - h / 0.07f});
+    }
+  d.perOrientation = std::uint32_t(base.size());
+  for (int o = 0; o < 4; ++o) {
+    const Eigen::Matrix3f r = Eigen::AngleAxisf(float(M_PI / 2 * o), Vec3f::UnitZ()).toRotationMatrix();
+    for (const auto& k : base) d.keypoints.push_back({r * k.position, r * k.provenance, k.weight});
+  }
+  std::vector<Vec3f> floor, wall;
+  for (int i = 0; i < 101; ++i)
+    for (int j = 0; j < 101; ++j) {
+      floor.emplace_back(0.01f * float(i), 0.01f * float(j), 0.f);
+      wall.emplace_back(0.f, 0.01f * float(i), 0.01f * float(j));
+    }
+  const PredictorModel m = compileSingle(d, ScoreOptions{});
+  std::vector<float> scores(4);
+  ScoreScratch scratch;
+  const std::uint32_t centre = 50 * 101 + 50;
+  scoreTestPoint(m, *makeTestVectorSearch(SearchBackend::Embree, floor), floor[centre], centre, scratch, scores.data());
+  for (float s : scores) EXPECT_NEAR(s, 1.0, 1e-4);
+  scoreTestPoint(m, *makeTestVectorSearch(SearchBackend::Embree, wall), wall[centre], centre, scratch, scores.data());
+  for (float s : scores) EXPECT_LT(s, 0.5);
+}
+
+TEST(Predictor, PoseMovesTheTrainedQueryToTheTestPoint) {
+  AgglomeratedPair pair;
+  pair.orientations = 8;
+  pair.reference = Vec3f(0.2f, -0.1f, 0.75f);
+  Eigen::Affine3d training = Eigen::Translation3d(0.3, 0.1, 0.8) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ());
+  pair.trainingPose = training.matrix();
+  const Vec3f t(2.f, 3.f, 0.5f);
+  const Eigen::Vector4d x(0.01, 0.02, 0.03, 1.0);  // a point of the query object, in its own frame
+  for (int o : {0, 3, 7}) {
+    const Mat4d pose = predictedPose(pair, o, t);
+    const Eigen::Vector3d trained = (pair.trainingPose * x).head<3>();
+    const Eigen::Vector3d expected = t.cast<double>() + Eigen::AngleAxisd(2 * M_PI * o / 8, Eigen::Vector3d::UnitZ()) *
+                                                            (trained - pair.reference.cast<double>());
+    EXPECT_LT(((pose * x).head<3>() - expected).norm(), 1e-12);
+    const Eigen::Matrix3d rotation = pose.topLeftCorner<3, 3>();
+    EXPECT_NEAR(rotation.determinant(), 1.0, 1e-12);
+  }
+  // The reference point lands on the test point.
+  pair.trainingPose.setIdentity();
+  const Mat4d pose = predictedPose(pair, 2, t);
+  const Eigen::Vector4d r(0.2, -0.1, 0.75, 1.0);
+  EXPECT_LT(((pose * r).head<3>() - t.cast<double>()).norm(), 1e-6);
+}
+
+TEST(Predictor, TestPointsAreDistinctSortedAndSeeded) {
+  const auto a = selectTestPoints(1000, 100, 42);
+  EXPECT_EQ(a, selectTestPoints(1000, 100, 42));
+  EXPECT_NE(a, selectTestPoints(1000, 100, 43));
+  EXPECT_EQ(std::set<std::uint32_t>(a.begin(), a.end()).size(), 100u);
+  EXPECT_TRUE(std::is_sorted(a.begin(), a.end()));
+  EXPECT_LT(a.back(), 1000u);
+  EXPECT_EQ(selectTestPoints(5, 10, 1).size(), 5u);
+  EXPECT_TRUE(selectTestPoints(0, 10, 1).empty());
+}
+
+TEST(Predictor, RejectsEmptyDescriptors) {
+  AgglomeratedDescriptor empty;
+  try {
+    compileAgglomerated(empty, ScoreOptions{});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "the agglomerated descriptor has no centroids");
+  }
+}
+
+class PredictStageTest : public ::testing::Test {
+ protected:
+  PredictStageTest() {
+    registerBuiltinStages(registry_);
+    initializeVdb();
+  }
+  std::string config(const std::string& out, const std::string& predictOptions = "") {
+    return "version: 1\nrun: {output: '" + (dir_ / out).string() +
+           "', seed: 5}\nstages:\n"
+           "  - tag: objects\n    type: assets.objects\n    options: {library: '" AFF_SOURCE_DIR
+           "/configs/objects', objects: [mug, wood-table]}\n"
+           "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" AFF_SOURCE_DIR
+           "/configs/affordances', pairs: [Place-mug]}\n"
+           "  - tag: train\n    type: train.interaction\n    inputs: [objects, pairs]\n"
+           "    options: {query_samples: 3000, scene_samples: 6000, keypoints: 64}\n"
+           "  - tag: agglomerate\n    type: agglomerate.descriptors\n    options: {cell_sizes: [0.01]}\n"
+           "  - tag: scenes\n    type: synthesize.scenes\n    inputs: []\n"
+           "    options: {count: 3, room_size: [3, 4], resolution: 0.05}\n"
+           "  - tag: read\n    type: readers.scannet\n    options: {voxel_size: 0.05}\n"
+           "  - tag: predict\n    type: predict.affordances\n    inputs: [read, agglomerate]\n"
+           "    options: {test_points: 40, threshold: 0.3" +
+           predictOptions +
+           "}\n"
+           "  - tag: single\n    type: predict.affordances\n    inputs: [read, train]\n"
+           "    options: {mode: single, test_points: 40, threshold: 0.3}\n";
+  }
+  int run(const std::string& out, int threads, Shard shard = {}, const std::string& predictOptions = "") {
+    Plan plan = makePlan(parseConfig(config(out, predictOptions), "t.yaml"), registry_);
+    RunOptions options;
+    options.threads = threads;
+    options.shard = shard;
+    return runPlan(plan, options);
+  }
+  test::TempDir dir_;
+  StageRegistry registry_;
+};
+
+TEST_F(PredictStageTest, SameBytesAtAnyThreadCountAndShardSplit) {
+  ASSERT_EQ(run("one", 1), kExitOk);
+  ASSERT_EQ(run("eight", 8), kExitOk);
+  ASSERT_EQ(run("split", 2, Shard{0, 2}), kExitOk);
+  ASSERT_EQ(run("split", 2, Shard{1, 2}), kExitOk);
+  for (const std::string scene : {"scene9000_00", "scene9001_00", "scene9002_00"})
+    for (const std::string file : {"predict/" + scene + ".csv", "predict/" + scene + "_predictions.ply",
+                                   "predict/" + scene + ".json", "single/" + scene + ".csv"}) {
+      const std::string one = readFile(dir_ / ("one/" + file));
+      EXPECT_EQ(one, readFile(dir_ / ("eight/" + file))) << file;
+      EXPECT_EQ(one, readFile(dir_ / ("split/" + file))) << file;
+    }
+  // The CSV's header, and rows that agree with the summary; both modes drew the same test points.
+  const std::string csv = readFile(dir_ / "one/predict/scene9001_00.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "scene,test_point,point_index,x,y,z,pair,category,orientation,angle,score,m00,m01,m02,m03,m10,m11,m12,m13,"
+            "m20,m21,m22,m23,m30,m31,m32,m33");
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "one/predict/scene9001_00.json"));
+  EXPECT_EQ(summary["test_points"], 40);
+  EXPECT_EQ(std::size_t(std::count(csv.begin(), csv.end(), '\n')) - 1, summary["matches"].get<std::size_t>());
+  EXPECT_GT(summary["matches"].get<int>(), 0);
+  const auto single = nlohmann::json::parse(readFile(dir_ / "one/single/scene9001_00.json"));
+  EXPECT_EQ(single["test_points"], 40);
+  EXPECT_TRUE(fs::exists(dir_ / "one/predict/timings/scene9001_00.json"));
+}
+
+TEST_F(PredictStageTest, AllScoresAndEveryBackendAgree) {
+  ASSERT_EQ(run("embree", 0, {}, ", write_all_scores: true"), kExitOk);
+  ASSERT_EQ(run("brute", 0, {}, ", write_all_scores: true, backend: brute_force"), kExitOk);
+  const std::string csv = readFile(dir_ / "embree/predict/scene9000_00.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 40 * 8);  // every orientation of the one pair
+  EXPECT_EQ(csv, readFile(dir_ / "brute/predict/scene9000_00.csv"));
+}
+
+TEST_F(PredictStageTest, ConfigErrorsNameTheOption) {
+  auto errors = [&](const std::string& text) {
+    try {
+      makePlan(parseConfig(text, "t.yaml"), registry_);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string base = config("x");
+  std::string bad = base;
+  bad.replace(bad.find("threshold: 0.3"), 14, "threshold: 1.5");
+  EXPECT_NE(errors(bad).find("threshold"), std::string::npos) << errors(bad);
+  EXPECT_NE(errors(bad).find("1.5"), std::string::npos);
+  bad = base;
+  bad.replace(bad.find("mode: single"), 12, "mode: agglomerated");
+  EXPECT_NE(errors(bad).find("'agglomerated' needs exactly one agglomerate.descriptors input (got 0)"),
+            std::string::npos)
+      << errors(bad);
+}
+
+TEST_F(PredictStageTest, MissingCellSizeAndForeignDescriptorsAreClearErrors) {
+  ASSERT_EQ(run("a", 0, {}, ", cell_size: 0.02"), kExitStageFailed);
+  const std::string log = readFile(dir_ / "a/run.log");
+  EXPECT_NE(log.find("cell_size 0.0200: stage 'agglomerate' has no agglomerated descriptor of that cell size (it "
+                     "has: 0.0100)"),
+            std::string::npos)
+      << log;
+}
+
+}  // namespace
+}  // namespace aff
