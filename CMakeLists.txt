@@ -37,6 +37,8 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# sqrt and friends may then be inlined and vectorised (nothing here reads errno); results are unchanged.
+add_compile_options(-fno-math-errno)
 
 # The git revision is regenerated at every build (not only at configure time) so run.json never
 # reports a stale commit.

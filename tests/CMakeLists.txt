@@ -8,6 +8,7 @@ add_executable(unit_tests
   io/ply_test.cpp
   io/scannet_test.cpp
   io/vdb_store_test.cpp
+  spatial/delaunay_walk_test.cpp
   spatial/nn_index_test.cpp
   spatial/surface_sampling_test.cpp
   spatial/voxel_downsample_test.cpp
@@ -37,6 +38,8 @@ if(AFF_BUILD_BENCHMARKS)
   target_link_libraries(io_bench PRIVATE aff_io aff_spatial benchmark::benchmark)
   add_executable(spatial_bench bench/spatial_bench.cpp)
   target_link_libraries(spatial_bench PRIVATE aff_spatial benchmark::benchmark)
+  add_executable(predict_bench bench/predict_bench.cpp)
+  target_link_libraries(predict_bench PRIVATE aff_stages TBB::tbb)
 endif()
 
 # The shipped demo config runs end to end (into a scratch folder, not out/).

@@ -55,6 +55,14 @@ struct Mesh {
   bool hasColors() const { return !colors.empty(); }
 };
 
+/// The squared distance, always evaluated as dx*dx + dy*dy + dz*dz from left to right (Eigen's
+/// squaredNorm() sums in another order), so that every nearest-neighbour search and every reference
+/// compares the very same float values.
+inline float squaredDistance(const Vec3f& a, const Vec3f& b) {
+  const float dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
 /// Bounding box of anything with size() and position(i).
 template <class Cloud>
 Aabb boundsOf(const Cloud& cloud) {

@@ -2,6 +2,9 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
+#include <cmath>
+#include <numeric>
 #include <string>
 
 #include "pipeline/core/error.h"
@@ -11,54 +14,84 @@ namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-// What a query carries through Embree (its userPtr): the points and the best candidate so far.
+// The index's points, in Morton order, grouped into leaves of consecutive points: Embree's
+// primitives are the leaves (a box each). One point per leaf answers plain queries fastest; larger
+// leaves let ball-constrained queries skip whole leaves outside the ball.
+struct Leaves {
+  std::uint32_t size = 1;               // points per leaf
+  std::vector<Vec3f> sorted;            // positions in Morton order
+  std::vector<std::uint32_t> original;  // per sorted point: its index as given
+  std::vector<Vec3f> lower, upper;      // per leaf: bounding box
+};
+
+// What a query carries through Embree (its userPtr): the leaves and the best candidate so far.
 struct QueryState {
-  const std::vector<Vec3f>* points;
+  const Leaves* leaves;
   Vec3f query;
-  std::uint32_t best;
+  std::uint32_t best;  // original index
   bool found;
-  float distance;  // to the best candidate so far (infinite before the first)
-  float limit;     // the caller's maxRadius
-  bool inBall;     // only points within the ball (centre, ball2) count
+  float distance2;  // squared distance to the best candidate so far (infinite before the first)
+  float limit2;     // the caller's maxRadius, squared
+  bool inBall;      // only points within the ball (centre, ball2) count
   Vec3f centre;
   float ball2;
 };
 
-void pointBounds(const RTCBoundsFunctionArguments* args) {
-  const auto& points = *static_cast<const std::vector<Vec3f>*>(args->geometryUserPtr);
-  const Vec3f& p = points[args->primID];
+void leafBounds(const RTCBoundsFunctionArguments* args) {
+  const auto& leaves = *static_cast<const Leaves*>(args->geometryUserPtr);
+  const Vec3f &lo = leaves.lower[args->primID], &hi = leaves.upper[args->primID];
   RTCBounds* b = args->bounds_o;
-  b->lower_x = b->upper_x = p.x();
-  b->lower_y = b->upper_y = p.y();
-  b->lower_z = b->upper_z = p.z();
+  b->lower_x = lo.x(), b->lower_y = lo.y(), b->lower_z = lo.z();
+  b->upper_x = hi.x(), b->upper_y = hi.y(), b->upper_z = hi.z();
 }
 
 // Rays are never cast at this geometry; Embree still wants the callbacks to exist.
 void noIntersect(const RTCIntersectFunctionNArguments*) {}
 void noOcclusion(const RTCOccludedFunctionNArguments*) {}
 
-bool closestPoint(RTCPointQueryFunctionArguments* args) {
+bool closestInLeaf(RTCPointQueryFunctionArguments* args) {
   auto* state = static_cast<QueryState*>(args->userPtr);
-  const Vec3f& p = (*state->points)[args->primID];
-  if (state->inBall && (p - state->centre).squaredNorm() > state->ball2) return false;
-  const float d = (p - state->query).norm();
-  if (d > state->limit) return false;
-  if (d < state->distance) {
-    state->best = args->primID;
-    state->distance = d;
-    state->found = true;
-    // Shrink the search radius to just above d, never to d itself: Embree may cull a primitive whose
-    // bounds lie exactly at the radius, and an equally near point must still be seen for the tie rule.
-    const float widened = d + d * 1e-6f + 1e-12f;
-    if (widened < args->query->radius) {
-      args->query->radius = widened;
-      return true;
-    }
-    return false;
+  const Leaves& leaves = *state->leaves;
+  const std::uint32_t leaf = args->primID;
+  if (state->inBall) {
+    // A leaf wholly outside the ball is skipped without looking at its points.
+    const Vec3f gap = (leaves.lower[leaf] - state->centre).cwiseMax(state->centre - leaves.upper[leaf]).cwiseMax(0.f);
+    if (gap.squaredNorm() > state->ball2) return false;
   }
-  // Equal distances: the lowest index wins, whatever order the BVH visits them in.
-  if (d == state->distance && args->primID < state->best) state->best = args->primID;
-  return false;
+  const std::uint32_t begin = leaf * leaves.size,
+                      end = std::min<std::uint32_t>(begin + leaves.size, std::uint32_t(leaves.sorted.size()));
+  bool improved = false;
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const Vec3f& p = leaves.sorted[i];
+    if (state->inBall && squaredDistance(p, state->centre) > state->ball2) continue;
+    const float d2 = squaredDistance(p, state->query);
+    if (d2 > state->limit2) continue;
+    const std::uint32_t index = leaves.original[i];
+    // Equal distances: the lowest index wins, whatever order the BVH visits them in.
+    if (d2 < state->distance2 || (d2 == state->distance2 && index < state->best)) {
+      improved |= d2 < state->distance2;
+      state->best = index;
+      state->distance2 = d2;
+      state->found = true;
+    }
+  }
+  if (!improved) return false;
+  // Shrink the search radius to just above the distance, never to it: Embree may cull a box that
+  // lies exactly at the radius, and an equally near point must still be seen for the tie rule.
+  const float d = std::sqrt(state->distance2);
+  const float widened = d + d * 1e-6f + 1e-12f;
+  if (widened >= args->query->radius) return false;
+  args->query->radius = widened;
+  return true;
+}
+
+std::uint64_t mortonCode(const Vec3f& p, const Vec3f& lo, float scale) {
+  std::uint64_t code = 0;
+  for (int a = 0; a < 3; ++a) {
+    const auto cell = std::uint64_t(std::clamp((p[a] - lo[a]) * scale, 0.f, 2097151.f));
+    for (int b = 0; b < 21; ++b) code |= ((cell >> b) & 1u) << (3 * b + a);
+  }
+  return code;
 }
 
 // Embree calls this from C code, so it must not throw: it keeps the message for check() to report.
@@ -70,6 +103,7 @@ void recordError(void* userPtr, RTCError code, const char* message) {
 }  // namespace
 
 struct NearestNeighbourIndex::Embree {
+  Leaves leaves;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::string error;  // the first error Embree reported
@@ -82,8 +116,10 @@ struct NearestNeighbourIndex::Embree {
   }
 };
 
-NearestNeighbourIndex::NearestNeighbourIndex(std::vector<Vec3f> points)
+NearestNeighbourIndex::NearestNeighbourIndex(std::vector<Vec3f> points, std::uint32_t leafSize)
     : points_(std::move(points)), embree_(std::make_unique<Embree>()) {
+  embree_->leaves.size = std::max<std::uint32_t>(leafSize, 1);
+  const std::uint32_t leaf = embree_->leaves.size;
   if (points_.size() > std::numeric_limits<std::uint32_t>::max()) throw Error("too many points for the index");
   embree_->device = rtcNewDevice(nullptr);
   if (!embree_->device) throw Error("cannot create an Embree device");
@@ -94,13 +130,35 @@ NearestNeighbourIndex::NearestNeighbourIndex(std::vector<Vec3f> points)
     embree_->check();
     return;
   }
+  Leaves& leaves = embree_->leaves;
+  const std::size_t n = points_.size();
+  Vec3f lo = points_[0], hi = points_[0];
+  for (const auto& p : points_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const float scale = 2097151.f / std::max((hi - lo).maxCoeff(), 1e-6f);
+  std::vector<std::uint64_t> code(n);
+  for (std::size_t i = 0; i < n; ++i) code[i] = mortonCode(points_[i], lo, scale);
+  leaves.original.resize(n);
+  std::iota(leaves.original.begin(), leaves.original.end(), 0u);
+  std::sort(leaves.original.begin(), leaves.original.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return code[a] != code[b] ? code[a] < code[b] : a < b; });
+  leaves.sorted.resize(n);
+  for (std::size_t i = 0; i < n; ++i) leaves.sorted[i] = points_[leaves.original[i]];
+  const std::size_t count = (n + leaf - 1) / leaf;
+  leaves.lower.resize(count);
+  leaves.upper.resize(count);
+  for (std::size_t l = 0; l < count; ++l) {
+    leaves.lower[l] = leaves.upper[l] = leaves.sorted[l * leaf];
+    for (std::size_t i = l * leaf; i < std::min(n, (l + 1) * leaf); ++i)
+      leaves.lower[l] = leaves.lower[l].cwiseMin(leaves.sorted[i]),
+      leaves.upper[l] = leaves.upper[l].cwiseMax(leaves.sorted[i]);
+  }
   RTCGeometry geometry = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(geometry, unsigned(points_.size()));
-  rtcSetGeometryUserData(geometry, &points_);
-  rtcSetGeometryBoundsFunction(geometry, pointBounds, &points_);
+  rtcSetGeometryUserPrimitiveCount(geometry, unsigned(count));
+  rtcSetGeometryUserData(geometry, &leaves);
+  rtcSetGeometryBoundsFunction(geometry, leafBounds, &leaves);
   rtcSetGeometryIntersectFunction(geometry, noIntersect);
   rtcSetGeometryOccludedFunction(geometry, noOcclusion);
-  rtcSetGeometryPointQueryFunction(geometry, closestPoint);
+  rtcSetGeometryPointQueryFunction(geometry, closestInLeaf);
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(embree_->scene, geometry);
   rtcReleaseGeometry(geometry);
@@ -111,16 +169,18 @@ NearestNeighbourIndex::NearestNeighbourIndex(std::vector<Vec3f> points)
 NearestNeighbourIndex::~NearestNeighbourIndex() = default;
 
 NearestNeighbourIndex::Hit NearestNeighbourIndex::nearest(const Vec3f& query, float maxRadius) const {
-  return search(QueryState{&points_, query, 0, false, kInfinity, maxRadius, false, Vec3f::Zero(), 0.f}, maxRadius);
+  return search(
+      QueryState{&embree_->leaves, query, 0, false, kInfinity, maxRadius * maxRadius, false, Vec3f::Zero(), 0.f},
+      maxRadius);
 }
 
 NearestNeighbourIndex::Hit NearestNeighbourIndex::nearestInBall(const Vec3f& query, const Vec3f& centre,
                                                                 float ballRadius, float maxRadius) const {
   if (!(ballRadius >= 0)) return Hit{};
-  return search(QueryState{&points_, query, 0, false, kInfinity, maxRadius, true, centre, ballRadius * ballRadius},
+  return search(QueryState{&embree_->leaves, query, 0, false, kInfinity, maxRadius * maxRadius, true, centre,
+                           ballRadius * ballRadius},
                 maxRadius);
 }
-
 template <class State>
 NearestNeighbourIndex::Hit NearestNeighbourIndex::search(State state, float maxRadius) const {
   Hit hit;

@@ -1,6 +1,8 @@
-// Exact nearest-neighbour queries over a point set with Embree point queries: the points are Embree
-// user geometry (a bounds callback per point), the query state travels in the query's userPtr, and
-// the point-query callback measures each candidate itself and only ever shrinks the search radius.
+// Exact nearest-neighbour queries over a point set with Embree point queries: the points, in Morton
+// order, are Embree user geometry in leaves of one or more points (a bounds callback per leaf), the query state
+// travels in the query's userPtr, and the point-query callback measures each candidate itself and
+// only ever shrinks the search radius. "Nearest" compares (p - q).squaredNorm() in float; ties go to
+// the lowest index.
 // Thread-safe for queries; used for provenance vectors (training) and test vectors (prediction).
 #pragma once
 
@@ -15,8 +17,10 @@ namespace aff {
 
 class NearestNeighbourIndex {
  public:
-  /// Builds the BVH over `points` (copied). Throws aff::Error if Embree fails.
-  explicit NearestNeighbourIndex(std::vector<Vec3f> points);
+  /// Builds the BVH over `points` (copied), `leafSize` points per Embree primitive (1 answers plain
+  /// queries fastest; 8 suits ball-constrained queries far outside the ball). Throws aff::Error if
+  /// Embree fails.
+  explicit NearestNeighbourIndex(std::vector<Vec3f> points, std::uint32_t leafSize = 1);
   ~NearestNeighbourIndex();
   NearestNeighbourIndex(const NearestNeighbourIndex&) = delete;
   NearestNeighbourIndex& operator=(const NearestNeighbourIndex&) = delete;

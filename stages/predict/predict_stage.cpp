@@ -96,10 +96,10 @@ void PredictStage::declareOptions(OptionTable& o) {
       .greaterThan(0)
       .atMost(10);
   o.add("backend", &backend_, "embree",
-        "Nearest-neighbour search for the test vectors, all exact: embree (point queries), brute_force (the "
-        "reference; slow) or kdtree (nanoflann, the authors' scheme: a tree over the search region per test "
-        "point).")
-      .oneOf({"embree", "brute_force", "kdtree"});
+        "Nearest-neighbour search for the test vectors, all exact: embree (point queries), delaunay (a walk on the "
+        "scene's Delaunay graph from the previous answer; faster), brute_force (the reference; slow) or kdtree "
+        "(nanoflann, the authors' scheme: a tree over the search region per test point).")
+      .oneOf({"embree", "delaunay", "brute_force", "kdtree"});
   o.add("write_all_scores", &writeAllScores_, false,
         "Write every (test point, pair, orientation) score to the CSV, not only those at or above the threshold "
         "(for ROC curves; large).");

@@ -47,6 +47,25 @@ void assignSlots(PredictorModel& m) {
   m.normaliser.assign(m.slots, 0.0);
 }
 
+// The centroids in Morton order of their cells: consecutive queries are then neighbours in space,
+// which is what the searches' warm starts need (the file's x-then-y-then-z order jumps ~10 cm).
+std::vector<std::uint32_t> spatialOrder(const Agglomerated& grid) {
+  std::vector<std::uint64_t> code(grid.centroids.size());
+  for (std::size_t i = 0; i < code.size(); ++i) {
+    const Vec3f cell = (grid.centroids[i].position - grid.origin) / float(grid.cellSize);
+    std::uint64_t k = 0;
+    for (int a = 0; a < 3; ++a) {
+      const auto c = std::uint64_t(std::clamp(cell[a], 0.f, 2097151.f));
+      for (int b = 0; b < 21; ++b) k |= ((c >> b) & 1u) << (3 * b + a);
+    }
+    code[i] = k;
+  }
+  std::vector<std::uint32_t> order(code.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return code[a] < code[b]; });
+  return order;
+}
+
 float largestDiagonal(const std::vector<AgglomeratedPair>& pairs) {
   double d = 0;
   for (const auto& p : pairs) d = std::max(d, p.queryDiagonal);
@@ -62,7 +81,8 @@ PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreO
   assignSlots(m);
   m.centroids.reserve(d.grid.centroids.size());
   m.begin.reserve(d.grid.centroids.size() + 1);
-  for (const auto& c : d.grid.centroids) {
+  for (const std::uint32_t i : spatialOrder(d.grid)) {
+    const Centroid& c = d.grid.centroids[i];
     m.centroids.push_back(c.position);
     m.begin.push_back(std::uint32_t(m.provenance.size()));
     for (std::uint32_t i = c.first; i < c.first + c.count; ++i) {

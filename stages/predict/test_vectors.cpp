@@ -7,21 +7,23 @@
 #include <limits>
 
 #include "pipeline/core/error.h"
+#include "pipeline/spatial/delaunay_walk.h"
 #include "pipeline/spatial/nn_index.h"
 
 namespace aff {
 
 SearchBackend searchBackendFromName(const std::string& name) {
   if (name == "embree") return SearchBackend::Embree;
+  if (name == "delaunay") return SearchBackend::Delaunay;
   if (name == "brute_force") return SearchBackend::BruteForce;
   if (name == "kdtree") return SearchBackend::KdTree;
-  throw Error("unknown test-vector search backend '" + name + "' (expected embree, brute_force or kdtree)");
+  throw Error("unknown test-vector search backend '" + name + "' (expected embree, delaunay, brute_force or kdtree)");
 }
 
 namespace {
 
 // The points strictly as the ball test is written everywhere: |p - t|^2 <= r^2 in float.
-bool inBall(const Vec3f& p, const Vec3f& t, float r2) { return (p - t).squaredNorm() <= r2; }
+bool inBall(const Vec3f& p, const Vec3f& t, float r2) { return squaredDistance(p, t) <= r2; }
 
 class EmbreeSearch final : public TestVectorSearch {
  public:
@@ -47,6 +49,43 @@ class EmbreeSearch final : public TestVectorSearch {
   NearestNeighbourIndex index_;
 };
 
+// The walk answers the nearest point of the whole scene; when that lies outside the search region
+// (queries far from the test point), Embree's ball-constrained query answers instead.
+class DelaunaySearch final : public TestVectorSearch {
+ public:
+  explicit DelaunaySearch(const std::vector<Vec3f>& points) : walk_(points), ball_(points, 8) {}
+
+  void nearest(const Vec3f& t, std::uint32_t self, float radius, const Vec3f* offsets, std::size_t n,
+               std::uint32_t* out) const override {
+    const float r2 = radius * radius;
+    std::uint32_t hint = self;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3f q = t + offsets[i];
+      std::uint32_t found = walk_.nearest(q, hint);
+      if (!inBall(walk_.position(found), t, r2)) {
+        // A tight first bound keeps Embree's search small: the nearest point to q's projection
+        // onto the search sphere is usually inside it and almost as near q as the answer.
+        float bound = (walk_.position(hint) - q).norm();
+        const Vec3f away = q - t;
+        const float length = away.norm();
+        if (length > 0) {
+          const std::uint32_t rim = walk_.nearest(t + away * (0.999f * radius / length), hint);
+          if (inBall(walk_.position(rim), t, r2)) bound = std::min(bound, (walk_.position(rim) - q).norm());
+        }
+        const auto hit = ball_.nearestInBall(q, t, radius, bound * (1.f + 1e-5f) + 1e-7f);
+        found = hit.found ? hit.index : hint;
+      }
+      out[i] = hint = found;
+    }
+  }
+  std::size_t size() const override { return walk_.size(); }
+  const Vec3f& position(std::size_t i) const override { return walk_.position(i); }
+
+ private:
+  DelaunayWalkIndex walk_;
+  NearestNeighbourIndex ball_;
+};
+
 class BruteForceSearch final : public TestVectorSearch {
  public:
   explicit BruteForceSearch(const std::vector<Vec3f>& points) : points_(points) {}
@@ -62,7 +101,7 @@ class BruteForceSearch final : public TestVectorSearch {
       float best = std::numeric_limits<float>::infinity();
       std::uint32_t arg = 0;
       for (const auto j : ball) {
-        const float d = (points_[j] - q).norm();
+        const float d = squaredDistance(points_[j], q);
         if (d < best) best = d, arg = j;
       }
       out[i] = arg;
@@ -134,6 +173,8 @@ std::unique_ptr<TestVectorSearch> makeTestVectorSearch(SearchBackend backend, co
   switch (backend) {
     case SearchBackend::Embree:
       return std::make_unique<EmbreeSearch>(points);
+    case SearchBackend::Delaunay:
+      return std::make_unique<DelaunaySearch>(points);
     case SearchBackend::BruteForce:
       return std::make_unique<BruteForceSearch>(points);
     case SearchBackend::KdTree:

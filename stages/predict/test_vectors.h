@@ -1,8 +1,9 @@
 // Test-vector searches (paper III-C): for a test point t and a batch of offsets c (the descriptor's
 // centroids), the scene point nearest to t + c among the scene points inside the search region, a
 // ball around t. The test point is itself a scene point inside that ball, so every query has an
-// answer. Backends: Embree point queries (the default, exact), a brute-force scan (the reference
-// the tests compare with) and a nanoflann KD-tree (what a peer would pick; for benchmarks).
+// answer. Backends: Embree point queries (the default, exact), a walk on the scene's Delaunay graph
+// (exact, faster on prediction's coherent batches), a brute-force scan (the reference the tests
+// compare with) and a nanoflann KD-tree (what a peer would pick; for benchmarks).
 #pragma once
 
 #include <cstdint>
@@ -14,9 +15,9 @@
 
 namespace aff {
 
-enum class SearchBackend { Embree, BruteForce, KdTree };
+enum class SearchBackend { Embree, Delaunay, BruteForce, KdTree };
 
-/// "embree", "brute_force" or "kdtree".
+/// "embree", "delaunay", "brute_force" or "kdtree".
 SearchBackend searchBackendFromName(const std::string& name);
 
 class TestVectorSearch {

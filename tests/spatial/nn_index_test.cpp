@@ -12,14 +12,16 @@ namespace {
 
 NearestNeighbourIndex::Hit bruteForce(const std::vector<Vec3f>& points, const Vec3f& q, float maxRadius) {
   NearestNeighbourIndex::Hit best;
+  float best2 = std::numeric_limits<float>::infinity();
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const float d = (points[i] - q).norm();
-    if (d <= maxRadius && (d < best.distance || (d == best.distance && std::uint32_t(i) < best.index))) {
+    const float d2 = squaredDistance(points[i], q);
+    if (d2 <= maxRadius * maxRadius && (d2 < best2 || (d2 == best2 && std::uint32_t(i) < best.index))) {
       best.found = true;
       best.index = std::uint32_t(i);
-      best.distance = d;
+      best2 = d2;
     }
   }
+  if (best.found) best.distance = (points[best.index] - q).norm();
   return best;
 }
 
@@ -61,6 +63,26 @@ TEST(NearestNeighbourIndex, RadiusLimitAndClusters) {
         EXPECT_EQ(got.index, want.index);
         EXPECT_EQ(got.distance, want.distance);
       }
+    }
+}
+
+TEST(NearestNeighbourIndex, BallConstrainedQueriesEqualBruteForce) {
+  const auto points = randomPoints(20000, 5, 2.0f);
+  const NearestNeighbourIndex index(points);
+  const auto queries = randomPoints(500, 6, 2.5f);
+  const Vec3f centre(0.3f, -0.2f, 0.f);
+  for (float ball : {0.f, 0.2f, 0.8f, 5.f})
+    for (const auto& q : queries) {
+      NearestNeighbourIndex::Hit want;
+      float best2 = INFINITY;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const float d2 = squaredDistance(points[i], q);
+        if (squaredDistance(points[i], centre) <= ball * ball && d2 < best2)
+          best2 = d2, want.found = true, want.index = i;
+      }
+      const auto got = index.nearestInBall(q, centre, ball);
+      ASSERT_EQ(got.found, want.found) << ball;
+      if (want.found) EXPECT_EQ(got.index, want.index);
     }
 }
 

@@ -71,8 +71,8 @@ std::vector<double> referenceScores(const AgglomeratedDescriptor& d, const std::
     float best = INFINITY;
     std::size_t arg = 0;
     for (std::size_t j = 0; j < points.size(); ++j) {
-      if ((points[j] - t).squaredNorm() > radius * radius) continue;
-      const float dist = (points[j] - q).norm();
+      if (squaredDistance(points[j], t) > radius * radius) continue;
+      const float dist = squaredDistance(points[j], q);
       if (dist < best) best = dist, arg = j;
     }
     const Eigen::Vector3d v = (points[arg] - q).cast<double>();
@@ -101,6 +101,7 @@ TEST(TestVectorSearch, EveryBackendAnswersTheBruteForceNearestInTheBall) {
   const auto brute = makeTestVectorSearch(SearchBackend::BruteForce, points);
   const auto embree = makeTestVectorSearch(SearchBackend::Embree, points);
   const auto kdtree = makeTestVectorSearch(SearchBackend::KdTree, points);
+  const auto delaunay = makeTestVectorSearch(SearchBackend::Delaunay, points);
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-0.6f, 0.6f);
   std::vector<Vec3f> offsets(3000);
@@ -108,19 +109,23 @@ TEST(TestVectorSearch, EveryBackendAnswersTheBruteForceNearestInTheBall) {
   std::size_t outside = 0;
   for (std::uint32_t self : {0u, 20100u, 39999u, 40000u + 17u, 44999u}) {
     const float radius = 0.35f;
-    std::vector<std::uint32_t> a(offsets.size()), b(offsets.size()), c(offsets.size());
+    std::vector<std::uint32_t> a(offsets.size()), b(offsets.size()), c(offsets.size()), d(offsets.size());
     brute->nearest(points[self], self, radius, offsets.data(), offsets.size(), a.data());
     embree->nearest(points[self], self, radius, offsets.data(), offsets.size(), b.data());
     kdtree->nearest(points[self], self, radius, offsets.data(), offsets.size(), c.data());
+    delaunay->nearest(points[self], self, radius, offsets.data(), offsets.size(), d.data());
     for (std::size_t i = 0; i < offsets.size(); ++i) {
       const Vec3f q = points[self] + offsets[i];
-      ASSERT_LE((points[a[i]] - points[self]).squaredNorm(), radius * radius);
+      ASSERT_LE(squaredDistance(points[a[i]], points[self]), radius * radius);
       EXPECT_EQ(a[i], b[i]) << "query " << i;
-      EXPECT_EQ((points[a[i]] - q).norm(), (points[c[i]] - q).norm()) << "query " << i;
+      EXPECT_EQ(squaredDistance(points[a[i]], q), squaredDistance(points[d[i]], q)) << "query " << i;
+      EXPECT_EQ(squaredDistance(points[a[i]], q), squaredDistance(points[c[i]], q)) << "query " << i;
       if ((q - points[self]).norm() > radius) ++outside;
     }
   }
   EXPECT_GT(outside, 1000u);  // many queries lie outside the ball, so the constraint is exercised
+  // (The Delaunay walk may pick another of two points at exactly the same float distance when they
+  // are not neighbours, as it does once here; its distances always equal brute force's.)
 }
 
 TEST(TestVectorSearch, EmbreeTiesGoToTheLowestIndex) {

@@ -1,0 +1,180 @@
+#include "pipeline/spatial/delaunay_walk.h"
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "pipeline/core/error.h"
+
+namespace aff {
+namespace {
+constexpr float kFar = 1e18f;  // padding coordinates: squared distances overflow to +inf, never nearest
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Kernel>;
+using Tds = CGAL::Triangulation_data_structure_3<VertexBase>;
+using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
+
+// Interleaved bits of the point's cell on a grid of 2^21 cells per axis over the bounding box.
+std::uint64_t mortonCode(const Vec3f& p, const Vec3f& lo, float scale) {
+  std::uint64_t code = 0;
+  for (int a = 0; a < 3; ++a) {
+    const auto cell = std::uint64_t(std::clamp((p[a] - lo[a]) * scale, 0.f, 2097151.f));
+    for (int b = 0; b < 21; ++b) code |= ((cell >> b) & 1u) << (3 * b + a);
+  }
+  return code;
+}
+}  // namespace
+
+DelaunayWalkIndex::DelaunayWalkIndex(std::vector<Vec3f> points) : points_(std::move(points)) {
+  const std::size_t n = points_.size();
+  if (n > std::numeric_limits<std::uint32_t>::max() - 1) throw Error("too many points for the Delaunay index");
+  if (n == 0) return;
+  // Walk order: Morton order of the points (ties by position, then index), so that a walk touches
+  // memory that is near in space; duplicates become one vertex named by their lowest index.
+  Vec3f lo = points_[0], hi = points_[0];
+  for (const auto& p : points_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const float scale = 2097151.f / std::max((hi - lo).maxCoeff(), 1e-6f);
+  std::vector<std::uint64_t> code(n);
+  for (std::size_t i = 0; i < n; ++i) code[i] = mortonCode(points_[i], lo, scale);
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  auto key = [&](std::uint32_t i) {
+    return std::make_tuple(code[i], points_[i].x(), points_[i].y(), points_[i].z(), i);
+  };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
+  std::vector<std::uint32_t> vertexOf(n), original;
+  std::vector<Vec3f> vertices;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t p = order[i];
+    // Equal positions have equal codes, so duplicates are adjacent in this order, lowest index first.
+    if (i > 0 && points_[p] == points_[order[i - 1]]) {
+      vertexOf[p] = vertexOf[order[i - 1]];
+      continue;
+    }
+    vertexOf[p] = std::uint32_t(vertices.size());
+    vertices.push_back(points_[p]);
+    original.push_back(p);
+  }
+  const std::size_t m = vertices.size();
+  vertices_ = m;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+  {
+    std::vector<std::pair<Kernel::Point_3, std::uint32_t>> input;
+    input.reserve(m);
+    for (std::size_t v = 0; v < m; ++v)
+      input.emplace_back(Kernel::Point_3(vertices[v].x(), vertices[v].y(), vertices[v].z()), std::uint32_t(v));
+    const Delaunay dt(input.begin(), input.end());
+    edges.reserve(dt.number_of_vertices() * 7);
+    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e)
+      edges.emplace_back(e->first->vertex(e->second)->info(), e->first->vertex(e->third)->info());
+  }
+  edges_ = edges.size();
+  std::vector<std::uint32_t> degree(m, 0), start(m + 1, 0);
+  for (const auto& [a, b] : edges) ++degree[a], ++degree[b];
+  std::vector<std::uint32_t> neighbours(2 * edges.size());
+  for (std::size_t v = 0; v < m; ++v) start[v + 1] = start[v] + degree[v];
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (const auto& [a, b] : edges) neighbours[fill[a]++] = b, neighbours[fill[b]++] = a;
+  edges.clear();
+  edges.shrink_to_fit();
+  std::vector<std::uint32_t> block(m);
+  std::size_t total = 0;
+  for (std::size_t v = 0; v < m; ++v) {
+    block[v] = std::uint32_t(total);
+    total += 2 + (degree[v] + kPad - 1) / kPad * kPad;
+  }
+  if (total > std::numeric_limits<std::uint32_t>::max()) throw Error("too many points for the Delaunay index");
+  entries_.assign(total, Entry{kFar, kFar, kFar, 0});
+  for (std::size_t v = 0; v < m; ++v) {
+    // Sorted lists: the walk visits neighbours in the same order whatever CGAL's order was.
+    std::sort(neighbours.begin() + start[v], neighbours.begin() + start[v + 1]);
+    Entry* e = &entries_[block[v]];
+    const std::uint32_t padded = (degree[v] + kPad - 1) / kPad * kPad;
+    e[0] = {vertices[v].x(), vertices[v].y(), vertices[v].z(), padded};
+    e[1].link = original[v];
+    for (std::uint32_t k = 0; k < padded; ++k) e[2 + k].link = block[v];  // padding leads back to the vertex itself
+    for (std::uint32_t k = 0; k < degree[v]; ++k) {
+      const std::uint32_t u = neighbours[start[v] + k];
+      e[2 + k] = {vertices[u].x(), vertices[u].y(), vertices[u].z(), block[u]};
+    }
+  }
+  blockOf_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) blockOf_[i] = block[vertexOf[i]];
+}
+
+std::uint32_t DelaunayWalkIndex::nearest(const Vec3f& query, std::uint32_t start) const {
+  const Entry* entries = entries_.data();
+  std::uint32_t best = blockOf_[start];
+  const float qx = query.x(), qy = query.y(), qz = query.z();
+  // The same expression as squaredDistance() (core/types.h), so the distances equal the references'.
+  auto distance = [&](const Entry& e) {
+    const float dx = e.x - qx, dy = e.y - qy, dz = e.z - qz;
+    return dx * dx + dy * dy + dz * dz;
+  };
+  float bestDistance = distance(entries[best]);
+  for (;;) {
+    // Steepest descent: each step measures every neighbour and moves to the nearest one if it is
+    // nearer than the current vertex.
+    float band = 0;
+    for (;;) {
+      const Entry* e = entries + best + 2;
+      const std::uint32_t count = entries[best].link;
+      float nearest = bestDistance;
+      std::uint32_t arg = count;
+      float second = INFINITY;  // the nearest neighbour, for the plateau check below
+      for (std::uint32_t k = 0; k < count; k += kPad) {
+        float d[kPad];
+        for (std::uint32_t i = 0; i < kPad; ++i) d[i] = distance(e[k + i]);
+        float low = d[0];
+        for (std::uint32_t i = 1; i < kPad; ++i) low = std::min(low, d[i]);
+        second = std::min(second, low);
+        if (low < nearest) {
+          nearest = low;
+          for (std::uint32_t i = 0; i < kPad; ++i)
+            if (d[i] == low) {
+              arg = k + i;
+              break;
+            }
+        }
+      }
+      if (arg == count) {
+        band = second;
+        break;
+      }
+      best = e[arg].link;
+      bestDistance = nearest;
+    }
+    // Float rounding can make distances tie or even dip out of order among points that are nearly
+    // equally near (a plateau); the walk may then stop at a vertex that is not the float minimum or
+    // not the lowest index. Explore the plateau connected to it, and go on from its best vertex.
+    const float limit = bestDistance + bestDistance * 1e-4f;
+    if (band > limit) return entries[best + 1].link;
+    std::vector<std::uint32_t> stack = {best}, seen = {best};
+    std::uint32_t arg = best;
+    float argDistance = bestDistance;
+    while (!stack.empty()) {
+      const std::uint32_t u = stack.back();
+      stack.pop_back();
+      for (std::uint32_t k = 0; k < entries[u].link; ++k) {
+        const Entry& nb = entries[u + 2 + k];
+        const float d = distance(nb);
+        if (d > limit || std::find(seen.begin(), seen.end(), nb.link) != seen.end()) continue;
+        seen.push_back(nb.link);
+        stack.push_back(nb.link);
+        if (d < argDistance || (d == argDistance && entries[nb.link + 1].link < entries[arg + 1].link))
+          arg = nb.link, argDistance = d;
+      }
+    }
+    if (argDistance == bestDistance) return entries[arg + 1].link;
+    best = arg;
+    bestDistance = argDistance;
+  }
+}
+
+double DelaunayWalkIndex::meanDegree() const { return vertices_ ? 2.0 * double(edges_) / double(vertices_) : 0.0; }
+
+}  // namespace aff

@@ -1,0 +1,50 @@
+// Exact nearest neighbours by walking the Delaunay graph (CGAL's 3D Delaunay triangulation, kept only
+// as a compact adjacency list). From a start vertex, step to any neighbour nearer the query until
+// none is: in a Delaunay triangulation, a vertex nearer the query than all its neighbours is a
+// nearest point (also in degenerate, cospherical configurations). Started from the previous answer,
+// a batch of nearby queries (prediction's centroids, which lie on a 1 cm grid) takes a step or two
+// each, far fewer distance evaluations than a tree descent.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "pipeline/core/types.h"
+
+namespace aff {
+
+class DelaunayWalkIndex {
+ public:
+  /// Triangulates `points` (copied). Duplicate positions share one vertex, represented by their
+  /// lowest index. Throws aff::Error if there are more points than 32-bit indices can hold.
+  explicit DelaunayWalkIndex(std::vector<Vec3f> points);
+
+  /// The index of a point nearest to `query`, starting the walk at point `start`. Distances are
+  /// compared as (p - query).squaredNorm() in float, the expression of the brute-force reference and
+  /// the Embree index, so the answer's distance equals theirs; among points at exactly that distance
+  /// it is the lowest index of those the walk reaches (float coincidences between points that are
+  /// not Delaunay neighbours can pick another one). Thread-safe.
+  std::uint32_t nearest(const Vec3f& query, std::uint32_t start) const;
+
+  std::size_t size() const { return points_.size(); }
+  const Vec3f& position(std::size_t i) const { return points_[i]; }
+  /// Edges per vertex, on average (for reports).
+  double meanDegree() const;
+
+ private:
+  // The graph as one array of 16-byte entries, one block per vertex: a header {x, y, z, degree},
+  // a second header {original index}, then its neighbours {x, y, z, block of that neighbour},
+  // padded to a multiple of 4 with far-away sentinels. A step reads one contiguous block, and
+  // moving to a neighbour needs no index lookup.
+  struct Entry {
+    float x, y, z;
+    std::uint32_t link;  // header: degree (padded) or original index; neighbour: its block
+  };
+  static constexpr std::uint32_t kPad = 4;
+  std::vector<Vec3f> points_;           // as given
+  std::vector<std::uint32_t> blockOf_;  // per point: the block of its vertex
+  std::vector<Entry> entries_;
+  std::size_t vertices_ = 0, edges_ = 0;
+};
+
+}  // namespace aff

@@ -1,0 +1,185 @@
+// Prediction speed (not a test): test points per second on a ScanNet-sized synthetic room for the
+// agglomerated descriptor at several cell sizes, the one-pair-at-a-time baseline, each test-vector
+// backend, 1 to 85 pairs (the paper's Fig. 8) and 10K to 1M scene points. Reads the descriptors of a
+// finished training run (configs/train.yaml); run it with scripts/bench-predict.sh.
+#include <sys/resource.h>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/spatial/surface_sampling.h"
+#include "stages/agglomerate/agglomeration.h"
+#include "stages/predict/predictor.h"
+
+namespace aff {
+namespace {
+
+void addBox(Mesh& m, const Vec3f& lo, const Vec3f& hi) {
+  const auto base = std::uint32_t(m.positions.size());
+  for (int i = 0; i < 8; ++i)
+    m.positions.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+  const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                            {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  for (const auto& f : faces) m.faces.push_back({base + f[0], base + f[1], base + f[2]});
+}
+
+// A furnished 6 x 5 x 2.6 m room: floor, walls, two tables, a kitchen counter, a shelf, a sofa, a
+// stool and a rail; `n` points spread over its surfaces by area, like a reconstruction's vertices.
+std::vector<Vec3f> roomScene(std::size_t n) {
+  Mesh room;
+  addBox(room, {0, 0, -0.05f}, {6, 5, 0});
+  addBox(room, {-0.1f, 0, 0}, {0, 5, 2.6f});
+  addBox(room, {6, 0, 0}, {6.1f, 5, 2.6f});
+  addBox(room, {0, -0.1f, 0}, {6, 0, 2.6f});
+  addBox(room, {0, 5, 0}, {6, 5.1f, 2.6f});
+  addBox(room, {1, 1, 0.72f}, {2.2f, 1.8f, 0.75f});      // table top
+  addBox(room, {1.05f, 1.05f, 0}, {1.1f, 1.1f, 0.72f});  // a leg
+  addBox(room, {3.5f, 3, 0.72f}, {4.5f, 4, 0.75f});
+  addBox(room, {0, 3.2f, 0}, {0.6f, 5, 0.9f});          // counter
+  addBox(room, {5.6f, 0.5f, 0}, {6, 1.5f, 1.8f});       // shelf
+  addBox(room, {2.5f, 0, 0}, {4.5f, 0.9f, 0.45f});      // sofa
+  addBox(room, {4.8f, 2.5f, 0}, {5.1f, 2.8f, 0.65f});   // stool
+  addBox(room, {5.9f, 3, 1.6f}, {5.95f, 4.5f, 1.63f});  // rail
+  return sampleSurface(room, n, 17).positions;
+}
+
+struct Timing {
+  double seconds = 0;
+  std::size_t tests = 0;
+  double perSecond() const { return seconds > 0 ? double(tests) / seconds : 0; }
+};
+
+// Scores `tests` test points with every model in turn (one model: agglomerated; several: single).
+double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearch& search,
+                const std::vector<std::uint32_t>& tests) {
+  std::uint32_t slots = 0;
+  for (const auto& m : models) slots = std::max(slots, m.slots);
+  tbb::enumerable_thread_specific<ScoreScratch> scratch;
+  tbb::enumerable_thread_specific<std::vector<float>> scores{std::vector<float>(slots)};
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const auto& m : models)
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tests.size(), 1), [&](const auto& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i)
+        scoreTestPoint(m, search, search.position(tests[i]), tests[i], scratch.local(), scores.local().data());
+    });
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Runs for about `budget` seconds: a few test points to estimate, then enough for the budget.
+Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch& search, double budget) {
+  std::size_t n = 4;
+  std::uint64_t seed = 1;
+  double s = scoreAll(models, search, selectTestPoints(search.size(), n, seed++));
+  n = std::size_t(std::clamp(budget / std::max(s / double(n), 1e-6), 8.0, 20000.0));
+  Timing t;
+  t.tests = n;
+  t.seconds = scoreAll(models, search, selectTestPoints(search.size(), n, seed));
+  return t;
+}
+
+std::size_t peakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return std::size_t(u.ru_maxrss / 1024);
+}
+
+}  // namespace
+}  // namespace aff
+
+int main(int argc, char** argv) {
+  using namespace aff;
+  std::string dir = "out/train/train";
+  double budget = 3;
+  int threads = int(tbb::info::default_concurrency());
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--budget") && i + 1 < argc)
+      budget = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = std::atoi(argv[++i]);
+    else
+      dir = argv[i];
+  }
+  tbb::global_control control(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+  std::vector<Descriptor> all;
+  for (const auto& f : listFiles(dir, ".desc", "descriptor")) all.push_back(readDescriptor(f));
+  if (all.empty()) {
+    std::fprintf(stderr, "predict_bench: no .desc files in %s (run configs/train.yaml first)\n", dir.c_str());
+    return 1;
+  }
+  std::printf("%zu descriptors from %s, %d threads, about %.0f s per row\n\n", all.size(), dir.c_str(), threads,
+              budget);
+  const ScoreOptions options;
+  auto agglomerated = [&](const std::vector<Descriptor>& ds, double e) {
+    const AgglomerationKey key = AgglomerationKey::Affordance;
+    return compileAgglomerated(makeAgglomeratedDescriptor(ds, agglomerate(ds, e, key), key), options);
+  };
+  auto single = [&](const std::vector<Descriptor>& ds) {
+    double diagonal = 0;
+    for (const auto& d : ds) diagonal = std::max(diagonal, d.queryDiagonal);
+    std::vector<PredictorModel> models;
+    for (const auto& d : ds) models.push_back(compileSingle(d, options, float(options.radiusScale * diagonal)));
+    return models;
+  };
+  auto row = [](const char* what, std::size_t pairs, double e, std::size_t points, std::size_t centroids,
+                std::size_t keypoints, const char* backend, const Timing& t) {
+    std::printf("| %-13s | %5zu | %6s | %9zu | %9zu | %9zu | %-11s | %10.1f | %8.3f |\n", what, pairs,
+                e > 0 ? (std::to_string(e * 100).substr(0, 4)).c_str() : "-", points, centroids, keypoints, backend,
+                t.perSecond(), 1e3 / std::max(t.perSecond(), 1e-9));
+    std::fflush(stdout);
+  };
+  std::printf(
+      "| mode          | pairs | e (cm) | points    | centroids | keypoints | backend     | test pts/s | ms/point |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+
+  const std::vector<Vec3f> scene = roomScene(300000);
+  for (const char* backend : {"embree", "delaunay", "kdtree"}) {
+    const auto search = makeTestVectorSearch(searchBackendFromName(backend), scene);
+    for (double e : {0.005, 0.0075, 0.01}) {
+      if (std::string(backend) == "kdtree" && e != 0.01) continue;
+      const PredictorModel m = agglomerated(all, e);
+      row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend,
+          measure({m}, *search, budget));
+    }
+  }
+  const auto embree = makeTestVectorSearch(SearchBackend::Embree, scene);
+  {
+    const auto models = single(all);
+    std::size_t keypoints = 0;
+    for (const auto& m : models) keypoints += m.keypoints();
+    row("single", all.size(), 0, scene.size(), keypoints, keypoints, "embree", measure(models, *embree, budget));
+  }
+  std::printf("peak memory after the 300K-point rows: %zu MB\n\n", peakRssMb());
+
+  // Fig. 8: cost against the number of pairs, evenly spread over the sorted pair list.
+  for (std::size_t k : {1, 10, 20, 40, 85}) {
+    if (k > all.size()) continue;
+    std::vector<Descriptor> some;
+    for (std::size_t i = 0; i < k; ++i) some.push_back(all[i * all.size() / k]);
+    const PredictorModel m = agglomerated(some, 0.01);
+    row("agglomerated", k, 0.01, scene.size(), m.centroids.size(), m.keypoints(), "embree",
+        measure({m}, *embree, budget));
+    const auto models = single(some);
+    std::size_t keypoints = 0;
+    for (const auto& s : models) keypoints += s.keypoints();
+    row("single", k, 0, scene.size(), keypoints, keypoints, "embree", measure(models, *embree, budget));
+  }
+  // Scene size.
+  const PredictorModel m = agglomerated(all, 0.01);
+  for (std::size_t n : {10000, 100000, 1000000}) {
+    const std::vector<Vec3f> points = roomScene(n);
+    const auto search = makeTestVectorSearch(SearchBackend::Embree, points);
+    row("agglomerated", all.size(), 0.01, n, m.centroids.size(), m.keypoints(), "embree",
+        measure({m}, *search, budget));
+  }
+  std::printf("peak memory: %zu MB\n", peakRssMb());
+  return 0;
+}
