@@ -95,11 +95,12 @@ void PredictStage::declareOptions(OptionTable& o) {
         "authors' code: 0.5).")
       .greaterThan(0)
       .atMost(10);
-  o.add("backend", &backend_, "embree",
-        "Nearest-neighbour search for the test vectors, all exact: embree (point queries), delaunay (a walk on the "
-        "scene's Delaunay graph from the previous answer; faster), brute_force (the reference; slow) or kdtree "
+  o.add("backend", &backend_, "delaunay",
+        "Nearest-neighbour search for the test vectors, all exact: delaunay (a walk on the scene's Delaunay graph "
+        "from the previous answer, Embree point queries where the answer lies outside the search region; the "
+        "fastest), embree (Embree point queries throughout), brute_force (the reference; slow) or kdtree "
         "(nanoflann, the authors' scheme: a tree over the search region per test point).")
-      .oneOf({"embree", "delaunay", "brute_force", "kdtree"});
+      .oneOf({"delaunay", "embree", "brute_force", "kdtree"});
   o.add("write_all_scores", &writeAllScores_, false,
         "Write every (test point, pair, orientation) score to the CSV, not only those at or above the threshold "
         "(for ROC curves; large).");

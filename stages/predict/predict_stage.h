@@ -36,7 +36,7 @@ class PredictStage : public Stage {
   std::string kernel_;  // authors | paper
   double paperMinSigma_ = 0.05;
   double radiusScale_ = 0.5;
-  std::string backend_;  // embree | brute_force | kdtree
+  std::string backend_;  // delaunay | embree | brute_force | kdtree
   bool writeAllScores_ = false;
   std::vector<std::string> scenes_;  // names or globs
 };

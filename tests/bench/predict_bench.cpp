@@ -74,15 +74,12 @@ double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearc
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Runs for about `budget` seconds: a few test points to estimate, then enough for the budget.
-Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch& search, double budget) {
-  std::size_t n = 4;
-  std::uint64_t seed = 1;
-  double s = scoreAll(models, search, selectTestPoints(search.size(), n, seed++));
-  n = std::size_t(std::clamp(budget / std::max(s / double(n), 1e-6), 8.0, 20000.0));
+// The same seeded test points for every row, so that rows compare like with like (test points
+// differ a lot in cost: a corner has more surface in its search region than the middle of a floor).
+Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch& search, std::size_t tests) {
   Timing t;
-  t.tests = n;
-  t.seconds = scoreAll(models, search, selectTestPoints(search.size(), n, seed));
+  t.tests = std::min(tests, search.size());
+  t.seconds = scoreAll(models, search, selectTestPoints(search.size(), t.tests, 2));
   return t;
 }
 
@@ -98,11 +95,11 @@ std::size_t peakRssMb() {
 int main(int argc, char** argv) {
   using namespace aff;
   std::string dir = "out/train/train";
-  double budget = 3;
+  std::size_t tests = 256;  // test points per row
   int threads = int(tbb::info::default_concurrency());
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--budget") && i + 1 < argc)
-      budget = std::atof(argv[++i]);
+    if (!std::strcmp(argv[i], "--tests") && i + 1 < argc)
+      tests = std::size_t(std::atol(argv[++i]));
     else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
       threads = std::atoi(argv[++i]);
     else
@@ -115,8 +112,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "predict_bench: no .desc files in %s (run configs/train.yaml first)\n", dir.c_str());
     return 1;
   }
-  std::printf("%zu descriptors from %s, %d threads, about %.0f s per row\n\n", all.size(), dir.c_str(), threads,
-              budget);
+  std::printf("%zu descriptors from %s, %d threads, the same %zu seeded test points per row\n\n", all.size(),
+              dir.c_str(), threads, tests);
   const ScoreOptions options;
   auto agglomerated = [&](const std::vector<Descriptor>& ds, double e) {
     const AgglomerationKey key = AgglomerationKey::Affordance;
@@ -147,15 +144,17 @@ int main(int argc, char** argv) {
       if (std::string(backend) == "kdtree" && e != 0.01) continue;
       const PredictorModel m = agglomerated(all, e);
       row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend,
-          measure({m}, *search, budget));
+          measure({m}, *search, tests));
     }
   }
   const auto embree = makeTestVectorSearch(SearchBackend::Embree, scene);
-  {
+  const auto delaunay = makeTestVectorSearch(SearchBackend::Delaunay, scene);
+  for (const auto* search : {embree.get(), delaunay.get()}) {
     const auto models = single(all);
     std::size_t keypoints = 0;
     for (const auto& m : models) keypoints += m.keypoints();
-    row("single", all.size(), 0, scene.size(), keypoints, keypoints, "embree", measure(models, *embree, budget));
+    row("single", all.size(), 0, scene.size(), keypoints, keypoints, search == embree.get() ? "embree" : "delaunay",
+        measure(models, *search, tests));
   }
   std::printf("peak memory after the 300K-point rows: %zu MB\n\n", peakRssMb());
 
@@ -165,20 +164,23 @@ int main(int argc, char** argv) {
     std::vector<Descriptor> some;
     for (std::size_t i = 0; i < k; ++i) some.push_back(all[i * all.size() / k]);
     const PredictorModel m = agglomerated(some, 0.01);
-    row("agglomerated", k, 0.01, scene.size(), m.centroids.size(), m.keypoints(), "embree",
-        measure({m}, *embree, budget));
+    row("agglomerated", k, 0.01, scene.size(), m.centroids.size(), m.keypoints(), "delaunay",
+        measure({m}, *delaunay, tests));
     const auto models = single(some);
     std::size_t keypoints = 0;
     for (const auto& s : models) keypoints += s.keypoints();
-    row("single", k, 0, scene.size(), keypoints, keypoints, "embree", measure(models, *embree, budget));
+    row("single", k, 0, scene.size(), keypoints, keypoints, "delaunay", measure(models, *delaunay, tests));
   }
   // Scene size.
   const PredictorModel m = agglomerated(all, 0.01);
   for (std::size_t n : {10000, 100000, 1000000}) {
     const std::vector<Vec3f> points = roomScene(n);
-    const auto search = makeTestVectorSearch(SearchBackend::Embree, points);
-    row("agglomerated", all.size(), 0.01, n, m.centroids.size(), m.keypoints(), "embree",
-        measure({m}, *search, budget));
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto search = makeTestVectorSearch(SearchBackend::Delaunay, points);
+    const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    row("agglomerated", all.size(), 0.01, n, m.centroids.size(), m.keypoints(), "delaunay",
+        measure({m}, *search, tests));
+    std::printf("  (index build for %zu points: %.2f s)\n", n, build);
   }
   std::printf("peak memory: %zu MB\n", peakRssMb());
   return 0;

@@ -335,7 +335,7 @@ TEST_F(PredictStageTest, SameBytesAtAnyThreadCountAndShardSplit) {
 }
 
 TEST_F(PredictStageTest, AllScoresAndEveryBackendAgree) {
-  ASSERT_EQ(run("embree", 0, {}, ", write_all_scores: true"), kExitOk);
+  ASSERT_EQ(run("embree", 0, {}, ", write_all_scores: true, backend: embree"), kExitOk);
   ASSERT_EQ(run("brute", 0, {}, ", write_all_scores: true, backend: brute_force"), kExitOk);
   const std::string csv = readFile(dir_ / "embree/predict/scene9000_00.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 40 * 8);  // every orientation of the one pair
