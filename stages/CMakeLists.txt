@@ -9,6 +9,7 @@ add_library(aff_stages
   assets/pairs_stage.cpp
   builtin.cpp
   readers/scannet_reader.cpp
+  synthesize/rgbd_scan.cpp
   synthesize/scenes.cpp
   agglomerate/agglomerate_stage.cpp
   agglomerate/agglomeration.cpp

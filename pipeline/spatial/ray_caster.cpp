@@ -32,19 +32,17 @@ RayCaster::RayCaster(const Mesh& mesh) : embree_(std::make_unique<Embree>()) {
   if (mesh.faces.empty()) throw Error("cannot ray-cast a mesh without faces");
   for (const auto& f : mesh.faces)
     for (auto i : f)
-      if (i >= mesh.positions.size()) throw Error("a face refers to vertex " + std::to_string(i) + " of " +
-                                                  std::to_string(mesh.positions.size()));
+      if (i >= mesh.positions.size())
+        throw Error("a face refers to vertex " + std::to_string(i) + " of " + std::to_string(mesh.positions.size()));
   embree_->device = rtcNewDevice(nullptr);
   if (!embree_->device) throw Error("cannot create an Embree device");
   rtcSetDeviceErrorFunction(embree_->device, recordError, &embree_->error);
   embree_->scene = rtcNewScene(embree_->device);
   RTCGeometry geometry = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                               RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                               mesh.positions.size()));
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0,
-                                                                 RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-                                                                 mesh.faces.size()));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), mesh.positions.size()));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), mesh.faces.size()));
   embree_->check();
   for (std::size_t i = 0; i < mesh.positions.size(); ++i)
     for (int k = 0; k < 3; ++k) vertices[3 * i + k] = mesh.positions[i][k];

@@ -26,8 +26,8 @@ class RayCaster {
     bool found = false;
     float distance = std::numeric_limits<float>::infinity();  // along the ray, in units of |direction|
     std::uint32_t face = 0;
-    float u = 0, v = 0;             // barycentric: point = (1-u-v) a + u b + v c
-    Vec3f normal = Vec3f::Zero();   // unit geometric normal, facing against the ray
+    float u = 0, v = 0;            // barycentric: point = (1-u-v) a + u b + v c
+    Vec3f normal = Vec3f::Zero();  // unit geometric normal, facing against the ray
   };
 
   /// The first hit along origin + s * direction for s in [near, far]. Thread-safe.

@@ -14,6 +14,7 @@
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/ply.h"
 #include "pipeline/io/scannet.h"
+#include "stages/synthesize/rgbd_scan.h"
 
 namespace aff {
 namespace fs = std::filesystem;
@@ -179,8 +180,9 @@ nlohmann::json boxJson(const Box& b) {
 
 StageInfo SyntheticScenes::registration() {
   return {"synthesize.scenes",
-          "Writes ScanNet-format scene folders (scene9000_00 up) of furnished rooms, with ground truth", true, 1,
-          [] { return std::make_unique<SyntheticScenes>(); }};
+          "Writes ScanNet-format scene folders (scene9000_00 up) of furnished rooms scanned like an RGB-D camera, "
+          "with ground truth",
+          true, 2, [] { return std::make_unique<SyntheticScenes>(); }};
 }
 
 void SyntheticScenes::declareOptions(OptionTable& o) {
@@ -198,9 +200,24 @@ void SyntheticScenes::declareOptions(OptionTable& o) {
       .atLeast(0.005)
       .atMost(0.5);
   o.add("noise", &noise_, 0.002,
-        "Standard deviation in metres of the vertex jitter along the surface normal; 0 for exact surfaces.")
+        "scan: false only: standard deviation in metres of the vertex jitter along the surface normal; 0 for "
+        "exact surfaces.")
       .atLeast(0)
       .atMost(0.05);
+  o.add("scan", &scan_, true,
+        "Scan the room like an RGB-D camera (Embree ray casting, missing returns, depth noise, TSDF fusion in "
+        "OpenVDB, meshing); false: write the CAD tessellation itself.");
+  o.add("frames", &frames_, 96, "Depth frames along the camera loop.").atLeast(1).atMost(10000);
+  o.add("frame_width", &scanWidth_, 160, "Rays per frame across (the height is 3/4 of it); 640 is the sensor's.")
+      .atLeast(8)
+      .atMost(1280);
+  o.add("tsdf_voxel", &tsdfVoxel_, 0.02,
+        "TSDF voxel in metres: the reconstruction's vertex spacing (truncation: 4 voxels); 0.02 gives about the vertex "
+        "count of ScanNet's _vh_clean_2 meshes.")
+      .atLeast(0.002)
+      .atMost(0.1);
+  o.add("depth_noise", &depthNoise_, true,
+        "Depth noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 m (a published Kinect model); false: noise-free.");
 }
 
 void SyntheticScenes::checkOptions(StageCheck& check) {
@@ -233,8 +250,20 @@ void SyntheticScenes::process(StageContext& ctx) {
               std::mt19937_64 rng(deriveSeed(ctx.seed(), scene));
               const Room room = makeRoom(rng, kinds_, roomSize_[0], roomSize_[1]);
               Mesh mesh;
-              for (const auto& b : room.structure) tessellateBox(mesh, b, resolution_, rng, noise_);
-              for (const auto& b : room.boxes) tessellateBox(mesh, b, resolution_, rng, noise_);
+              const double jitter = scan_ ? 0.0 : noise_;
+              for (const auto& b : room.structure) tessellateBox(mesh, b, resolution_, rng, jitter);
+              for (const auto& b : room.boxes) tessellateBox(mesh, b, resolution_, rng, jitter);
+              if (scan_) {
+                ScanOptions scan;
+                scan.frames = int(frames_);
+                scan.width = int(scanWidth_);
+                scan.height = int(scanWidth_ * 3 / 4);
+                scan.voxel = tsdfVoxel_;
+                scan.truncation = 4 * tsdfVoxel_;
+                scan.noise = depthNoise_;
+                mesh = scanRoom(mesh, Vec3d(room.width, room.depth, room.height), scan,
+                                deriveSeed(ctx.seed(), scene + "/scan"));
+              }
               // ScanNet's meshes come unaligned; axisAlignment maps them back to the room axes.
               std::uniform_real_distribution<double> unit(0.0, 1.0);
               const double yaw = 2 * M_PI * unit(rng);
@@ -245,7 +274,7 @@ void SyntheticScenes::process(StageContext& ctx) {
               meta.axisAlignment = raw.inverse().matrix();
               meta.values["sceneType"] = room.kind;
               meta.values["numColorFrames"] = "0";
-              meta.values["numDepthFrames"] = "0";
+              meta.values["numDepthFrames"] = scan_ ? std::to_string(frames_) : "0";
 
               const fs::path folder = ctx.dir() / scene;
               const fs::path meshPath = scanNetMeshPath(folder, scene, ScanNetMesh::Clean2);

@@ -1,11 +1,10 @@
 // synthesize.scenes: writes ScanNet-format scene folders (ids from scene9000_00 up) built from
-// furniture boxes in a walled room, so that the whole pipeline runs without ScanNet itself. Each
-// folder holds `<id>_vh_clean_2.ply` (ScanNet's binary layout, vertex colours), `<id>.txt` (a random
-// rigid axisAlignment, as ScanNet's raw meshes are unaligned) and `<id>_groundtruth.json` (placed
-// objects and the surfaces they afford). Deterministic for a seed at any thread count.
-//
-// This is the geometric generator only; simulated RGB-D scanning (ray casting, depth noise, TSDF
-// fusion) is a later refinement of the same stage.
+// furniture boxes in a walled room, so that the whole pipeline runs without ScanNet itself. The room
+// is scanned like an RGB-D camera (rgbd_scan.h: ray casting, missing returns, depth noise, TSDF
+// fusion and meshing); `scan: false` writes the tessellated CAD instead. Each folder holds
+// `<id>_vh_clean_2.ply` (ScanNet's binary layout, vertex colours), `<id>.txt` (a random rigid
+// axisAlignment, as ScanNet's raw meshes are unaligned) and `<id>_groundtruth.json` (placed objects
+// and the surfaces they afford). Deterministic for a seed at any thread count.
 #pragma once
 
 #include <cstdint>
@@ -30,7 +29,12 @@ class SyntheticScenes : public Stage {
   std::vector<std::string> kinds_;  // room kinds to draw from
   std::vector<double> roomSize_;    // [min, max] room side in metres
   double resolution_ = 0.05;        // tessellation step of every surface, metres
-  double noise_ = 0.002;            // vertex jitter (standard deviation), metres
+  double noise_ = 0.002;            // vertex jitter (standard deviation), metres; CAD mode only
+  bool scan_ = true;                // scan like an RGB-D camera (else write the CAD tessellation)
+  std::int64_t frames_ = 96;        // depth frames of the scan
+  std::int64_t scanWidth_ = 160;    // rays per frame across (height: 3/4 of it)
+  double tsdfVoxel_ = 0.02;         // TSDF voxel, metres
+  bool depthNoise_ = true;          // the sensor's depth noise
 };
 
 }  // namespace aff

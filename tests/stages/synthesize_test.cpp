@@ -3,6 +3,8 @@
 // bytes at any thread count.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/core/hash.h"
@@ -25,12 +27,13 @@ class Synthesize : public ::testing::Test {
     initializeVdb();
   }
   int run(const std::string& out, int threads, const std::string& extra = "", Shard shard = {}) {
-    const std::string text = "version: 1\nrun: {output: '" + (dir_ / out).string() +
-                             "', seed: 11}\nstages:\n  - tag: scenes\n    type: synthesize.scenes\n    options: {" +
-                             (extra.find("count") == std::string::npos ? "count: 3, " : "") +
-                             "room_size: [3, 4], resolution: 0.1" + extra +
-                             "}\n  - tag: read\n    type: readers.scannet\n"
-                             "    options: {voxel_size: 0.05}\n";
+    const std::string text =
+        "version: 1\nrun: {output: '" + (dir_ / out).string() +
+        "', seed: 11}\nstages:\n  - tag: scenes\n    type: synthesize.scenes\n    options: {" +
+        (extra.find("count") == std::string::npos ? "count: 3, " : "") + "room_size: [3, 4], resolution: 0.1" +
+        (extra.find("frames") == std::string::npos ? ", frames: 48, frame_width: 96" : "") + extra +
+        "}\n  - tag: read\n    type: readers.scannet\n"
+        "    options: {voxel_size: 0.05}\n";
     Plan plan = makePlan(parseConfig(text, "t.yaml"), registry_);
     RunOptions options;
     options.threads = threads;
@@ -67,12 +70,13 @@ TEST_F(Synthesize, WritesScanNetFoldersThatTheReaderReads) {
   const SceneMeta meta = readSceneMeta(folder / "scene9001_00.txt");
   ASSERT_TRUE(meta.axisAlignment);
   EXPECT_FALSE(meta.sceneType.empty());
-  // After alignment the room's floor is at z = 0 and the room starts at the origin (walls 10 cm thick).
+  // After alignment the room's floor is at z = 0 and the room starts at the origin: the scan sees
+  // the inner faces of the walls and the top of the floor (within the depth noise).
   const auto summary = nlohmann::json::parse(readFile(dir_ / "out/read/scene9001_00.json"));
   EXPECT_EQ(summary["aligned"], true);
-  EXPECT_NEAR(summary["bbox_min"][0].get<double>(), -0.1, 0.01);
-  EXPECT_NEAR(summary["bbox_min"][1].get<double>(), -0.1, 0.01);
-  EXPECT_NEAR(summary["bbox_min"][2].get<double>(), -0.05, 0.01);
+  EXPECT_NEAR(summary["bbox_min"][0].get<double>(), 0.0, 0.05);
+  EXPECT_NEAR(summary["bbox_min"][1].get<double>(), 0.0, 0.05);
+  EXPECT_NEAR(summary["bbox_min"][2].get<double>(), 0.0, 0.05);
   EXPECT_GT(summary["stored_points"].get<int>(), 1000);
 }
 
@@ -96,8 +100,8 @@ TEST_F(Synthesize, GroundTruthSurfacesHaveMeshVerticesOnThem) {
   }
 }
 
-TEST_F(Synthesize, NoiseFreeModeReproducesTheBoxesExactly) {
-  ASSERT_EQ(run("out", 0, ", noise: 0"), kExitOk);
+TEST_F(Synthesize, CadModeWithoutJitterReproducesTheBoxesExactly) {
+  ASSERT_EQ(run("out", 0, ", scan: false, noise: 0"), kExitOk);
   const auto truth = nlohmann::json::parse(readFile(dir_ / "out/scenes/scene9000_00/scene9000_00_groundtruth.json"));
   const Mesh mesh = readPly(dir_ / "out/read/scene9000_00_mesh.ply");
   // Every vertex lies on the surface of the floor, a wall or a listed object, within float precision
@@ -123,6 +127,63 @@ TEST_F(Synthesize, NoiseFreeModeReproducesTheBoxesExactly) {
     worst = std::max(worst, best);
   }
   EXPECT_LT(worst, 1e-4);
+}
+
+// Distance from p to the nearest surface of the room's boxes (floor, walls, furniture).
+double distanceToBoxes(const nlohmann::json& truth, const Vec3d& q) {
+  const double w = truth["room"]["width"], d = truth["room"]["depth"], hgt = truth["room"]["height"];
+  std::vector<std::pair<Vec3d, Vec3d>> boxes = {{Vec3d(-0.1, -0.1, -0.05), Vec3d(w + 0.1, d + 0.1, 0)},
+                                                {Vec3d(-0.1, -0.1, 0), Vec3d(w + 0.1, 0, hgt)},
+                                                {Vec3d(-0.1, d, 0), Vec3d(w + 0.1, d + 0.1, hgt)},
+                                                {Vec3d(-0.1, 0, 0), Vec3d(0, d, hgt)},
+                                                {Vec3d(w, 0, 0), Vec3d(w + 0.1, d, hgt)}};
+  auto vec = [](const nlohmann::json& a) { return Vec3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>()); };
+  for (const auto& o : truth["objects"]) boxes.emplace_back(vec(o["min"]), vec(o["max"]));
+  double best = 1e9;
+  for (const auto& [lo, hi] : boxes) {
+    const Vec3d clamped = q.cwiseMax(lo).cwiseMin(hi);
+    const double outside = (q - clamped).norm();
+    const double inside = std::min((q - lo).cwiseAbs().minCoeff(), (hi - q).cwiseAbs().minCoeff());
+    best = std::min(best, outside > 0 ? outside : inside);
+  }
+  return best;
+}
+
+TEST_F(Synthesize, NoiseFreeScanReproducesTheSurfacesWithinMillimetres) {
+  ASSERT_EQ(run("out", 0, ", count: 1, depth_noise: false, tsdf_voxel: 0.01"), kExitOk);
+  const auto truth = nlohmann::json::parse(readFile(dir_ / "out/scenes/scene9000_00/scene9000_00_groundtruth.json"));
+  const Mesh mesh = readPly(dir_ / "out/read/scene9000_00_mesh.ply");
+  ASSERT_GT(mesh.positions.size(), 10000u);
+  std::vector<double> d;
+  for (const auto& p : mesh.positions) d.push_back(distanceToBoxes(truth, p.cast<double>()));
+  std::sort(d.begin(), d.end());
+  EXPECT_LT(d[d.size() / 2], 0.002);         // the TSDF's zero crossing lies on the surfaces
+  EXPECT_LT(d[d.size() * 95 / 100], 0.006);  // edges and corners are rounded by a voxel or so
+}
+
+TEST_F(Synthesize, ScansHaveSensorNoiseHolesAndAScanNetDensity) {
+  ASSERT_EQ(run("noisy", 0, ", count: 1, frames: 96, frame_width: 160"), kExitOk);
+  ASSERT_EQ(run("clean", 0, ", count: 1, frames: 96, frame_width: 160, depth_noise: false"), kExitOk);
+  const auto truth = nlohmann::json::parse(readFile(dir_ / "noisy/scenes/scene9000_00/scene9000_00_groundtruth.json"));
+  const Mesh noisy = readPly(dir_ / "noisy/read/scene9000_00_mesh.ply"),
+             clean = readPly(dir_ / "clean/read/scene9000_00_mesh.ply");
+  // Tens to hundreds of thousands of vertices, as ScanNet's _vh_clean_2 meshes have.
+  EXPECT_GT(noisy.positions.size(), 30000u);
+  EXPECT_LT(noisy.positions.size(), 1000000u);
+  auto rms = [&](const Mesh& m) {
+    double sum = 0;
+    for (const auto& p : m.positions) sum += std::pow(distanceToBoxes(truth, p.cast<double>()), 2);
+    return std::sqrt(sum / double(m.positions.size()));
+  };
+  EXPECT_GT(rms(noisy), 1.5 * rms(clean));  // depth noise survives the fusion as surface roughness
+  // Holes: occlusion, range limits and grazing angles leave open boundaries (edges used by one face).
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for (const auto& f : noisy.faces)
+    for (int k = 0; k < 3; ++k) ++edges[std::minmax(f[k], f[(k + 1) % 3])];
+  const auto open = std::count_if(edges.begin(), edges.end(), [](const auto& e) { return e.second == 1; });
+  EXPECT_GT(open, 500);
+  const SceneMeta meta = readSceneMeta(dir_ / "noisy/scenes/scene9000_00/scene9000_00.txt");
+  EXPECT_EQ(meta.values.at("numDepthFrames"), "96");
 }
 
 TEST_F(Synthesize, ShardsSplitTheScenesAndMatchAnUnshardedRun) {
