@@ -19,8 +19,8 @@ stages:
     type: train.interaction       # the Interaction Tensor of each posed pair
     inputs: [objects, pairs]
   - tag: scenes
-    type: synthesize.scenes
-    inputs: []
+    type: synthesize.scenes       # furnished rooms with library objects, scanned like an RGB-D camera
+    inputs: [objects]
     options:
       count: 2
       room_size: [3.0, 5.0]

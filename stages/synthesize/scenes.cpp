@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
@@ -37,13 +38,40 @@ struct Surface {
   Vec3d min, max;
 };
 
+// A library object placed in the room: on the floor (a sink, a rack, a stool) or on a surface.
+struct Placed {
+  std::string object;
+  std::string affordance;  // what it affords (Fill, Hang, Sit), or empty for props
+  std::string on;          // the furniture it stands on, or "floor"
+  Mat4d pose = Mat4d::Identity();
+  Vec3d min, max;  // world bounding box
+};
+
 struct Room {
   std::string kind;
   double width = 0, depth = 0, height = 0;
   std::vector<Box> boxes;      // furniture (walls and floor excluded)
   std::vector<Box> structure;  // floor and walls
   std::vector<Surface> surfaces;
+  std::vector<Placed> placed;
 };
+
+// Library meshes by object name (object frame: bounding box centred on x = y = 0, bottom at z = 0).
+using Library = std::map<std::string, Mesh>;
+
+Vec3d extentOf(const Mesh& m) { return boundsOf(m).size(); }
+
+Placed place(const std::string& object, const Mesh& mesh, const Vec3d& at, double yaw) {
+  Placed p;
+  p.object = object;
+  const Eigen::Affine3d a = Eigen::Translation3d(at) * Eigen::AngleAxisd(yaw, Vec3d::UnitZ());
+  p.pose = a.matrix();
+  Aabb box;
+  for (const auto& v : mesh.positions) box.extend(a * v.cast<double>());
+  p.min = box.min;
+  p.max = box.max;
+  return p;
+}
 
 bool overlaps(const Box& a, const Box& b, double gap) {
   for (int k = 0; k < 2; ++k)
@@ -64,7 +92,8 @@ void addTable(std::vector<Box>& out, const std::string& name, const Vec3d& lo, c
   }
 }
 
-Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, double minSize, double maxSize) {
+Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, double minSize, double maxSize,
+              const Library& library, const std::vector<std::string>& props, int propsPerSurface) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
   Room room;
@@ -89,6 +118,7 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
     std::string affordance;
     bool table;
     Rgba8 color;
+    bool library = false;  // a library object standing on the floor (name = the object)
   };
   std::vector<Piece> pieces;
   if (room.kind == "kitchen")
@@ -107,6 +137,18 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
     pieces = {{"bed", 1.6, 2.0, 0.5, "Sit", false, {200, 180, 170, 255}},
               {"nightstand", 0.45, 0.4, 0.55, "Place", false, {120, 80, 50, 255}},
               {"desk", 1.2, 0.6, 0.74, "Place", true, {170, 130, 90, 255}}};
+  // With a library: a sink with its tap in kitchens, a coat rack in living rooms and bedrooms, and
+  // the kitchen's stool is the library's.
+  auto libraryPiece = [&](const std::string& object, const std::string& affordance) {
+    const Vec3d e = extentOf(library.at(object));
+    return Piece{object, e.x(), e.y(), e.z(), affordance, false, {}, true};
+  };
+  if (library.count("sink-with-tap") && room.kind == "kitchen") pieces.push_back(libraryPiece("sink-with-tap", "Fill"));
+  if (library.count("hanging-rack") && (room.kind == "living_room" || room.kind == "bedroom"))
+    pieces.push_back(libraryPiece("hanging-rack", "Hang"));
+  if (library.count("stool"))
+    for (auto& piece : pieces)
+      if (piece.name == "stool") piece = libraryPiece("stool", "Sit");
   std::vector<Box> footprints;
   for (const auto& piece : pieces) {
     for (int attempt = 0; attempt < 100; ++attempt) {
@@ -118,6 +160,15 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
       if (std::any_of(footprints.begin(), footprints.end(), [&](const Box& b) { return overlaps(b, footprint, 0.3); }))
         continue;
       footprints.push_back(footprint);
+      if (piece.library) {
+        // The footprint was drawn for the unrotated or the quarter-turned object.
+        const Vec3d centre(lo.x() + 0.5 * sx, lo.y() + 0.5 * sy, 0);
+        Placed p = place(piece.name, library.at(piece.name), centre, rotate ? M_PI / 2 : 0.0);
+        p.affordance = piece.affordance;
+        p.on = "floor";
+        room.placed.push_back(std::move(p));
+        break;
+      }
       if (piece.table)
         addTable(room.boxes, piece.name, lo, Vec3d(sx, sy, 0), piece.top, 0.04, piece.color);
       else
@@ -127,7 +178,48 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
       break;
     }
   }
+  // Small library objects on every Place surface, upright, turned at random, apart from each other.
+  std::vector<std::string> available;
+  for (const auto& name : props)
+    if (library.count(name)) available.push_back(name);
+  for (const auto& surface : room.surfaces) {
+    if (surface.affordance != "Place" || available.empty()) continue;
+    std::vector<std::pair<Vec3d, double>> taken;  // centre, radius
+    for (int n = 0; n < propsPerSurface; ++n)
+      for (int attempt = 0; attempt < 20; ++attempt) {
+        const std::string& name = available[std::size_t(unit(rng) * double(available.size())) % available.size()];
+        const Vec3d e = extentOf(library.at(name));
+        const double radius = 0.5 * std::hypot(e.x(), e.y()) + 0.02;
+        const double sx = surface.max.x() - surface.min.x(), sy = surface.max.y() - surface.min.y();
+        if (2 * radius > sx || 2 * radius > sy) continue;
+        const Vec3d at(uniform(surface.min.x() + radius, surface.max.x() - radius),
+                       uniform(surface.min.y() + radius, surface.max.y() - radius), surface.height);
+        if (std::any_of(taken.begin(), taken.end(), [&](const std::pair<Vec3d, double>& t) {
+              return (t.first - at).head<2>().norm() < t.second + radius;
+            }))
+          continue;
+        taken.emplace_back(at, radius);
+        Placed p = place(name, library.at(name), at, 2 * M_PI * unit(rng));
+        p.on = surface.object;
+        room.placed.push_back(std::move(p));
+        break;
+      }
+  }
   return room;
+}
+
+// A library mesh posed into the room's CAD mesh, in its own colours or a shade of its own.
+void addPlaced(Mesh& mesh, const Mesh& object, const Placed& p) {
+  const auto base = std::uint32_t(mesh.positions.size());
+  const Eigen::Affine3d a(p.pose);
+  const std::uint64_t h = deriveSeed(0, p.object);
+  const Rgba8 shade{std::uint8_t(60 + h % 160), std::uint8_t(60 + (h >> 8) % 160), std::uint8_t(60 + (h >> 16) % 160),
+                    255};
+  for (std::size_t i = 0; i < object.positions.size(); ++i) {
+    mesh.positions.push_back((a * object.positions[i].cast<double>()).cast<float>());
+    mesh.colors.push_back(object.colors.empty() ? shade : object.colors[i]);
+  }
+  for (const auto& f : object.faces) mesh.faces.push_back({base + f[0], base + f[1], base + f[2]});
 }
 
 // Adds the six faces of a box, each a grid of quads no larger than `step`, with outward normals.
@@ -204,6 +296,14 @@ void SyntheticScenes::declareOptions(OptionTable& o) {
         "exact surfaces.")
       .atLeast(0)
       .atMost(0.05);
+  o.add(
+      "props", &props_,
+      {"mug", "bowl", "cup", "book", "laptop", "plant", "lamp", "pitcher", "tea-pot", "wine-bottle", "apple", "banana"},
+      "With an assets.objects input: library objects to stand on tables, desks, counters and shelves (names "
+      "the input lacks are skipped).");
+  o.add("props_per_surface", &propsPerSurface_, 2, "How many props to try to place on each such surface.")
+      .atLeast(0)
+      .atMost(20);
   o.add("scan", &scan_, true,
         "Scan the room like an RGB-D camera (Embree ray casting, missing returns, depth noise, TSDF fusion in "
         "OpenVDB, meshing); false: write the CAD tessellation itself.");
@@ -221,6 +321,11 @@ void SyntheticScenes::declareOptions(OptionTable& o) {
 }
 
 void SyntheticScenes::checkOptions(StageCheck& check) {
+  for (const auto& t : check.inputTypes())
+    if (t != "assets.objects")
+      check.inputError("a " + t +
+                       " stage is not an input of synthesize.scenes (allowed: none, or an assets.objects "
+                       "stage to furnish the rooms with library objects)");
   if (roomSize_.size() != 2 || roomSize_[0] > roomSize_[1])
     check.error("room_size", "expected [min, max] with min <= max, got " + std::to_string(roomSize_.size()) +
                                  " values" + (roomSize_.size() == 2 ? " with min > max" : "") +
@@ -231,6 +336,21 @@ void SyntheticScenes::checkOptions(StageCheck& check) {
 }
 
 void SyntheticScenes::process(StageContext& ctx) {
+  // The library objects the rooms may use, and their hashes for the scenes' keys.
+  Library library;
+  Hasher libraryKey = ctx.keyFor("library");
+  std::vector<std::string> wanted = props_;
+  for (const char* fixed : {"sink-with-tap", "hanging-rack", "stool"}) wanted.push_back(fixed);
+  for (const auto& in : ctx.inputs())
+    for (const auto& name : wanted) {
+      const ItemRecord* item = in.item(name);
+      if (!item || !item->ok() || !item->file("mesh") || library.count(name)) continue;
+      library[name] = readPly(ctx.resolve(*item->file("mesh")));
+      libraryKey.text(name).text(item->file("mesh")->hash);
+    }
+  if (!ctx.inputs().empty() && library.empty())
+    warn("input '" + ctx.inputs().front().tag + "' has none of the library objects the rooms use; boxes only");
+  const std::string libraryHash = libraryKey.hex();
   std::vector<std::size_t> all(static_cast<std::size_t>(count_));
   std::iota(all.begin(), all.end(), std::size_t(0));
   const std::vector<std::size_t> mine = ctx.shardOf(std::move(all));
@@ -243,16 +363,18 @@ void SyntheticScenes::process(StageContext& ctx) {
           std::snprintf(id, sizeof id, "scene%04d_00", int(firstId_ + std::int64_t(i)));
           const std::string scene = id;
           ctx.guard(scene, [&] {
-            const std::string key = ctx.keyFor(scene).hex();
+            const std::string key = ctx.keyFor(scene).text(libraryHash).hex();
             if (!ctx.reuse(scene, key)) {
               // Each scene has its own generator, seeded from the run seed and the scene id only, so the
               // bytes do not depend on the thread count or on which scenes run together.
               std::mt19937_64 rng(deriveSeed(ctx.seed(), scene));
-              const Room room = makeRoom(rng, kinds_, roomSize_[0], roomSize_[1]);
+              const Room room =
+                  makeRoom(rng, kinds_, roomSize_[0], roomSize_[1], library, props_, int(propsPerSurface_));
               Mesh mesh;
               const double jitter = scan_ ? 0.0 : noise_;
               for (const auto& b : room.structure) tessellateBox(mesh, b, resolution_, rng, jitter);
               for (const auto& b : room.boxes) tessellateBox(mesh, b, resolution_, rng, jitter);
+              for (const auto& p : room.placed) addPlaced(mesh, library.at(p.object), p);
               if (scan_) {
                 ScanOptions scan;
                 scan.frames = int(frames_);
@@ -284,6 +406,18 @@ void SyntheticScenes::process(StageContext& ctx) {
               writeFileAtomic(metaPath, formatSceneMeta(meta));
               nlohmann::json objects = nlohmann::json::array(), surfaces = nlohmann::json::array();
               for (const auto& b : room.boxes) objects.push_back(boxJson(b));
+              nlohmann::json placed = nlohmann::json::array();
+              for (const auto& p : room.placed) {
+                std::vector<double> pose;
+                for (int r = 0; r < 4; ++r)
+                  for (int c = 0; c < 4; ++c) pose.push_back(p.pose(r, c));
+                placed.push_back({{"object", p.object},
+                                  {"on", p.on},
+                                  {"affordance", p.affordance},
+                                  {"pose", pose},
+                                  {"min", {p.min.x(), p.min.y(), p.min.z()}},
+                                  {"max", {p.max.x(), p.max.y(), p.max.z()}}});
+              }
               for (const auto& s : room.surfaces)
                 surfaces.push_back({{"object", s.object},
                                     {"affordance", s.affordance},
@@ -296,6 +430,7 @@ void SyntheticScenes::process(StageContext& ctx) {
                   {"frame", "aligned (after axisAlignment)"},
                   {"room", {{"width", room.width}, {"depth", room.depth}, {"height", room.height}}},
                   {"objects", objects},
+                  {"library_objects", placed},
                   {"surfaces", surfaces}};
               writeFileAtomic(truthPath, truth.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
               ctx.done(scene, key, {{"mesh", meshPath}, {"meta", metaPath}, {"groundtruth", truthPath}});

@@ -4,7 +4,9 @@
 // fusion and meshing); `scan: false` writes the tessellated CAD instead. Each folder holds
 // `<id>_vh_clean_2.ply` (ScanNet's binary layout, vertex colours), `<id>.txt` (a random rigid
 // axisAlignment, as ScanNet's raw meshes are unaligned) and `<id>_groundtruth.json` (placed objects
-// and the surfaces they afford). Deterministic for a seed at any thread count.
+// and the surfaces they afford). With an assets.objects input the rooms also hold library objects:
+// props on tables and shelves, a sink with a tap in kitchens, a coat rack, a stool. Deterministic for
+// a seed at any thread count.
 #pragma once
 
 #include <cstdint>
@@ -30,11 +32,13 @@ class SyntheticScenes : public Stage {
   std::vector<double> roomSize_;    // [min, max] room side in metres
   double resolution_ = 0.05;        // tessellation step of every surface, metres
   double noise_ = 0.002;            // vertex jitter (standard deviation), metres; CAD mode only
-  bool scan_ = true;                // scan like an RGB-D camera (else write the CAD tessellation)
-  std::int64_t frames_ = 96;        // depth frames of the scan
-  std::int64_t scanWidth_ = 160;    // rays per frame across (height: 3/4 of it)
-  double tsdfVoxel_ = 0.02;         // TSDF voxel, metres
-  bool depthNoise_ = true;          // the sensor's depth noise
+  std::vector<std::string> props_;  // library objects to put on Place surfaces
+  std::int64_t propsPerSurface_ = 2;
+  bool scan_ = true;              // scan like an RGB-D camera (else write the CAD tessellation)
+  std::int64_t frames_ = 96;      // depth frames of the scan
+  std::int64_t scanWidth_ = 160;  // rays per frame across (height: 3/4 of it)
+  double tsdfVoxel_ = 0.02;       // TSDF voxel, metres
+  bool depthNoise_ = true;        // the sensor's depth noise
 };
 
 }  // namespace aff

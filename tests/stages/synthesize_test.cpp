@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "pipeline/core/hash.h"
 #include "pipeline/engine/runner.h"
@@ -184,6 +185,48 @@ TEST_F(Synthesize, ScansHaveSensorNoiseHolesAndAScanNetDensity) {
   EXPECT_GT(open, 500);
   const SceneMeta meta = readSceneMeta(dir_ / "noisy/scenes/scene9000_00/scene9000_00.txt");
   EXPECT_EQ(meta.values.at("numDepthFrames"), "96");
+}
+
+TEST_F(Synthesize, LibraryObjectsAreFurnishedScannedAndListed) {
+  const std::string text = "version: 1\nrun: {output: '" + (dir_ / "lib").string() +
+                           "', seed: 5}\nstages:\n  - tag: objects\n    type: assets.objects\n"
+                           "    options: {library: '" AFF_SOURCE_DIR
+                           "/configs/objects', objects: [mug, bowl, book, sink-with-tap, hanging-rack, stool]}\n"
+                           "  - tag: scenes\n    type: synthesize.scenes\n    inputs: [objects]\n"
+                           "    options: {count: 3, room_size: [3, 5], frames: 48, frame_width: 128, "
+                           "tsdf_voxel: 0.01}\n  - tag: read\n    type: readers.scannet\n"
+                           "    options: {voxel_size: 0.01}\n";
+  Plan plan = makePlan(parseConfig(text, "t.yaml"), registry_);
+  ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
+  std::set<std::string> objects, affordances;
+  int seen = 0, total = 0;
+  for (int id = 9000; id < 9003; ++id) {
+    const std::string scene = "scene" + std::to_string(id) + "_00";
+    const auto truth =
+        nlohmann::json::parse(readFile(dir_ / ("lib/scenes/" + scene + "/" + scene + "_groundtruth.json")));
+    const Mesh mesh = readPly(dir_ / ("lib/read/" + scene + "_mesh.ply"));
+    for (const auto& p : truth["library_objects"]) {
+      objects.insert(p["object"].get<std::string>());
+      if (!p["affordance"].get<std::string>().empty()) affordances.insert(p["affordance"].get<std::string>());
+      // Upright: the pose turns about +Z only, and the object stands where its box says.
+      EXPECT_NEAR(p["pose"][10].get<double>(), 1.0, 1e-9);
+      EXPECT_NEAR(p["pose"][11].get<double>(), p["min"][2].get<double>(), 1e-6);
+      // The scan saw it: reconstructed vertices inside its box, above what it stands on.
+      const Vec3d lo(p["min"][0].get<double>() - 0.01, p["min"][1].get<double>() - 0.01,
+                     p["min"][2].get<double>() + 0.01);
+      const Vec3d hi(p["max"][0].get<double>() + 0.01, p["max"][1].get<double>() + 0.01,
+                     p["max"][2].get<double>() + 0.01);
+      int inside = 0;
+      for (const auto& v : mesh.positions)
+        inside += (v.cast<double>().array() >= lo.array()).all() && (v.cast<double>().array() <= hi.array()).all();
+      seen += inside >= 5;
+      ++total;
+    }
+  }
+  EXPECT_GE(total, 6);
+  EXPECT_GE(seen * 10, total * 6);  // props on shelves above eye height, or behind others, stay unseen
+  EXPECT_TRUE(objects.count("mug") || objects.count("bowl") || objects.count("book"));
+  EXPECT_TRUE(affordances.count("Fill") || affordances.count("Hang") || affordances.count("Sit"));
 }
 
 TEST_F(Synthesize, ShardsSplitTheScenesAndMatchAnUnshardedRun) {
