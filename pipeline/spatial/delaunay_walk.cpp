@@ -5,6 +5,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -85,91 +86,108 @@ DelaunayWalkIndex::DelaunayWalkIndex(std::vector<Vec3f> points) : points_(std::m
   std::size_t total = 0;
   for (std::size_t v = 0; v < m; ++v) {
     block[v] = std::uint32_t(total);
-    total += 2 + (degree[v] + kPad - 1) / kPad * kPad;
+    total += 1 + (degree[v] + kLanes - 1) / kLanes;
   }
   if (total > std::numeric_limits<std::uint32_t>::max()) throw Error("too many points for the Delaunay index");
-  entries_.assign(total, Entry{kFar, kFar, kFar, 0});
+  Quad far;
+  for (std::uint32_t l = 0; l < kLanes; ++l) far.x[l] = far.y[l] = far.z[l] = kFar, far.link[l] = 0;
+  quads_.assign(total, far);
   for (std::size_t v = 0; v < m; ++v) {
     // Sorted lists: the walk visits neighbours in the same order whatever CGAL's order was.
     std::sort(neighbours.begin() + start[v], neighbours.begin() + start[v + 1]);
-    Entry* e = &entries_[block[v]];
-    const std::uint32_t padded = (degree[v] + kPad - 1) / kPad * kPad;
-    e[0] = {vertices[v].x(), vertices[v].y(), vertices[v].z(), padded};
-    e[1].link = original[v];
-    for (std::uint32_t k = 0; k < padded; ++k) e[2 + k].link = block[v];  // padding leads back to the vertex itself
+    Quad* q = &quads_[block[v]];
+    const std::uint32_t count = (degree[v] + kLanes - 1) / kLanes;
+    q[0].x[0] = vertices[v].x(), q[0].y[0] = vertices[v].y(), q[0].z[0] = vertices[v].z();
+    q[0].link[0] = count;
+    q[0].link[1] = original[v];
+    for (std::uint32_t k = 0; k < count * kLanes; ++k) q[1 + k / kLanes].link[k % kLanes] = block[v];  // padding
     for (std::uint32_t k = 0; k < degree[v]; ++k) {
       const std::uint32_t u = neighbours[start[v] + k];
-      e[2 + k] = {vertices[u].x(), vertices[u].y(), vertices[u].z(), block[u]};
+      Quad& n = q[1 + k / kLanes];
+      n.x[k % kLanes] = vertices[u].x(), n.y[k % kLanes] = vertices[u].y(), n.z[k % kLanes] = vertices[u].z();
+      n.link[k % kLanes] = block[u];
     }
   }
   blockOf_.resize(n);
   for (std::size_t i = 0; i < n; ++i) blockOf_[i] = block[vertexOf[i]];
 }
 
+namespace {
+// Four lanes with the compiler's portable vector extension (SSE on x86-64, NEON on ARM).
+using Lanes = float __attribute__((vector_size(16)));
+Lanes load(const float* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+}  // namespace
+
 std::uint32_t DelaunayWalkIndex::nearest(const Vec3f& query, std::uint32_t start) const {
-  const Entry* entries = entries_.data();
+  const Quad* quads = quads_.data();
   std::uint32_t best = blockOf_[start];
   const float qx = query.x(), qy = query.y(), qz = query.z();
-  // The same expression as squaredDistance() (core/types.h), so the distances equal the references'.
-  auto distance = [&](const Entry& e) {
-    const float dx = e.x - qx, dy = e.y - qy, dz = e.z - qz;
+  const Lanes vx = {qx, qx, qx, qx}, vy = {qy, qy, qy, qy}, vz = {qz, qz, qz, qz};
+  // The same expression as squaredDistance() (core/types.h), lane by lane, so the distances equal
+  // the references'.
+  auto distances = [&](const Quad& q) {
+    const Lanes dx = load(q.x) - vx, dy = load(q.y) - vy, dz = load(q.z) - vz;
     return dx * dx + dy * dy + dz * dz;
   };
-  float bestDistance = distance(entries[best]);
+  auto distance = [&](const Quad& q, std::uint32_t lane) {
+    const float dx = q.x[lane] - qx, dy = q.y[lane] - qy, dz = q.z[lane] - qz;
+    return dx * dx + dy * dy + dz * dz;
+  };
+  float bestDistance = distance(quads[best], 0);
   for (;;) {
-    // Steepest descent: each step measures every neighbour and moves to the nearest one if it is
-    // nearer than the current vertex.
-    float band = 0;
+    // Steepest descent: each step measures every neighbour, four at a time, and moves to the nearest
+    // one if it is nearer than the current vertex.
+    float nearest = 0;
     for (;;) {
-      const Entry* e = entries + best + 2;
-      const std::uint32_t count = entries[best].link;
-      float nearest = bestDistance;
-      std::uint32_t arg = count;
-      float second = INFINITY;  // the nearest neighbour, for the plateau check below
-      for (std::uint32_t k = 0; k < count; k += kPad) {
-        float d[kPad];
-        for (std::uint32_t i = 0; i < kPad; ++i) d[i] = distance(e[k + i]);
-        float low = d[0];
-        for (std::uint32_t i = 1; i < kPad; ++i) low = std::min(low, d[i]);
-        second = std::min(second, low);
-        if (low < nearest) {
-          nearest = low;
-          for (std::uint32_t i = 0; i < kPad; ++i)
-            if (d[i] == low) {
-              arg = k + i;
-              break;
-            }
-        }
+      const Quad* q = quads + best + 1;
+      const std::uint32_t count = quads[best].link[0];
+      Lanes low = {INFINITY, INFINITY, INFINITY, INFINITY};
+      for (std::uint32_t k = 0; k < count; ++k) {
+        const Lanes d = distances(q[k]);
+        low = d < low ? d : low;
       }
-      if (arg == count) {
-        band = second;
-        break;
+      nearest = std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
+      if (!(nearest < bestDistance)) break;
+      // The first lane at that distance: the lowest vertex, as the lists are sorted.
+      std::uint32_t next = best;
+      for (std::uint32_t k = 0; k < count && next == best; ++k) {
+        const Lanes d = distances(q[k]);
+        for (std::uint32_t l = 0; l < kLanes; ++l)
+          if (d[l] == nearest) {
+            next = q[k].link[l];
+            break;
+          }
       }
-      best = e[arg].link;
+      best = next;
       bestDistance = nearest;
     }
     // Float rounding can make distances tie or even dip out of order among points that are nearly
     // equally near (a plateau); the walk may then stop at a vertex that is not the float minimum or
     // not the lowest index. Explore the plateau connected to it, and go on from its best vertex.
     const float limit = bestDistance + bestDistance * 1e-4f;
-    if (band > limit) return entries[best + 1].link;
+    if (nearest > limit) return quads[best].link[1];
     std::vector<std::uint32_t> stack = {best}, seen = {best};
     std::uint32_t arg = best;
     float argDistance = bestDistance;
     while (!stack.empty()) {
       const std::uint32_t u = stack.back();
       stack.pop_back();
-      for (std::uint32_t k = 0; k < entries[u].link; ++k) {
-        const Entry& nb = entries[u + 2 + k];
-        const float d = distance(nb);
-        if (d > limit || std::find(seen.begin(), seen.end(), nb.link) != seen.end()) continue;
-        seen.push_back(nb.link);
-        stack.push_back(nb.link);
-        if (d < argDistance || (d == argDistance && entries[nb.link + 1].link < entries[arg + 1].link))
-          arg = nb.link, argDistance = d;
-      }
+      for (std::uint32_t k = 0; k < quads[u].link[0]; ++k)
+        for (std::uint32_t l = 0; l < kLanes; ++l) {
+          const Quad& nb = quads[u + 1 + k];
+          const std::uint32_t v = nb.link[l];
+          const float d = distance(nb, l);
+          if (v == u || d > limit || std::find(seen.begin(), seen.end(), v) != seen.end()) continue;
+          seen.push_back(v);
+          stack.push_back(v);
+          if (d < argDistance || (d == argDistance && quads[v].link[1] < quads[arg].link[1])) arg = v, argDistance = d;
+        }
     }
-    if (argDistance == bestDistance) return entries[arg + 1].link;
+    if (argDistance == bestDistance) return quads[arg].link[1];
     best = arg;
     bestDistance = argDistance;
   }

@@ -32,18 +32,19 @@ class DelaunayWalkIndex {
   double meanDegree() const;
 
  private:
-  // The graph as one array of 16-byte entries, one block per vertex: a header {x, y, z, degree},
-  // a second header {original index}, then its neighbours {x, y, z, block of that neighbour},
-  // padded to a multiple of 4 with far-away sentinels. A step reads one contiguous block, and
-  // moving to a neighbour needs no index lookup.
-  struct Entry {
-    float x, y, z;
-    std::uint32_t link;  // header: degree (padded) or original index; neighbour: its block
+  // The graph as one array of 64-byte quads, one block per vertex: a header quad {position in lane
+  // 0, link[0] = number of neighbour quads, link[1] = the original index}, then its neighbours four
+  // to a quad, coordinates by axis (so four distances are one vector operation) and links to their
+  // blocks; padding lanes lie far away and lead back to the vertex. A step reads one contiguous
+  // block, and moving to a neighbour needs no index lookup.
+  static constexpr std::uint32_t kLanes = 4;
+  struct Quad {
+    float x[kLanes], y[kLanes], z[kLanes];
+    std::uint32_t link[kLanes];
   };
-  static constexpr std::uint32_t kPad = 4;
   std::vector<Vec3f> points_;           // as given
   std::vector<std::uint32_t> blockOf_;  // per point: the block of its vertex
-  std::vector<Entry> entries_;
+  std::vector<Quad> quads_;
   std::size_t vertices_ = 0, edges_ = 0;
 };
 

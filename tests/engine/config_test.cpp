@@ -124,7 +124,8 @@ TEST(Config, UnknownStageType) {
 
 TEST(Config, DuplicateAndUndefinedTagsAndCycles) {
   EXPECT_EQ(
-      errorsOf("version: 1\nstages:\n  - {tag: a, type: synthesize.scenes}\n  - {tag: a, type: synthesize.scenes}\n"),
+      errorsOf(
+          "version: 1\nstages:\n  - {tag: a, type: synthesize.scenes}\n  - {tag: a, type: synthesize.scenes, inputs: []}\n"),
       "c.yaml:4:11: error: stage 'a': tag: 'a' is already used by the stage at c.yaml:3:11 (allowed: a tag used once)");
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - {tag: scenes, type: synthesize.scenes}\n"
                      "  - {tag: read, type: readers.scannet, inputs: [scene]}\n"),
@@ -134,7 +135,11 @@ TEST(Config, DuplicateAndUndefinedTagsAndCycles) {
       errorsOf("version: 1\nstages:\n  - {tag: a, type: synthesize.scenes, inputs: b}\n"
                "  - {tag: b, type: synthesize.scenes, inputs: a}\n"),
       "c.yaml:3:47: error: stage 'a': inputs: the stages form a cycle: a <- b <- a (allowed: inputs that lead back to "
-      "no stage itself)");
+      "no stage itself)\n"
+      "c.yaml:3:5: error: stage 'a' (synthesize.scenes): inputs: a synthesize.scenes stage is not an input of "
+      "synthesize.scenes (allowed: none, or an assets.objects stage to furnish the rooms with library objects)\n"
+      "c.yaml:4:5: error: stage 'b' (synthesize.scenes): inputs: a synthesize.scenes stage is not an input of "
+      "synthesize.scenes (allowed: none, or an assets.objects stage to furnish the rooms with library objects)");
 }
 
 TEST(Config, ReportsEveryErrorAtOnce) {

@@ -155,7 +155,8 @@ TEST(Predictor, ScoresEqualThePlainReference) {
       ScoreScratch scratch;
       std::vector<float> scores(m.slots);
       double highest = 0, lowest = 1;
-      for (std::uint32_t self : {20100u, 5u, 40000u + 3u, 41234u}) {
+      for (std::uint32_t self : {20100u, 5u, 40000u + 3u, 40000u + 234u}) {
+        ASSERT_LT(self, points.size());
         scoreTestPoint(m, *search, points[self], self, scratch, scores.data());
         const auto ref = referenceScores(d, points, self, m.searchRadius, kernel, 0.05);
         for (std::uint32_t s = 0; s < m.slots; ++s) {
