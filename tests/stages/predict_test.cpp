@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "pipeline/engine/runner.h"
 #include "pipeline/io/atomic_file.h"
@@ -333,6 +334,27 @@ TEST_F(PredictStageTest, SameBytesAtAnyThreadCountAndShardSplit) {
   const auto single = nlohmann::json::parse(readFile(dir_ / "one/single/scene9001_00.json"));
   EXPECT_EQ(single["test_points"], 40);
   EXPECT_TRUE(fs::exists(dir_ / "one/predict/timings/scene9001_00.json"));
+  // Place-mug matches lie on horizontal surface tops (the floor, tables, counters), not on walls.
+  int placed = 0, onTop = 0;
+  for (const std::string scene : {"scene9000_00", "scene9001_00", "scene9002_00"}) {
+    const auto truth =
+        nlohmann::json::parse(readFile(dir_ / ("one/scenes/" + scene + "/" + scene + "_groundtruth.json")));
+    std::vector<double> tops = {0.0};
+    for (const auto& surface : truth["surfaces"]) tops.push_back(surface["height"].get<double>());
+    std::istringstream rows(readFile(dir_ / ("one/predict/" + scene + ".csv")));
+    std::string row;
+    std::getline(rows, row);
+    while (std::getline(rows, row)) {
+      std::vector<std::string> cells;
+      std::istringstream fields(row);
+      for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+      const double z = std::stod(cells.at(5));
+      ++placed;
+      onTop += std::any_of(tops.begin(), tops.end(), [&](double h) { return std::abs(z - h) < 0.04; });
+    }
+  }
+  EXPECT_GT(placed, 10);
+  EXPECT_GE(onTop * 10, placed * 9) << onTop << " of " << placed;
 }
 
 TEST_F(PredictStageTest, AllScoresAndEveryBackendAgree) {
