@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that ship real CAD models (Sweet Home 3D's furniture catalogue, the
 # MuJoCo samples) and extracts the models that configs/objects/*.yaml list under `real:` into
-# .cache/models/<archive>/ (never committed). Then `source: real` or `source: auto` in an
-# assets.objects stage uses them:
-#   scripts/fetch-models.sh && scripts/run.sh configs/demo.yaml --set stages.objects.options.source=auto
+# .cache/models/<archive>/ (never committed), where assets.objects' default `source: auto` (and
+# `source: real`) finds them. scripts/setup.sh runs it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(sweethome3d-furniture libmujoco-samples unzip)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs every Debian package the project needs (when missing; quiet when all are there), then
-# configures and builds Release into build/. Works from a bare Debian 12 as root (or with sudo).
+# Installs every Debian package the project needs (when missing; quiet when all are there), extracts
+# the real CAD models (scripts/fetch-models.sh), then configures and builds Release into build/.
+# Works from a bare Debian 12 as root (or with sudo).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -14,6 +15,12 @@ packages=(
 # shellcheck source=lib/packages.sh
 . scripts/lib/packages.sh
 install_missing "${packages[@]}"
+# The real CAD models (Sweet Home 3D's catalogue, the MuJoCo mug) that assets.objects prefers
+# (source: auto), extracted into .cache/models; quiet and quick once done.
+if [ ! -f .cache/models/.complete ] || [ -n "$(find configs/objects -newer .cache/models/.complete)" ]; then
+  scripts/fetch-models.sh >/dev/null
+  touch .cache/models/.complete
+fi
 
 jobs="${JOBS:-$(nproc)}"
 if [ ! -f build/CMakeCache.txt ]; then

@@ -7,11 +7,6 @@ attribution: procedural model, this project
 procedural:
   color: [220, 220, 225]
   shape: {"union": [{"difference": [{"box": {"size": [0.6, 0.6, 0.85], "center": [0, 0, 0.425]}}, {"box": {"size": [0.45, 0.36, 0.4], "center": [0, 0.03, 0.85]}}]}, {"cylinder": {"radius": 0.015, "height": 0.32, "center": [0, -0.25, 1.01]}}, {"capsule": {"a": [0, -0.25, 1.16], "b": [0, 0.03, 1.16], "radius": 0.012}}, {"capsule": {"a": [0, 0.03, 1.16], "b": [0, 0.03, 1.14], "radius": 0.012}}]}
-real:
-  package: sweethome3d-furniture
-  archive: /usr/share/sweethome3d/furniture/BlendSwap-CC-0.sh3f
-  path: blendswap-cc-0/sinkCabinet/sinkCabinet.obj
-  up: y
-  size: [0.6000, 0.6120, 1.2120]
-  licence: CC0-1.0
-  creator: "Vladoffsky (Sink cabinet, Sweet Home 3D catalogue BlendSwap-CC-0.sh3f)"
+# No `real:` model: the catalogue's sink cabinet (Sweet Home 3D, BlendSwap-CC-0, "Sink cabinet") has
+# its basin floor at 0.667 m and its outlet near 1.0 m, too little room for the Fill pairs' buckets,
+# pots and pitchers, which this procedural sink's tall tap leaves.

@@ -29,7 +29,7 @@ void ObjectLibraryStage::declareOptions(OptionTable& o) {
         "Largest allowed relative difference between a built object's bounding box and its `dimensions`.")
       .greaterThan(0)
       .atMost(1);
-  o.add("source", &source_, "procedural",
+  o.add("source", &source_, "auto",
         "Which model of each object: procedural (the CSG model), real (the CAD model from a Debian package where "
         "the object lists one, procedural otherwise) or auto (real where installed, procedural otherwise).")
       .oneOf({"procedural", "real", "auto"});

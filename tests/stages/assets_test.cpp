@@ -271,7 +271,7 @@ TEST(RealModels, EveryInstalledModelBuildsAtItsCatalogueSize) {
     EXPECT_FALSE(spec.real->licence.empty()) << spec.name;
     ++built;
   }
-  EXPECT_GE(listed, 24);
+  EXPECT_GE(listed, 23);
   if (built == 0) GTEST_SKIP() << listed << " real models listed, none installed (run scripts/fetch-models.sh)";
 }
 

@@ -100,7 +100,7 @@ TEST(PairPoses, SameBytesAtAnyThreadCount) {
     const std::string config = "version: 1\nrun: {output: '" + (dir / out).string() +
                                "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
                                AFF_SOURCE_DIR
-                               "/configs/objects', objects: [mug, coat-hanger, wood-table, hanging-rack]}\n"
+                               "/configs/objects', objects: [mug, coat-hanger, wood-table, hanging-rack], source: procedural}\n"
                                "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" AFF_SOURCE_DIR
                                "/configs/affordances', pairs: [Place-mug, Hang-coat-hanger]}\n"
                                "  - tag: train\n    type: train.interaction\n    inputs: [objects, pairs]\n"
@@ -152,7 +152,7 @@ TEST(PairPoses, FloatingAndSinkingPosesAreRejected) {
   const std::string config = "version: 1\nrun: {output: '" + (dir / "out").string() +
                              "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
                              AFF_SOURCE_DIR
-                             "/configs/objects', objects: [fork, knife, wood-table]}\n"
+                             "/configs/objects', objects: [fork, knife, wood-table], source: procedural}\n"
                              "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" +
                              (dir / "pairs").string() + "'}\n";
   Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
@@ -167,6 +167,30 @@ TEST(PairPoses, FloatingAndSinkingPosesAreRejected) {
       << log;
 }
 
+// The default source (auto): the real models scripts/setup.sh extracts, where installed, and the
+// procedural ones elsewhere; every pair must still pose.
+TEST(PairPoses, EveryShippedPairPosesWithTheRealModels) {
+  test::TempDir dir;
+  StageRegistry registry;
+  registerBuiltinStages(registry);
+  const std::string config = "version: 1\nrun: {output: '" + (dir / "out").string() +
+                             "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
+                             AFF_SOURCE_DIR "/configs/objects', source: auto, models: '" AFF_SOURCE_DIR
+                             "/.cache/models'}\n  - tag: pairs\n    type: assets.pairs\n"
+                             "    options: {folder: '" AFF_SOURCE_DIR "/configs/affordances'}\n";
+  Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
+  ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
+  int real = 0;
+  for (const auto& f : listPairFiles(AFF_SOURCE_DIR "/configs/affordances")) {
+    const auto j = nlohmann::json::parse(readFile(dir / ("out/pairs/" + f.stem().string() + ".json")));
+    EXPECT_LE(j["penetration"].get<double>(), 0.002) << f;
+    EXPECT_LE(j["clearance"].get<double>(), j["tolerance"].get<double>()) << f;
+    const auto q = nlohmann::json::parse(readFile(dir / ("out/objects/" + j["query"].get<std::string>() + ".json")));
+    real += q["source"] == "real";
+  }
+  if (real == 0) GTEST_SKIP() << "no real model installed (scripts/setup.sh extracts them)";
+}
+
 // The shipped library: all 85 pairs get a training pose that touches without interpenetrating.
 TEST(PairPoses, EveryShippedPairTouchesItsSceneObject) {
   test::TempDir dir;
@@ -175,7 +199,7 @@ TEST(PairPoses, EveryShippedPairTouchesItsSceneObject) {
   const std::string config = "version: 1\nrun: {output: '" + (dir / "out").string() +
                              "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
                              AFF_SOURCE_DIR
-                             "/configs/objects'}\n  - tag: pairs\n    type: assets.pairs\n"
+                             "/configs/objects', source: procedural}\n  - tag: pairs\n    type: assets.pairs\n"
                              "    options: {folder: '" AFF_SOURCE_DIR "/configs/affordances'}\n";
   Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
   ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);

@@ -283,7 +283,7 @@ class PredictStageTest : public ::testing::Test {
     return "version: 1\nrun: {output: '" + (dir_ / out).string() +
            "', seed: 5}\nstages:\n"
            "  - tag: objects\n    type: assets.objects\n    options: {library: '" AFF_SOURCE_DIR
-           "/configs/objects', objects: [mug, wood-table]}\n"
+           "/configs/objects', objects: [mug, wood-table], source: procedural}\n"
            "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" AFF_SOURCE_DIR
            "/configs/affordances', pairs: [Place-mug]}\n"
            "  - tag: train\n    type: train.interaction\n    inputs: [objects, pairs]\n"

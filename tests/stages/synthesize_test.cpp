@@ -191,7 +191,7 @@ TEST_F(Synthesize, LibraryObjectsAreFurnishedScannedAndListed) {
   const std::string text = "version: 1\nrun: {output: '" + (dir_ / "lib").string() +
                            "', seed: 5}\nstages:\n  - tag: objects\n    type: assets.objects\n"
                            "    options: {library: '" AFF_SOURCE_DIR
-                           "/configs/objects', objects: [mug, bowl, book, sink-with-tap, hanging-rack, stool]}\n"
+                           "/configs/objects', objects: [mug, bowl, book, sink-with-tap, hanging-rack, stool], source: procedural}\n"
                            "  - tag: scenes\n    type: synthesize.scenes\n    inputs: [objects]\n"
                            "    options: {count: 3, room_size: [3, 5], frames: 48, frame_width: 128, "
                            "tsdf_voxel: 0.01}\n  - tag: read\n    type: readers.scannet\n"
