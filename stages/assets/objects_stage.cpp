@@ -63,9 +63,24 @@ void ObjectLibraryStage::process(StageContext& ctx) {
       const fs::path realFile = spec.real ? realModelFile(*spec.real, models_) : fs::path();
       std::error_code ec;
       const bool installed = spec.real && fs::is_regular_file(realFile, ec);
-      const bool useReal = spec.real && (source_ == "real" || (source_ == "auto" && installed));
+      bool useReal = spec.real && (source_ == "real" || (source_ == "auto" && installed));
       if (source_ == "auto" && spec.real && !installed)
         info(name + ": real model " + realFile.string() + " is not installed; using the procedural model");
+      // Real models are quick to load; load one now, so that one whose faces enclose no volume
+      // (inconsistently oriented, or a bare shell), which cannot stand in for the object, gives way
+      // to the procedural model before the licence and the key are chosen.
+      Mesh real;
+      if (useReal) {
+        real = buildReal(spec, models_);
+        const double volume = measure(real).volume;
+        if (!(volume > 0)) {
+          char litres[32];
+          std::snprintf(litres, sizeof litres, "%.3g", volume * 1000);
+          warn(name + ": real model " + realFile.string() + " encloses no volume (" + litres +
+               " l); using the procedural model");
+          useReal = false;
+        }
+      }
       const std::string licence = useReal ? spec.real->licence : spec.licence;
       const std::string credit = useReal ? spec.real->creator : spec.attribution;
       rows[i] = {
@@ -76,7 +91,7 @@ void ObjectLibraryStage::process(StageContext& ctx) {
       if (useReal && installed) key.file(realFile);
       const fs::path plyPath = ctx.dir() / (name + ".ply"), jsonPath = ctx.dir() / (name + ".json");
       if (ctx.reuse(name, key.hex())) return;
-      const Mesh mesh = useReal ? buildReal(spec, models_) : buildProcedural(spec);
+      const Mesh mesh = useReal ? std::move(real) : buildProcedural(spec);
       const MeshMeasures m = measure(mesh);
       const Vec3d size = boundsOf(mesh).size();
       const Vec3d target = useReal ? realSize(spec) : spec.dimensions;

@@ -2,12 +2,15 @@
 // locations, and every object YAML of configs/objects built at its real size, closed, with volume.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 
 #include "pipeline/core/mesh_measures.h"
 #include "pipeline/engine/config.h"
 #include "pipeline/engine/log.h"
 #include "pipeline/engine/runner.h"
+#include "pipeline/io/atomic_file.h"
 #include "pipeline/io/obj.h"
 #include "stages/assets/csg.h"
 #include "stages/assets/object_library.h"
@@ -246,6 +249,40 @@ TEST(RealModels, AutoFallsBackToProceduralAndSaysSo) {
             std::string::npos);
   EXPECT_EQ(run("real"), kExitItemsFailed);
   EXPECT_NE(capture.text().find("/nonexistent/ball.obj: real model of 'ball' is not installed"), std::string::npos);
+}
+
+TEST(RealModels, AModelThatEnclosesNoVolumeGivesWayToTheProceduralOne) {
+  test::TempDir dir;
+  // A unit cube whose faces all wind inwards: closed, but with negative signed volume.
+  std::string obj;
+  for (int i = 0; i < 8; ++i)
+    obj +=
+        "v " + std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) + "\n";
+  obj +=
+      "f 1 2 3\nf 2 4 3\nf 5 7 6\nf 6 7 8\nf 1 5 2\nf 2 5 6\nf 3 4 7\nf 4 8 7\nf 1 3 5\nf 3 7 5\n"
+      "f 2 6 4\nf 4 6 8\n";
+  test::writeText(dir / "models/box.obj", obj);
+  test::writeText(dir / "lib/box.yaml",
+                  "name: box\nroles: [query]\ndimensions: [0.1, 0.1, 0.1]\nlicence: CC0-1.0\n"
+                  "procedural: {shape: {box: {size: [0.1, 0.1, 0.1], center: [0, 0, 0.05]}}}\n"
+                  "real: {package: none, path: '" +
+                      (dir / "models/box.obj").string() + "', up: z, size: [0.1, 0.1, 0.1], licence: CC0-1.0}\n");
+  StageRegistry registry;
+  registerBuiltinStages(registry);
+  const std::string config = "version: 1\nrun: {output: '" + (dir / "out").string() +
+                             "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
+                             (dir / "lib").string() + "'}\n";
+  Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
+  log::Capture capture;
+  ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
+  EXPECT_NE(capture.text().find("box: real model " + (dir / "models/box.obj").string() +
+                                " encloses no volume (-1 l); using the procedural model"),
+            std::string::npos)
+      << capture.text();
+  const auto summary = nlohmann::json::parse(readFile(dir / "out/objects/box.json"));
+  EXPECT_EQ(summary["source"], "procedural");
+  EXPECT_EQ(summary["licence"], "CC0-1.0");
+  EXPECT_GT(summary["volume"].get<double>(), 0.0009);
 }
 
 }  // namespace
