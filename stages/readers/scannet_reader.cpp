@@ -1,5 +1,8 @@
 #include "stages/readers/scannet_reader.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <nlohmann/json.hpp>
 
 #include "pipeline/core/error.h"
@@ -103,10 +106,13 @@ void ScanNetReader::process(StageContext& ctx) {
   const std::vector<Source> mine = ctx.shardOf(std::move(sources));
   info(std::to_string(mine.size()) + " scenes" + (ctx.shard().count > 1 ? " in shard " + ctx.shard().str() : ""));
   Progress progress("[" + tag() + "] scenes", mine.size());
-  for (const auto& source : mine) {
-    ctx.guard(source.scene, [&] { readScene(ctx, source); });
-    progress.advance();
-  }
+  // Scenes are independent, each written to its own files: read them in parallel.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mine.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      ctx.guard(mine[i].scene, [&] { readScene(ctx, mine[i]); });
+      progress.advance();
+    }
+  });
 }
 
 void ScanNetReader::readScene(StageContext& ctx, const Source& source) {
