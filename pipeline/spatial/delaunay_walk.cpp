@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "pipeline/core/error.h"
+#include "pipeline/spatial/morton.h"
 
 namespace aff {
 namespace {
@@ -18,16 +19,6 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Kernel>;
 using Tds = CGAL::Triangulation_data_structure_3<VertexBase>;
 using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
-
-// Interleaved bits of the point's cell on a grid of 2^21 cells per axis over the bounding box.
-std::uint64_t mortonCode(const Vec3f& p, const Vec3f& lo, float scale) {
-  std::uint64_t code = 0;
-  for (int a = 0; a < 3; ++a) {
-    const auto cell = std::uint64_t(std::clamp((p[a] - lo[a]) * scale, 0.f, 2097151.f));
-    for (int b = 0; b < 21; ++b) code |= ((cell >> b) & 1u) << (3 * b + a);
-  }
-  return code;
-}
 }  // namespace
 
 DelaunayWalkIndex::DelaunayWalkIndex(std::vector<Vec3f> points) : points_(std::move(points)) {
@@ -36,11 +27,7 @@ DelaunayWalkIndex::DelaunayWalkIndex(std::vector<Vec3f> points) : points_(std::m
   if (n == 0) return;
   // Walk order: Morton order of the points (ties by position, then index), so that a walk touches
   // memory that is near in space; duplicates become one vertex named by their lowest index.
-  Vec3f lo = points_[0], hi = points_[0];
-  for (const auto& p : points_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const float scale = 2097151.f / std::max((hi - lo).maxCoeff(), 1e-6f);
-  std::vector<std::uint64_t> code(n);
-  for (std::size_t i = 0; i < n; ++i) code[i] = mortonCode(points_[i], lo, scale);
+  const std::vector<std::uint64_t> code = mortonCodes(points_);
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   auto key = [&](std::uint32_t i) {

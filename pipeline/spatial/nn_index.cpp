@@ -8,6 +8,7 @@
 #include <string>
 
 #include "pipeline/core/error.h"
+#include "pipeline/spatial/morton.h"
 
 namespace aff {
 namespace {
@@ -85,15 +86,6 @@ bool closestInLeaf(RTCPointQueryFunctionArguments* args) {
   return true;
 }
 
-std::uint64_t mortonCode(const Vec3f& p, const Vec3f& lo, float scale) {
-  std::uint64_t code = 0;
-  for (int a = 0; a < 3; ++a) {
-    const auto cell = std::uint64_t(std::clamp((p[a] - lo[a]) * scale, 0.f, 2097151.f));
-    for (int b = 0; b < 21; ++b) code |= ((cell >> b) & 1u) << (3 * b + a);
-  }
-  return code;
-}
-
 // Embree calls this from C code, so it must not throw: it keeps the message for check() to report.
 void recordError(void* userPtr, RTCError code, const char* message) {
   auto* last = static_cast<std::string*>(userPtr);
@@ -132,11 +124,7 @@ NearestNeighbourIndex::NearestNeighbourIndex(std::vector<Vec3f> points, std::uin
   }
   Leaves& leaves = embree_->leaves;
   const std::size_t n = points_.size();
-  Vec3f lo = points_[0], hi = points_[0];
-  for (const auto& p : points_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const float scale = 2097151.f / std::max((hi - lo).maxCoeff(), 1e-6f);
-  std::vector<std::uint64_t> code(n);
-  for (std::size_t i = 0; i < n; ++i) code[i] = mortonCode(points_[i], lo, scale);
+  const std::vector<std::uint64_t> code = mortonCodes(points_);
   leaves.original.resize(n);
   std::iota(leaves.original.begin(), leaves.original.end(), 0u);
   std::sort(leaves.original.begin(), leaves.original.end(),

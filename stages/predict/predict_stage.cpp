@@ -52,7 +52,8 @@ struct PredictStage::Model {
   std::vector<std::uint32_t> slotOffset;
   std::uint32_t slots = 0;
   float searchRadius = 0;
-  std::string descriptorKey;  // hashes of the descriptor files
+  std::string descriptorKey;                 // hashes of the descriptor files
+  std::size_t centroids = 0, keypoints = 0;  // over all models, for reports
 };
 
 StageInfo PredictStage::registration() {
@@ -182,11 +183,10 @@ void PredictStage::process(StageContext& ctx) {
     model.slots += std::uint32_t(p.orientations);
   }
   model.descriptorKey = descriptors.hex();
-  std::size_t centroids = 0, keypoints = 0;
-  for (const auto& m : model.models) centroids += m.centroids.size(), keypoints += m.keypoints();
-  info(std::to_string(model.pairs.size()) + " pairs, " + std::to_string(centroids) + " centroids holding " +
-       std::to_string(keypoints) + " keypoints, search radius " + std::to_string(model.searchRadius).substr(0, 5) +
-       " m");
+  for (const auto& m : model.models) model.centroids += m.centroids.size(), model.keypoints += m.keypoints();
+  info(std::to_string(model.pairs.size()) + " pairs, " + std::to_string(model.centroids) + " centroids holding " +
+       std::to_string(model.keypoints) + " keypoints, search radius " +
+       std::to_string(model.searchRadius).substr(0, 5) + " m");
 
   struct SceneItem {
     std::string name, points, key;
@@ -299,8 +299,6 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
                  jsonPath = ctx.dir() / (scene + ".json");
   writeFileAtomic(csvPath, csv);
   writePly(plyPath, ply);
-  std::size_t centroids = 0, keypoints = 0;
-  for (const auto& m : model.models) centroids += m.centroids.size(), keypoints += m.keypoints();
   const nlohmann::json summary = {{"scene", scene},
                                   {"mode", mode_},
                                   {"cell_size", mode_ == "agglomerated" ? nlohmann::json(cellSize_) : nlohmann::json()},
@@ -311,8 +309,8 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
                                   {"test_points", tests.size()},
                                   {"search_radius", model.searchRadius},
                                   {"pairs", model.pairs.size()},
-                                  {"centroids", centroids},
-                                  {"keypoints", keypoints},
+                                  {"centroids", model.centroids},
+                                  {"keypoints", model.keypoints},
                                   {"matches", matches},
                                   {"test_points_with_a_match", pointsWithMatch},
                                   {"matches_per_category", perCategory},

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "pipeline/core/error.h"
+#include "pipeline/spatial/morton.h"
 
 namespace aff {
 namespace {
@@ -53,12 +54,8 @@ std::vector<std::uint32_t> spatialOrder(const Agglomerated& grid) {
   std::vector<std::uint64_t> code(grid.centroids.size());
   for (std::size_t i = 0; i < code.size(); ++i) {
     const Vec3f cell = (grid.centroids[i].position - grid.origin) / float(grid.cellSize);
-    std::uint64_t k = 0;
-    for (int a = 0; a < 3; ++a) {
-      const auto c = std::uint64_t(std::clamp(cell[a], 0.f, 2097151.f));
-      for (int b = 0; b < 21; ++b) k |= ((c >> b) & 1u) << (3 * b + a);
-    }
-    code[i] = k;
+    auto axis = [&](int a) { return std::uint32_t(std::clamp(cell[a], 0.f, 2097151.f)); };
+    code[i] = mortonCode(axis(0), axis(1), axis(2));
   }
   std::vector<std::uint32_t> order(code.size());
   std::iota(order.begin(), order.end(), 0u);

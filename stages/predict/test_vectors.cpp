@@ -23,6 +23,10 @@ SearchBackend searchBackendFromName(const std::string& name) {
 namespace {
 
 // The points strictly as the ball test is written everywhere: |p - t|^2 <= r^2 in float.
+// The search radius for a query warm-started from a point known to be a candidate: its distance,
+// widened a little so that Embree's culling can never drop that point itself.
+float warmBound(const Vec3f& candidate, const Vec3f& q) { return (candidate - q).norm() * (1.f + 1e-5f) + 1e-7f; }
+
 bool inBall(const Vec3f& p, const Vec3f& t, float r2) { return squaredDistance(p, t) <= r2; }
 
 class EmbreeSearch final : public TestVectorSearch {
@@ -36,9 +40,7 @@ class EmbreeSearch final : public TestVectorSearch {
     std::uint32_t hint = self;
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3f q = t + offsets[i];
-      const float bound = (index_.position(hint) - q).norm();
-      // Widened a little so that Embree's culling can never drop the hint itself.
-      const auto hit = index_.nearestInBall(q, t, radius, bound * (1.f + 1e-5f) + 1e-7f);
+      const auto hit = index_.nearestInBall(q, t, radius, warmBound(index_.position(hint), q));
       out[i] = hint = hit.found ? hit.index : hint;
     }
   }
@@ -63,16 +65,7 @@ class DelaunaySearch final : public TestVectorSearch {
       const Vec3f q = t + offsets[i];
       std::uint32_t found = walk_.nearest(q, hint);
       if (!inBall(walk_.position(found), t, r2)) {
-        // A tight first bound keeps Embree's search small: the nearest point to q's projection
-        // onto the search sphere is usually inside it and almost as near q as the answer.
-        float bound = (walk_.position(hint) - q).norm();
-        const Vec3f away = q - t;
-        const float length = away.norm();
-        if (length > 0) {
-          const std::uint32_t rim = walk_.nearest(t + away * (0.999f * radius / length), hint);
-          if (inBall(walk_.position(rim), t, r2)) bound = std::min(bound, (walk_.position(rim) - q).norm());
-        }
-        const auto hit = ball_.nearestInBall(q, t, radius, bound * (1.f + 1e-5f) + 1e-7f);
+        const auto hit = ball_.nearestInBall(q, t, radius, warmBound(walk_.position(hint), q));
         found = hit.found ? hit.index : hint;
       }
       out[i] = hint = found;

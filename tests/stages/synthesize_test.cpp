@@ -101,12 +101,8 @@ TEST_F(Synthesize, GroundTruthSurfacesHaveMeshVerticesOnThem) {
   }
 }
 
-TEST_F(Synthesize, CadModeWithoutJitterReproducesTheBoxesExactly) {
-  ASSERT_EQ(run("out", 0, ", scan: false, noise: 0"), kExitOk);
-  const auto truth = nlohmann::json::parse(readFile(dir_ / "out/scenes/scene9000_00/scene9000_00_groundtruth.json"));
-  const Mesh mesh = readPly(dir_ / "out/read/scene9000_00_mesh.ply");
-  // Every vertex lies on the surface of the floor, a wall or a listed object, within float precision
-  // after the round trip through the raw (unaligned) frame.
+// The room's boxes from its ground truth: floor, walls (10 cm thick) and furniture.
+std::vector<std::pair<Vec3d, Vec3d>> roomBoxes(const nlohmann::json& truth) {
   const double w = truth["room"]["width"], d = truth["room"]["depth"], hgt = truth["room"]["height"];
   std::vector<std::pair<Vec3d, Vec3d>> boxes = {{Vec3d(-0.1, -0.1, -0.05), Vec3d(w + 0.1, d + 0.1, 0)},
                                                 {Vec3d(-0.1, -0.1, 0), Vec3d(w + 0.1, 0, hgt)},
@@ -115,31 +111,11 @@ TEST_F(Synthesize, CadModeWithoutJitterReproducesTheBoxesExactly) {
                                                 {Vec3d(w, 0, 0), Vec3d(w + 0.1, d, hgt)}};
   auto vec = [](const nlohmann::json& a) { return Vec3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>()); };
   for (const auto& o : truth["objects"]) boxes.emplace_back(vec(o["min"]), vec(o["max"]));
-  double worst = 0;
-  for (const auto& p : mesh.positions) {
-    double best = 1e9;
-    for (const auto& [lo, hi] : boxes) {
-      const Vec3d q = p.cast<double>();
-      const Vec3d clamped = q.cwiseMax(lo).cwiseMin(hi);
-      const double outside = (q - clamped).norm();
-      const double inside = std::min((q - lo).cwiseAbs().minCoeff(), (hi - q).cwiseAbs().minCoeff());
-      best = std::min(best, outside > 0 ? outside : inside);
-    }
-    worst = std::max(worst, best);
-  }
-  EXPECT_LT(worst, 1e-4);
+  return boxes;
 }
 
-// Distance from p to the nearest surface of the room's boxes (floor, walls, furniture).
-double distanceToBoxes(const nlohmann::json& truth, const Vec3d& q) {
-  const double w = truth["room"]["width"], d = truth["room"]["depth"], hgt = truth["room"]["height"];
-  std::vector<std::pair<Vec3d, Vec3d>> boxes = {{Vec3d(-0.1, -0.1, -0.05), Vec3d(w + 0.1, d + 0.1, 0)},
-                                                {Vec3d(-0.1, -0.1, 0), Vec3d(w + 0.1, 0, hgt)},
-                                                {Vec3d(-0.1, d, 0), Vec3d(w + 0.1, d + 0.1, hgt)},
-                                                {Vec3d(-0.1, 0, 0), Vec3d(0, d, hgt)},
-                                                {Vec3d(w, 0, 0), Vec3d(w + 0.1, d, hgt)}};
-  auto vec = [](const nlohmann::json& a) { return Vec3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>()); };
-  for (const auto& o : truth["objects"]) boxes.emplace_back(vec(o["min"]), vec(o["max"]));
+// Distance from q to the nearest surface of the boxes.
+double distanceToBoxes(const std::vector<std::pair<Vec3d, Vec3d>>& boxes, const Vec3d& q) {
   double best = 1e9;
   for (const auto& [lo, hi] : boxes) {
     const Vec3d clamped = q.cwiseMax(lo).cwiseMin(hi);
@@ -150,13 +126,26 @@ double distanceToBoxes(const nlohmann::json& truth, const Vec3d& q) {
   return best;
 }
 
+TEST_F(Synthesize, CadModeWithoutJitterReproducesTheBoxesExactly) {
+  ASSERT_EQ(run("out", 0, ", scan: false, noise: 0"), kExitOk);
+  const auto truth = nlohmann::json::parse(readFile(dir_ / "out/scenes/scene9000_00/scene9000_00_groundtruth.json"));
+  const Mesh mesh = readPly(dir_ / "out/read/scene9000_00_mesh.ply");
+  // Every vertex lies on the surface of the floor, a wall or a listed object, within float precision
+  // after the round trip through the raw (unaligned) frame.
+  const auto boxes = roomBoxes(truth);
+  double worst = 0;
+  for (const auto& p : mesh.positions) worst = std::max(worst, distanceToBoxes(boxes, p.cast<double>()));
+  EXPECT_LT(worst, 1e-4);
+}
+
 TEST_F(Synthesize, NoiseFreeScanReproducesTheSurfacesWithinMillimetres) {
   ASSERT_EQ(run("out", 0, ", count: 1, depth_noise: false, tsdf_voxel: 0.01"), kExitOk);
   const auto truth = nlohmann::json::parse(readFile(dir_ / "out/scenes/scene9000_00/scene9000_00_groundtruth.json"));
   const Mesh mesh = readPly(dir_ / "out/read/scene9000_00_mesh.ply");
   ASSERT_GT(mesh.positions.size(), 10000u);
   std::vector<double> d;
-  for (const auto& p : mesh.positions) d.push_back(distanceToBoxes(truth, p.cast<double>()));
+  const auto boxes = roomBoxes(truth);
+  for (const auto& p : mesh.positions) d.push_back(distanceToBoxes(boxes, p.cast<double>()));
   std::sort(d.begin(), d.end());
   EXPECT_LT(d[d.size() / 2], 0.002);         // the TSDF's zero crossing lies on the surfaces
   EXPECT_LT(d[d.size() * 95 / 100], 0.006);  // edges and corners are rounded by a voxel or so
@@ -171,9 +160,10 @@ TEST_F(Synthesize, ScansHaveSensorNoiseHolesAndAScanNetDensity) {
   // Tens to hundreds of thousands of vertices, as ScanNet's _vh_clean_2 meshes have.
   EXPECT_GT(noisy.positions.size(), 30000u);
   EXPECT_LT(noisy.positions.size(), 1000000u);
+  const auto boxes = roomBoxes(truth);
   auto rms = [&](const Mesh& m) {
     double sum = 0;
-    for (const auto& p : m.positions) sum += std::pow(distanceToBoxes(truth, p.cast<double>()), 2);
+    for (const auto& p : m.positions) sum += std::pow(distanceToBoxes(boxes, p.cast<double>()), 2);
     return std::sqrt(sum / double(m.positions.size()));
   };
   EXPECT_GT(rms(noisy), 1.5 * rms(clean));  // depth noise survives the fusion as surface roughness
@@ -188,14 +178,15 @@ TEST_F(Synthesize, ScansHaveSensorNoiseHolesAndAScanNetDensity) {
 }
 
 TEST_F(Synthesize, LibraryObjectsAreFurnishedScannedAndListed) {
-  const std::string text = "version: 1\nrun: {output: '" + (dir_ / "lib").string() +
-                           "', seed: 5}\nstages:\n  - tag: objects\n    type: assets.objects\n"
-                           "    options: {library: '" AFF_SOURCE_DIR
-                           "/configs/objects', objects: [mug, bowl, book, sink-with-tap, hanging-rack, stool], source: procedural}\n"
-                           "  - tag: scenes\n    type: synthesize.scenes\n    inputs: [objects]\n"
-                           "    options: {count: 3, room_size: [3, 5], frames: 48, frame_width: 128, "
-                           "tsdf_voxel: 0.01}\n  - tag: read\n    type: readers.scannet\n"
-                           "    options: {voxel_size: 0.01}\n";
+  const std::string text =
+      "version: 1\nrun: {output: '" + (dir_ / "lib").string() +
+      "', seed: 5}\nstages:\n  - tag: objects\n    type: assets.objects\n"
+      "    options: {library: '" AFF_SOURCE_DIR
+      "/configs/objects', objects: [mug, bowl, book, sink-with-tap, hanging-rack, stool], source: procedural}\n"
+      "  - tag: scenes\n    type: synthesize.scenes\n    inputs: [objects]\n"
+      "    options: {count: 3, room_size: [3, 5], frames: 48, frame_width: 128, "
+      "tsdf_voxel: 0.01}\n  - tag: read\n    type: readers.scannet\n"
+      "    options: {voxel_size: 0.01}\n";
   Plan plan = makePlan(parseConfig(text, "t.yaml"), registry_);
   ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
   std::set<std::string> objects, affordances;
