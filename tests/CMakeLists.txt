@@ -12,6 +12,7 @@ add_executable(unit_tests
   spatial/nn_index_test.cpp
   spatial/surface_sampling_test.cpp
   spatial/voxel_downsample_test.cpp
+  spatial/watertight_test.cpp
   engine/config_test.cpp
   engine/options_test.cpp
   engine/runner_test.cpp

@@ -8,6 +8,7 @@
 #include "pipeline/engine/config.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/obj.h"
+#include "pipeline/spatial/watertight.h"
 
 namespace aff {
 namespace fs = std::filesystem;
@@ -209,6 +210,22 @@ Mesh buildReal(const ObjectSpec& spec, const fs::path& cache) {
   toObjectFrame(mesh);
   mesh.colors.assign(mesh.positions.size(), spec.color);
   return mesh;
+}
+
+double repairVoxel(const Vec3d& size, double voxelsAcross) {
+  return std::min(size.norm() / voxelsAcross, size.minCoeff() / 40);
+}
+
+Mesh repairReal(const Mesh& mesh, double voxel) {
+  const Aabb before = boundsOf(mesh);
+  Mesh out = makeWatertight(mesh, {voxel, 0, 0.5});
+  if (out.faces.empty()) throw Error("watertight remeshing left no faces");
+  const Aabb after = boundsOf(out);
+  const Vec3d scale = before.size().cwiseQuotient(after.size());
+  for (auto& p : out.positions) p = (before.min + (p.cast<double>() - after.min).cwiseProduct(scale)).cast<float>();
+  toObjectFrame(out);
+  out.colors.assign(out.positions.size(), mesh.colors.empty() ? Rgba8{200, 200, 200, 255} : mesh.colors.front());
+  return out;
 }
 
 Mesh buildProcedural(const ObjectSpec& spec) {

@@ -61,6 +61,16 @@ Vec3d realSize(const ObjectSpec& spec);
 /// Throws aff::Error naming the file when it is missing or unreadable.
 Mesh buildReal(const ObjectSpec& spec, const std::filesystem::path& cache);
 
+/// The voxel that repairReal() remeshes a model of bounding-box `size` with: its diagonal over
+/// `voxelsAcross`, and at most a 40th of its smallest side, so that the shell's thickness (three
+/// quarters of a voxel on each side) changes no side by more than 4 % before the stretch back.
+double repairVoxel(const Vec3d& size, double voxelsAcross);
+
+/// A watertight, outward-facing version of a real model whose faces are open, non-manifold or
+/// inside-out (makeWatertight at `voxel`), stretched back to the model's bounding box and kept in
+/// the object frame, with the model's colour.
+Mesh repairReal(const Mesh& mesh, double voxel);
+
 /// Moves a mesh into the object frame: bounding box centred on x = y = 0, bottom at z = 0.
 void toObjectFrame(Mesh& mesh);
 

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 StageInfo ObjectLibraryStage::registration() {
   return {"assets.objects", "Builds the object library (query and scene objects) as meshes in the object frame", false,
-          1, [] { return std::make_unique<ObjectLibraryStage>(); }};
+          2, [] { return std::make_unique<ObjectLibraryStage>(); }};
 }
 
 void ObjectLibraryStage::declareOptions(OptionTable& o) {
@@ -34,6 +34,15 @@ void ObjectLibraryStage::declareOptions(OptionTable& o) {
         "the object lists one, procedural otherwise) or auto (real where installed, procedural otherwise).")
       .oneOf({"procedural", "real", "auto"});
   o.add("models", &models_, ".cache/models", "Folder that scripts/fetch-models.sh extracts archived real models into.");
+  o.add("repair", &repair_, true,
+        "Remesh real models whose faces are open, non-manifold or inside-out into a closed, outward-facing surface "
+        "(OpenVDB: the surface thickened by 3/4 voxel, enclosed regions filled, stretched back to the catalogue "
+        "size). Off: such models are used as they are.");
+  o.add("repair_voxels", &repairVoxels_, 250.0,
+        "Resolution of the repair: voxels across the model's bounding-box diagonal (the voxel is also at most a 40th "
+        "of the smallest side).")
+      .atLeast(20)
+      .atMost(2000);
 }
 
 void ObjectLibraryStage::process(StageContext& ctx) {
@@ -70,8 +79,18 @@ void ObjectLibraryStage::process(StageContext& ctx) {
       // (inconsistently oriented, or a bare shell), which cannot stand in for the object, gives way
       // to the procedural model before the licence and the key are chosen.
       Mesh real;
+      std::string repairNote;
       if (useReal) {
         real = buildReal(spec, models_);
+        const MeshMeasures raw = measure(real);
+        if (repair_ && !(raw.closed() && raw.volume > 0)) {
+          const double voxel = repairVoxel(boundsOf(real).size(), repairVoxels_);
+          char note[160];
+          std::snprintf(note, sizeof note, "repaired (%zu open, %zu non-manifold edges, %.3g l) at %.2g mm",
+                        raw.boundaryEdges, raw.nonManifoldEdges, raw.volume * 1000, voxel * 1000);
+          repairNote = note;
+          real = repairReal(real, voxel);
+        }
         const double volume = measure(real).volume;
         if (!(volume > 0)) {
           char litres[32];
@@ -87,7 +106,7 @@ void ObjectLibraryStage::process(StageContext& ctx) {
           name,  joinList(spec.roles), useReal ? "real (" + spec.real->package + ")" : "procedural", dims, licence,
           credit};
       Hasher key = ctx.keyFor(name);
-      key.file(files[i]).text(useReal ? "real" : "procedural");
+      key.file(files[i]).text(useReal ? "real" : "procedural").text(repairNote);
       if (useReal && installed) key.file(realFile);
       const fs::path plyPath = ctx.dir() / (name + ".ply"), jsonPath = ctx.dir() / (name + ".json");
       if (ctx.reuse(name, key.hex())) return;
@@ -121,12 +140,14 @@ void ObjectLibraryStage::process(StageContext& ctx) {
                                       {"area", m.area},
                                       {"volume", m.volume},
                                       {"closed", m.closed()},
+                                      {"repair", repairNote},
                                       {"boundary_edges", m.boundaryEdges}};
       writeFileAtomic(jsonPath, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
       ctx.done(name, key.hex(), {{"mesh", plyPath}, {"summary", jsonPath}});
-      char line[320];
-      std::snprintf(line, sizeof line, "%s: %s, %.3f x %.3f x %.3f m, %.2f l, %s, %s", name.c_str(),
-                    useReal ? "real" : "procedural", size.x(), size.y(), size.z(), m.volume * 1000,
+      char line[480];
+      std::snprintf(line, sizeof line, "%s: %s%s, %.3f x %.3f x %.3f m, %.2f l, %s, %s", name.c_str(),
+                    useReal ? "real" : "procedural", repairNote.empty() ? "" : (", " + repairNote).c_str(), size.x(),
+                    size.y(), size.z(), m.volume * 1000,
                     m.closed() ? "closed" : (std::to_string(m.boundaryEdges) + " open edges").c_str(), licence.c_str());
       info(line);
     });

@@ -1,5 +1,6 @@
 // assets.objects: builds the object library. For every object YAML (configs/objects/) it meshes the
-// procedural model in the object frame and writes `<name>.ply` and `<name>.json` (source, licence,
+// procedural model (or loads the real one, remeshed watertight where its faces are open or
+// inside-out) in the object frame and writes `<name>.ply` and `<name>.json` (source, licence,
 // requested and measured size, area, volume, closedness), then ATTRIBUTION.md for the whole set, and
 // logs one summary line per object.
 #pragma once
@@ -24,6 +25,8 @@ class ObjectLibraryStage : public Stage {
   double sizeTolerance_ = 0.05;       // allowed relative deviation of the built size from `dimensions`
   std::string source_;                // procedural, real or auto
   std::string models_;                // cache of extracted real models
+  bool repair_ = true;                // remesh open or inside-out real models watertight
+  double repairVoxels_ = 250;         // repair voxels across the bounding-box diagonal
 };
 
 }  // namespace aff

@@ -12,6 +12,7 @@
 #include "pipeline/engine/runner.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/obj.h"
+#include "pipeline/io/ply.h"
 #include "stages/assets/csg.h"
 #include "stages/assets/object_library.h"
 #include "stages/builtin.h"
@@ -251,8 +252,8 @@ TEST(RealModels, AutoFallsBackToProceduralAndSaysSo) {
   EXPECT_NE(capture.text().find("/nonexistent/ball.obj: real model of 'ball' is not installed"), std::string::npos);
 }
 
-TEST(RealModels, AModelThatEnclosesNoVolumeGivesWayToTheProceduralOne) {
-  test::TempDir dir;
+// A unit cube whose faces all wind inwards, stretched to 10 cm by its catalogue size.
+void writeInsideOutCube(const test::TempDir& dir) {
   // A unit cube whose faces all wind inwards: closed, but with negative signed volume.
   std::string obj;
   for (int i = 0; i < 8; ++i)
@@ -266,15 +267,47 @@ TEST(RealModels, AModelThatEnclosesNoVolumeGivesWayToTheProceduralOne) {
                   "name: box\nroles: [query]\ndimensions: [0.1, 0.1, 0.1]\nlicence: CC0-1.0\n"
                   "procedural: {shape: {box: {size: [0.1, 0.1, 0.1], center: [0, 0, 0.05]}}}\n"
                   "real: {package: none, path: '" +
-                      (dir / "models/box.obj").string() + "', up: z, size: [0.1, 0.1, 0.1], licence: CC0-1.0}\n");
+                      (dir / "models/box.obj").string() +
+                      "', up: z, size: [0.1, 0.1, 0.1], licence: CC-BY-3.0, creator: someone}\n");
+}
+
+int runObjects(const test::TempDir& dir, const std::string& options) {
   StageRegistry registry;
   registerBuiltinStages(registry);
   const std::string config = "version: 1\nrun: {output: '" + (dir / "out").string() +
                              "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
-                             (dir / "lib").string() + "'}\n";
+                             (dir / "lib").string() + "'" + options + "}\n";
   Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
+  return runPlan(plan, RunOptions{});
+}
+
+TEST(RealModels, AnInsideOutModelIsRemeshedClosedAndOutward) {
+  test::TempDir dir;
+  writeInsideOutCube(dir);
   log::Capture capture;
-  ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
+  ASSERT_EQ(runObjects(dir, ""), kExitOk);
+  EXPECT_NE(capture.text().find("box: real, repaired (0 open, 0 non-manifold edges, -1 l) at 0.69 mm, 0.100 x 0.100 x "
+                                "0.100 m, 1.00 l, closed"),
+            std::string::npos)
+      << capture.text();
+  const auto summary = nlohmann::json::parse(readFile(dir / "out/objects/box.json"));
+  EXPECT_EQ(summary["source"], "real");
+  EXPECT_EQ(summary["licence"], "CC-BY-3.0");
+  EXPECT_TRUE(summary["closed"].get<bool>());
+  // Stretched back to 10 cm: the shell's rounded edges take a little off the full litre.
+  EXPECT_NEAR(summary["volume"].get<double>(), 0.001, 0.00005);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(summary["size"][k].get<double>(), 0.1, 1e-6);
+  const Mesh mesh = readPly(dir / "out/objects/box.ply");
+  const MeshMeasures m = measure(mesh);
+  EXPECT_TRUE(m.closed());
+  EXPECT_GT(m.volume, 0.00095);
+}
+
+TEST(RealModels, AModelThatEnclosesNoVolumeGivesWayToTheProceduralOneWithoutRepair) {
+  test::TempDir dir;
+  writeInsideOutCube(dir);
+  log::Capture capture;
+  ASSERT_EQ(runObjects(dir, ", repair: false"), kExitOk);
   EXPECT_NE(capture.text().find("box: real model " + (dir / "models/box.obj").string() +
                                 " encloses no volume (-1 l); using the procedural model"),
             std::string::npos)
@@ -306,9 +339,17 @@ TEST(RealModels, EveryInstalledModelBuildsAtItsCatalogueSize) {
     // Stretched to the catalogue size, and that size is close to the object's real dimensions.
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(realSize(spec)[k] / spec.dimensions[k], 1.0, 0.25) << spec.name;
     EXPECT_FALSE(spec.real->licence.empty()) << spec.name;
+    // Closed with positive volume, as shipped or once repaired as assets.objects repairs it.
+    const MeshMeasures raw = measure(mesh);
+    const Mesh closed = raw.closed() && raw.volume > 0 ? mesh : repairReal(mesh, repairVoxel(size, 250));
+    const MeshMeasures m = measure(closed);
+    EXPECT_TRUE(m.closed()) << spec.name << ": " << m.boundaryEdges << " open edges";
+    EXPECT_GT(m.volume, 0.0) << spec.name;
+    const Vec3d repairedSize = boundsOf(closed).size();
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(repairedSize[k] / size[k], 1.0, 1e-4) << spec.name;
     ++built;
   }
-  EXPECT_GE(listed, 23);
+  EXPECT_GE(listed, 25);
   if (built == 0) GTEST_SKIP() << listed << " real models listed, none installed (run scripts/fetch-models.sh)";
 }
 
