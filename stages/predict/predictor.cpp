@@ -28,12 +28,12 @@ void kernelOf(const ScoreOptions& o, float w, float& a, float& b) {
 void addKeypoint(PredictorModel& m, const ScoreOptions& o, const Vec3f& provenance, float weight, std::uint32_t slot) {
   float a = 0, b = 0;
   kernelOf(o, weight, a, b);
-  const float length = provenance.norm();
+  const double length2 = double(provenance.squaredNorm());
   m.provenance.push_back(provenance);
-  // A zero provenance vector cannot occur on an IBS (it lies strictly between the objects); guard anyway.
-  m.invLength.push_back(length > 1e-12f ? 1.f / length : 1e12f);
   m.coefficient.push_back(a);
-  m.rate.push_back(b);
+  // D_k^2 = |v - p_k|^2 / |p_k|^2, so the 1 / |p_k|^2 folds into the rate. A zero provenance vector
+  // cannot occur on an IBS (it lies strictly between the objects); guard anyway.
+  m.rate.push_back(float(double(b) / std::max(length2, 1e-24)));
   m.slot.push_back(slot);
   m.normaliser[slot] += a;
 }
@@ -116,12 +116,28 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
   scratch.sums.assign(m.slots, 0.0);
   search.nearest(t, self, m.searchRadius, m.centroids.data(), n, scratch.nearest.data());
   double* sums = scratch.sums.data();
-  for (std::size_t j = 0; j < n; ++j) {
-    const Vec3f v = search.position(scratch.nearest[j]) - (t + m.centroids[j]);
-    for (std::uint32_t k = m.begin[j]; k < m.begin[j + 1]; ++k) {
-      const float D = (v - m.provenance[k]).norm() * m.invLength[k];
-      sums[m.slot[k]] += double(m.coefficient[k] * std::exp(-m.rate[k] * D * D));
+  // In blocks of centroids whose keypoints fit a small buffer: the exponents first, then one
+  // vectorised exp (Eigen's) over the block, then the sums in keypoint order (so any thread count
+  // adds the same terms in the same order).
+  constexpr std::uint32_t kBlock = 2048;
+  scratch.terms.resize(kBlock);
+  float* terms = scratch.terms.data();
+  for (std::size_t j = 0; j < n;) {
+    const std::uint32_t first = m.begin[j];
+    std::uint32_t count = 0;
+    for (; j < n && (count == 0 || m.begin[j + 1] - first <= kBlock); ++j) {
+      const Vec3f v = search.position(scratch.nearest[j]) - (t + m.centroids[j]);
+      if (m.begin[j + 1] - first > scratch.terms.size()) {  // one centroid larger than a block
+        scratch.terms.resize(m.begin[j + 1] - first);
+        terms = scratch.terms.data();
+      }
+      for (std::uint32_t k = m.begin[j]; k < m.begin[j + 1]; ++k)
+        terms[k - first] = -m.rate[k] * squaredDistance(v, m.provenance[k]);
+      count = m.begin[j + 1] - first;
     }
+    Eigen::Map<Eigen::ArrayXf> block(terms, Eigen::Index(count));
+    block = block.exp();
+    for (std::uint32_t i = 0; i < count; ++i) sums[m.slot[first + i]] += double(m.coefficient[first + i] * terms[i]);
   }
   for (std::uint32_t s = 0; s < m.slots; ++s)
     scores[s] = m.normaliser[s] > 0 ? float(std::min(1.0, sums[s] / m.normaliser[s])) : 0.f;

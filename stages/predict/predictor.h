@@ -35,9 +35,8 @@ struct PredictorModel {
   std::vector<std::uint32_t> begin;  // centroids.size() + 1: each centroid's keypoint range
   // Per kept keypoint, in centroid order.
   std::vector<Vec3f> provenance;
-  std::vector<float> invLength;    // 1 / |p_k|
   std::vector<float> coefficient;  // a_k
-  std::vector<float> rate;         // b_k
+  std::vector<float> rate;         // b_k / |p_k|^2: the term is a_k exp(-rate_k |v - p_k|^2)
   std::vector<std::uint32_t> slot;
   std::vector<double> normaliser;  // per slot: sum of a_k (0: the slot can never score)
   float searchRadius = 0;
@@ -54,6 +53,7 @@ PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, f
 struct ScoreScratch {
   std::vector<std::uint32_t> nearest;
   std::vector<double> sums;
+  std::vector<float> terms;  // one block of keypoints' kernel values
 };
 
 /// The score of every slot at test point t (scene point `self`), written to scores[0 .. slots).
