@@ -191,6 +191,53 @@ TEST(Predictor, SingleModeScoresEachPairFromItsOwnKeypoints) {
   for (std::uint32_t s = 0; s < 8; ++s) EXPECT_NEAR(scores[s], ref[s], 1e-5);
 }
 
+// A centroid holding more keypoints than one scoring block (2048), between two small ones: the
+// blocked, vectorised kernel must still give every slot its terms, as a direct sum does.
+TEST(Predictor, CentroidsLargerThanAScoringBlockScoreAsADirectSum) {
+  PredictorModel m;
+  m.slots = 5;
+  m.normaliser.assign(m.slots, 0.0);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-0.2f, 0.2f);
+  const std::uint32_t sizes[] = {3, 5000, 7};
+  for (const std::uint32_t size : sizes) {
+    m.centroids.emplace_back(u(rng), u(rng), u(rng));
+    m.begin.push_back(std::uint32_t(m.provenance.size()));
+    for (std::uint32_t k = 0; k < size; ++k) {
+      const Vec3f p(u(rng), u(rng), u(rng) - 0.25f);
+      const float w = 0.5f + u(rng);
+      m.provenance.push_back(p);
+      m.coefficient.push_back(w);
+      m.rate.push_back(float(1.0 / (2 * 0.16 * (1 + w) * (1 + w)) / p.squaredNorm()));
+      m.slot.push_back(k % m.slots);
+      m.normaliser[k % m.slots] += w;
+    }
+  }
+  m.begin.push_back(std::uint32_t(m.provenance.size()));
+  m.searchRadius = 1;
+  const std::vector<Vec3f> points = clutteredScene(4, 400);
+  const auto search = makeTestVectorSearch(SearchBackend::BruteForce, points);
+  const std::uint32_t self = 123;
+  ScoreScratch scratch;
+  std::vector<float> scores(m.slots);
+  scoreTestPoint(m, *search, points[self], self, scratch, scores.data());
+  std::vector<std::uint32_t> nearest(m.centroids.size());
+  search->nearest(points[self], self, m.searchRadius, m.centroids.data(), m.centroids.size(), nearest.data());
+  std::vector<double> sums(m.slots, 0.0);
+  for (std::size_t j = 0; j < m.centroids.size(); ++j) {
+    const Vec3d v = (points[nearest[j]] - points[self] - m.centroids[j]).cast<double>();
+    for (std::uint32_t k = m.begin[j]; k < m.begin[j + 1]; ++k)
+      sums[m.slot[k]] +=
+          m.coefficient[k] * std::exp(-double(m.rate[k]) * (v - m.provenance[k].cast<double>()).squaredNorm());
+  }
+  double highest = 0;
+  for (std::uint32_t s = 0; s < m.slots; ++s) {
+    EXPECT_NEAR(scores[s], sums[s] / m.normaliser[s], 1e-5) << "slot " << s;
+    highest = std::max(highest, sums[s] / m.normaliser[s]);
+  }
+  EXPECT_GT(highest, 0.01);  // the terms are not all underflowing to zero
+}
+
 // Keypoints on a 1 cm lattice above the reference point with provenance straight down: on a floor
 // sampled on the same lattice every test vector equals its provenance vector (score 1); on a wall
 // the vectors point sideways and nothing reaches the threshold.
