@@ -108,8 +108,8 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
   }
   if (const ConfigEntry* real = root.find("real")) {
     const ConfigNode& r = real->node;
-    const std::vector<std::string> keys = {"package",  "archive", "path",    "up",
-                                           "rotation", "size",    "licence", "creator"};
+    const std::vector<std::string> keys = {"package", "archive", "path",    "up",       "rotation",
+                                           "size",    "licence", "creator", "materials"};
     if (!r.isMap()) {
       diag.error(r.loc, context + ": real: " + r.describe() + " is not a map (allowed: {" + joinList(keys) + "})");
     } else {
@@ -145,6 +145,17 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
           if (!ok)
             diag.error(e.node.loc, context + ": real.rotation: " + e.node.describe() +
                                        " is not allowed (allowed: 9 numbers, a row-major 3x3 rotation)");
+          continue;
+        }
+        if (e.key == "materials") {
+          const auto items = e.node.isSequence() ? e.node.items : std::vector<ConfigNode>{e.node};
+          for (const auto& item : items) {
+            if (item.isScalar() && !item.scalar.empty())
+              m.materials.push_back(item.scalar);
+            else
+              diag.error(item.loc, context + ": real.materials: " + item.describe() +
+                                       " is not allowed (allowed: a list of the OBJ's material names)");
+          }
           continue;
         }
         if (!e.node.isScalar()) {
@@ -198,7 +209,7 @@ Mesh buildReal(const ObjectSpec& spec, const fs::path& cache) {
   if (!fs::is_regular_file(file, ec))
     throw Error(file.string() + ": real model of '" + spec.name + "' is not installed (from package " +
                 (real.package.empty() ? std::string("?") : real.package) + "; run scripts/fetch-models.sh)");
-  Mesh mesh = readObj(file);
+  Mesh mesh = readObj(file, real.materials);
   // Y-up models face +Z; turning them +Z up is a rotation of +90 degrees about X.
   const Eigen::Matrix3d up = real.up == "y" ? rotationFromDegrees(Vec3d(90, 0, 0)) : Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d r = up * real.rotation;

@@ -24,6 +24,7 @@ struct RealModel {
   std::optional<Vec3d> size;  // the catalogue's real size in metres (x, y, z); default: the object's dimensions
   std::string licence;
   std::string creator;
+  std::vector<std::string> materials;  // only the faces of these OBJ materials (one object of a set); empty: all
 };
 
 struct ObjectSpec {

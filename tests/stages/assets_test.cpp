@@ -205,6 +205,44 @@ TEST(RealModels, ObjIsTurnedZUpAndScaledToItsCatalogueSize) {
     if (p.z() > 0.05) EXPECT_NEAR(p.y(), 0.2, 1e-6);
 }
 
+TEST(RealModels, MaterialsSelectOneObjectOfASetAndItsVerticesOnly) {
+  test::TempDir dir;
+  // Two unit squares drawn with different materials, a relative index among them, and a shared vertex list.
+  test::writeText(dir / "set.obj",
+                  "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 5\nv 6 5 5\nv 6 6 5\nv 5 6 5\n"
+                  "usemtl plate\nf 1 2 3 4\nusemtl lid\nf 5 6 7\nf -4 -2 -1\n");
+  const Mesh all = readObj(dir / "set.obj");
+  EXPECT_EQ(all.positions.size(), 8u);
+  EXPECT_EQ(all.faces.size(), 4u);
+  const Mesh lid = readObj(dir / "set.obj", {"lid"});
+  ASSERT_EQ(lid.faces.size(), 2u);
+  ASSERT_EQ(lid.positions.size(), 4u);  // only the lid's vertices
+  const Aabb box = boundsOf(lid);
+  EXPECT_EQ(box.min, Vec3d(5, 5, 5));
+  EXPECT_EQ(box.max, Vec3d(6, 6, 5));
+  EXPECT_EQ(readObj(dir / "set.obj", {"plate", "lid"}).faces.size(), 4u);
+  try {
+    readObj(dir / "set.obj", {"cup"});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "set.obj").string() + ": no faces with material cup (the file's materials: lid, plate)");
+  }
+  test::writeText(dir / "lib/lid.yaml",
+                  "name: lid\nroles: [query]\ndimensions: [1, 1, 0.01]\nlicence: CC0-1.0\n"
+                  "procedural: {shape: {box: {size: [1, 1, 0.01], center: [0, 0, 0.005]}}}\n"
+                  "real: {package: none, path: x.obj, licence: CC0-1.0, materials: [lid, {a: 1}]}\n");
+  try {
+    loadObjectSpec(dir / "lib/lid.yaml");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("lid.yaml:6:71: error: object 'lid': real.materials: {a: 1} is not allowed "
+                                         "(allowed: a list of the OBJ's material names)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(RealModels, MissingOrBrokenModelsAreClearErrors) {
   test::TempDir dir;
   ObjectSpec spec;
@@ -349,7 +387,7 @@ TEST(RealModels, EveryInstalledModelBuildsAtItsCatalogueSize) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(repairedSize[k] / size[k], 1.0, 1e-4) << spec.name;
     ++built;
   }
-  EXPECT_GE(listed, 25);
+  EXPECT_GE(listed, 27);
   if (built == 0) GTEST_SKIP() << listed << " real models listed, none installed (run scripts/fetch-models.sh)";
 }
 
