@@ -75,26 +75,25 @@ void ObjectLibraryStage::process(StageContext& ctx) {
       bool useReal = spec.real && (source_ == "real" || (source_ == "auto" && installed));
       if (source_ == "auto" && spec.real && !installed)
         info(name + ": real model " + realFile.string() + " is not installed; using the procedural model");
-      // Real models are quick to load; load one now, so that one whose faces enclose no volume
-      // (inconsistently oriented, or a bare shell), which cannot stand in for the object, gives way
-      // to the procedural model before the licence and the key are chosen.
+      // Real models are quick to load and measure; do it now, so that one whose faces enclose no
+      // volume (inconsistently oriented, or a bare shell) and is not to be repaired gives way to the
+      // procedural model before the licence and the key are chosen. The repair itself waits until
+      // the item is known to be out of date.
       Mesh real;
       std::string repairNote;
+      double repairAt = 0;
       if (useReal) {
         real = buildReal(spec, models_);
         const MeshMeasures raw = measure(real);
         if (repair_ && !(raw.closed() && raw.volume > 0)) {
-          const double voxel = repairVoxel(boundsOf(real).size(), repairVoxels_);
+          repairAt = repairVoxel(boundsOf(real).size(), repairVoxels_);
           char note[160];
           std::snprintf(note, sizeof note, "repaired (%zu open, %zu non-manifold edges, %.3g l) at %.2g mm",
-                        raw.boundaryEdges, raw.nonManifoldEdges, raw.volume * 1000, voxel * 1000);
+                        raw.boundaryEdges, raw.nonManifoldEdges, raw.volume * 1000, repairAt * 1000);
           repairNote = note;
-          real = repairReal(real, voxel);
-        }
-        const double volume = measure(real).volume;
-        if (!(volume > 0)) {
+        } else if (!(raw.volume > 0)) {
           char litres[32];
-          std::snprintf(litres, sizeof litres, "%.3g", volume * 1000);
+          std::snprintf(litres, sizeof litres, "%.3g", raw.volume * 1000);
           warn(name + ": real model " + realFile.string() + " encloses no volume (" + litres +
                " l); using the procedural model");
           useReal = false;
@@ -110,6 +109,14 @@ void ObjectLibraryStage::process(StageContext& ctx) {
       if (useReal && installed) key.file(realFile);
       const fs::path plyPath = ctx.dir() / (name + ".ply"), jsonPath = ctx.dir() / (name + ".json");
       if (ctx.reuse(name, key.hex())) return;
+      if (repairAt > 0) {
+        real = repairReal(real, repairAt);
+        // The remeshed surface is closed and faces outwards by construction; a model too thin for
+        // the voxel could still come back empty.
+        if (!(measure(real).volume > 0))
+          throw Error(realFile.string() + ": the watertight repair of the real model of '" + name +
+                      "' left no volume; use source: procedural");
+      }
       const Mesh mesh = useReal ? std::move(real) : buildProcedural(spec);
       const MeshMeasures m = measure(mesh);
       const Vec3d size = boundsOf(mesh).size();
