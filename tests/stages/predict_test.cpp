@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "pipeline/engine/log.h"
 #include "pipeline/engine/runner.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/vdb_store.h"
@@ -431,6 +432,31 @@ TEST_F(PredictStageTest, ConfigErrorsNameTheOption) {
   EXPECT_NE(errors(bad).find("'agglomerated' needs exactly one agglomerate.descriptors input (got 0)"),
             std::string::npos)
       << errors(bad);
+}
+
+TEST_F(PredictStageTest, MoreTestPointsThanTheSceneHasAndNoMatchesAreWarnings) {
+  std::string text = config("w");
+  const std::string options = "test_points: 40, threshold: 0.3";
+  text.replace(text.find(options), options.size(), "test_points: 100000000, threshold: 1");
+  Plan plan = makePlan(parseConfig(text, "t.yaml"), registry_);
+  log::Capture capture;
+  ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "w/predict/scene9000_00.json"));
+  const std::size_t points = summary["scene_points"].get<std::size_t>();
+  EXPECT_GT(points, 1000u);
+  EXPECT_EQ(summary["test_points"].get<std::size_t>(), points);  // every point is a test point
+  EXPECT_EQ(summary["matches"].get<std::size_t>(), 0u);
+  const std::string csv = readFile(dir_ / "w/predict/scene9000_00.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1);  // the header only
+  const std::string n = std::to_string(points);
+  EXPECT_NE(capture.text().find("scene9000_00: test_points 100000000 exceeds the scene's " + n +
+                                " points; using every point"),
+            std::string::npos)
+      << capture.text();
+  EXPECT_NE(
+      capture.text().find("scene9000_00: no (pair, orientation) scored at or above the threshold 1.00 at any of " + n +
+                          " test points"),
+      std::string::npos);
 }
 
 TEST_F(PredictStageTest, MissingCellSizeAndForeignDescriptorsAreClearErrors) {
