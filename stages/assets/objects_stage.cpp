@@ -65,9 +65,6 @@ void ObjectLibraryStage::process(StageContext& ctx) {
     const std::string name = files[i].stem().string();
     ctx.guard(name, [&] {
       const ObjectSpec spec = loadObjectSpec(files[i]);
-      char dims[96];
-      std::snprintf(dims, sizeof dims, "%.3f x %.3f x %.3f", spec.dimensions.x(), spec.dimensions.y(),
-                    spec.dimensions.z());
       // Which model: the real one where asked for and available, the procedural one otherwise.
       const fs::path realFile = spec.real ? realModelFile(*spec.real, models_) : fs::path();
       std::error_code ec;
@@ -101,9 +98,18 @@ void ObjectLibraryStage::process(StageContext& ctx) {
       }
       const std::string licence = useReal ? spec.real->licence : spec.licence;
       const std::string credit = useReal ? spec.real->creator : spec.attribution;
-      rows[i] = {
-          name,  joinList(spec.roles), useReal ? "real (" + spec.real->package + ")" : "procedural", dims, licence,
-          credit};
+      // The size the model is built at: the catalogue's for a real model.
+      const Vec3d built = useReal ? realSize(spec) : spec.dimensions;
+      char dims[96];
+      std::snprintf(dims, sizeof dims, "%.3f x %.3f x %.3f", built.x(), built.y(), built.z());
+      char voxelText[48] = "";
+      if (repairAt > 0) std::snprintf(voxelText, sizeof voxelText, ", remeshed watertight at %.2g mm", repairAt * 1000);
+      rows[i] = {name,
+                 joinList(spec.roles),
+                 useReal ? "real (" + spec.real->package + ")" + voxelText : "procedural",
+                 dims,
+                 licence,
+                 credit};
       Hasher key = ctx.keyFor(name);
       key.file(files[i]).text(useReal ? "real" : "procedural").text(repairNote);
       if (useReal && installed) key.file(realFile);

@@ -335,6 +335,12 @@ TEST(RealModels, AnInsideOutModelIsRemeshedClosedAndOutward) {
   // Stretched back to 10 cm: the shell's rounded edges take a little off the full litre.
   EXPECT_NEAR(summary["volume"].get<double>(), 0.001, 0.00005);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(summary["size"][k].get<double>(), 0.1, 1e-6);
+  EXPECT_NE(
+      readFile(dir / "out/objects/ATTRIBUTION.md")
+          .find("| box | query | real (none), remeshed watertight at 0.69 mm | 0.100 x 0.100 x 0.100 | CC-BY-3.0 | "
+                "someone |"),
+      std::string::npos)
+      << readFile(dir / "out/objects/ATTRIBUTION.md");
   const Mesh mesh = readPly(dir / "out/objects/box.ply");
   const MeshMeasures m = measure(mesh);
   EXPECT_TRUE(m.closed());
