@@ -4,13 +4,13 @@
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <openvdb/tools/SignedFloodFill.h>
-#include <openvdb/tools/VolumeToMesh.h>
 
 #include <cmath>
 #include <sstream>
 
 #include "pipeline/core/error.h"
 #include "pipeline/io/vdb_store.h"
+#include "pipeline/spatial/vdb_mesh.h"
 
 namespace aff {
 
@@ -39,17 +39,13 @@ Mesh makeWatertight(const Mesh& mesh, const WatertightOptions& options) {
                 " m; use a larger voxel");
   initializeVdb();
 
-  std::vector<openvdb::Vec3s> points;
-  points.reserve(mesh.positions.size());
-  for (const auto& p : mesh.positions) points.emplace_back(p.x(), p.y(), p.z());
-  std::vector<openvdb::Vec3I> triangles;
-  triangles.reserve(mesh.faces.size());
-  for (const auto& f : mesh.faces) triangles.emplace_back(f[0], f[1], f[2]);
+  const VdbMesh input = toVdbMesh(mesh);
   const auto xform = openvdb::math::Transform::createLinearTransform(h);
   // The band must reach past the shell on both sides, so that the shell's surface is interpolated
   // from exact distances and the flood fill sees a closed band.
   const float band = float(std::ceil(t / h) + 3);
-  auto shell = openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(*xform, points, triangles, {}, band);
+  auto shell =
+      openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(*xform, input.points, input.triangles, {}, band);
 
   // The shell {u < t} as a level set: negative inside the thickened surface.
   const float offset = float(t);
@@ -65,20 +61,7 @@ Mesh makeWatertight(const Mesh& mesh, const WatertightOptions& options) {
     if (*it > 0 && enclosed->tree().isValueOn(it.getCoord())) it.setValue(-*it);
   openvdb::tools::signedFloodFill(shell->tree());
 
-  std::vector<openvdb::Vec3s> outPoints;
-  std::vector<openvdb::Vec3I> outTriangles;
-  std::vector<openvdb::Vec4I> outQuads;
-  openvdb::tools::volumeToMesh(*shell, outPoints, outTriangles, outQuads, 0.0, options.adaptivity);
-  Mesh out;
-  out.positions.reserve(outPoints.size());
-  for (const auto& p : outPoints) out.positions.emplace_back(p.x(), p.y(), p.z());
-  out.faces.reserve(outTriangles.size() + 2 * outQuads.size());
-  // volumeToMesh winds faces clockwise seen from outside; reverse them for outward normals.
-  for (const auto& f : outTriangles) out.faces.push_back({f[2], f[1], f[0]});
-  for (const auto& q : outQuads) {
-    out.faces.push_back({q[2], q[1], q[0]});
-    out.faces.push_back({q[3], q[2], q[0]});
-  }
+  Mesh out = levelSetToMesh(*shell, options.adaptivity);
   if (!mesh.colors.empty()) out.colors.assign(out.positions.size(), mesh.colors.front());
   return out;
 }

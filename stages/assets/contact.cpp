@@ -9,6 +9,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/io/vdb_store.h"
+#include "pipeline/spatial/vdb_mesh.h"
 
 namespace aff {
 
@@ -21,14 +22,10 @@ SceneSdf::SceneSdf(const Mesh& mesh, double voxel, double reach)
   const double halfWidth = std::max(4.0, std::ceil(reach / voxel) + 1.0);
   band_ = voxel * halfWidth;
   initializeVdb();
-  std::vector<openvdb::Vec3s> points;
-  points.reserve(mesh.positions.size());
-  for (const auto& p : mesh.positions) points.emplace_back(p.x(), p.y(), p.z());
-  std::vector<openvdb::Vec3I> triangles;
-  triangles.reserve(mesh.faces.size());
-  for (const auto& f : mesh.faces) triangles.emplace_back(f[0], f[1], f[2]);
+  const VdbMesh input = toVdbMesh(mesh);
   const auto xform = openvdb::math::Transform::createLinearTransform(voxel);
-  grid_->grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*xform, points, triangles, float(halfWidth));
+  grid_->grid =
+      openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*xform, input.points, input.triangles, float(halfWidth));
 }
 
 SceneSdf::~SceneSdf() = default;

@@ -3,7 +3,6 @@
 // the zero crossing. Kept apart from csg.cpp because OpenVDB's headers are slow to compile.
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/SignedFloodFill.h>
-#include <openvdb/tools/VolumeToMesh.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -11,6 +10,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/io/vdb_store.h"
+#include "pipeline/spatial/vdb_mesh.h"
 #include "stages/assets/csg.h"
 
 namespace aff {
@@ -61,21 +61,7 @@ Mesh meshCsg(const CsgNode& solid, double voxel) {
       }
   if (inside == 0) throw Error("the CSG solid is empty at a voxel size of " + std::to_string(voxel) + " m");
   openvdb::tools::signedFloodFill(grid->tree());
-
-  std::vector<openvdb::Vec3s> points;
-  std::vector<openvdb::Vec3I> triangles;
-  std::vector<openvdb::Vec4I> quads;
-  openvdb::tools::volumeToMesh(*grid, points, triangles, quads, 0.0, 0.0);
-  Mesh mesh;
-  mesh.positions.reserve(points.size());
-  for (const auto& p : points) mesh.positions.emplace_back(p.x(), p.y(), p.z());
-  // volumeToMesh winds faces clockwise seen from outside; reverse them for outward normals.
-  for (const auto& t : triangles) mesh.faces.push_back({t[2], t[1], t[0]});
-  for (const auto& q : quads) {
-    mesh.faces.push_back({q[2], q[1], q[0]});
-    mesh.faces.push_back({q[3], q[2], q[0]});
-  }
-  return mesh;
+  return levelSetToMesh(*grid, 0.0);
 }
 
 }  // namespace aff

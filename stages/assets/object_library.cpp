@@ -234,8 +234,7 @@ Mesh repairReal(const Mesh& mesh, double voxel) {
   const Aabb after = boundsOf(out);
   const Vec3d scale = before.size().cwiseQuotient(after.size());
   for (auto& p : out.positions) p = (before.min + (p.cast<double>() - after.min).cwiseProduct(scale)).cast<float>();
-  toObjectFrame(out);
-  out.colors.assign(out.positions.size(), mesh.colors.empty() ? Rgba8{200, 200, 200, 255} : mesh.colors.front());
+  toObjectFrame(out);  // makeWatertight has given every vertex the model's colour
   return out;
 }
 
