@@ -104,7 +104,8 @@ void PredictStage::declareOptions(OptionTable& o) {
       .oneOf({"delaunay", "embree", "brute_force", "kdtree"});
   o.add("write_all_scores", &writeAllScores_, false,
         "Write every (test point, pair, orientation) score to the CSV, not only those at or above the threshold "
-        "(for ROC curves; large).");
+        "(for ROC curves; large, and about 2.5x slower: without it, a pair and orientation is abandoned at a test "
+        "point as soon as it cannot reach the threshold, and centroids no live one needs are not searched).");
   o.add("scenes", &scenes_, {}, "Scene names or shell globs; empty: every scene of the input.").selectsItems();
 }
 
@@ -236,6 +237,9 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
   // scores[test point][slot]; each test point is scored on its own, so any thread count and any
   // split give the same numbers.
   std::vector<float> scores(tests.size() * model.slots, 0.f);
+  // Only the scores at or above the threshold are written, unless all are asked for: the others
+  // may be abandoned as soon as they cannot reach it.
+  const float prune = writeAllScores_ ? 0.f : float(threshold_);
   tbb::enumerable_thread_specific<ScoreScratch> scratch;
   std::vector<double> secondsPerModel;
   Progress progress("[" + tag() + "] " + scene + " test points", tests.size() * model.models.size());
@@ -247,7 +251,7 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
         tbb::blocked_range<std::size_t>(0, tests.size(), 4), [&](const tbb::blocked_range<std::size_t>& r) {
           ScoreScratch& s = scratch.local();
           for (std::size_t i = r.begin(); i != r.end(); ++i)
-            scoreTestPoint(pm, *search, points[tests[i]], tests[i], s, scores.data() + i * model.slots + offset);
+            scoreTestPoint(pm, *search, points[tests[i]], tests[i], s, scores.data() + i * model.slots + offset, prune);
           progress.advance(r.size());
         });
     secondsPerModel.push_back(std::chrono::duration<double>(Clock::now() - start).count());

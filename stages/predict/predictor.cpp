@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -25,6 +26,12 @@ void kernelOf(const ScoreOptions& o, float w, float& a, float& b) {
   }
 }
 
+float coefficientOf(const ScoreOptions& o, float w) {
+  float a = 0, b = 0;
+  kernelOf(o, w, a, b);
+  return a;
+}
+
 void addKeypoint(PredictorModel& m, const ScoreOptions& o, const Vec3f& provenance, float weight, std::uint32_t slot) {
   float a = 0, b = 0;
   kernelOf(o, weight, a, b);
@@ -36,6 +43,7 @@ void addKeypoint(PredictorModel& m, const ScoreOptions& o, const Vec3f& provenan
   m.rate.push_back(float(double(b) / std::max(length2, 1e-24)));
   m.slot.push_back(slot);
   m.normaliser[slot] += a;
+  m.through.push_back(m.normaliser[slot]);
 }
 
 void assignSlots(PredictorModel& m) {
@@ -48,18 +56,29 @@ void assignSlots(PredictorModel& m) {
   m.normaliser.assign(m.slots, 0.0);
 }
 
-// The centroids in Morton order of their cells: consecutive queries are then neighbours in space,
-// which is what the searches' warm starts need (the file's x-then-y-then-z order jumps ~10 cm).
-std::vector<std::uint32_t> spatialOrder(const Agglomerated& grid) {
-  std::vector<std::uint64_t> code(grid.centroids.size());
-  for (std::size_t i = 0; i < code.size(); ++i) {
-    const Vec3f cell = (grid.centroids[i].position - grid.origin) / float(grid.cellSize);
-    auto axis = [&](int a) { return std::uint32_t(std::clamp(cell[a], 0.f, 2097151.f)); };
+// The order the centroids are scored in (see predictor.h): tiers by the share of their slots' mass
+// they carry, largest first, each tier in Morton order of the centroids' cells (consecutive queries
+// are then neighbours in space, which the searches' warm starts need).
+std::vector<std::uint32_t> scoringOrder(const std::vector<Vec3f>& positions, const std::vector<double>& share,
+                                        float cell) {
+  const std::size_t n = positions.size();
+  Vec3f lo = Vec3f::Constant(std::numeric_limits<float>::max());
+  for (const auto& p : positions) lo = lo.cwiseMin(p);
+  std::vector<std::uint64_t> code(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3f c = (positions[i] - lo) / cell;
+    auto axis = [&](int a) { return std::uint32_t(std::clamp(c[a], 0.f, 2097151.f)); };
     code[i] = mortonCode(axis(0), axis(1), axis(2));
   }
-  std::vector<std::uint32_t> order(code.size());
+  std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return code[a] < code[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return share[a] > share[b]; });
+  // Measured on the benchmark room (85 pairs, 1 cm, threshold 0.7): 22 % of the centroids are searched
+  // with these tiers, 21 % with a full sort by share (but no locality), 32 % in Morton order alone.
+  const std::size_t bounds[] = {0, n / 20, n * 3 / 20, n};
+  for (int t = 0; t < 3; ++t)
+    std::stable_sort(order.begin() + std::ptrdiff_t(bounds[t]), order.begin() + std::ptrdiff_t(bounds[t + 1]),
+                     [&](std::uint32_t a, std::uint32_t b) { return code[a] < code[b]; });
   return order;
 }
 
@@ -76,15 +95,27 @@ PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreO
   PredictorModel m;
   m.pairs = d.pairs;
   assignSlots(m);
+  auto slotOf = [&](const KeptKeypoint& k) { return m.slotOffset[k.pair] + k.orientation; };
+  for (const KeptKeypoint& k : d.grid.kept) m.normaliser[slotOf(k)] += coefficientOf(options, k.weight);
+  std::vector<Vec3f> positions;
+  std::vector<double> share;
+  for (const Centroid& c : d.grid.centroids) {
+    positions.push_back(c.position);
+    double s = 0;
+    for (std::uint32_t i = c.first; i < c.first + c.count; ++i)
+      s += coefficientOf(options, d.grid.kept[i].weight) / std::max(m.normaliser[slotOf(d.grid.kept[i])], 1e-300);
+    share.push_back(s);
+  }
+  m.normaliser.assign(m.slots, 0.0);
   m.centroids.reserve(d.grid.centroids.size());
   m.begin.reserve(d.grid.centroids.size() + 1);
-  for (const std::uint32_t i : spatialOrder(d.grid)) {
+  for (const std::uint32_t i : scoringOrder(positions, share, float(d.grid.cellSize))) {
     const Centroid& c = d.grid.centroids[i];
     m.centroids.push_back(c.position);
     m.begin.push_back(std::uint32_t(m.provenance.size()));
     for (std::uint32_t i = c.first; i < c.first + c.count; ++i) {
       const KeptKeypoint& k = d.grid.kept[i];
-      addKeypoint(m, options, k.provenance, k.weight, m.slotOffset[k.pair] + k.orientation);
+      addKeypoint(m, options, k.provenance, k.weight, slotOf(k));
     }
   }
   m.begin.push_back(std::uint32_t(m.provenance.size()));
@@ -98,11 +129,21 @@ PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, f
   m.pairs = {pairInfoOf(d)};
   assignSlots(m);
   const std::uint32_t per = std::max<std::uint32_t>(d.perOrientation, 1);
+  auto slotOf = [&](std::size_t k) { return std::min<std::uint32_t>(std::uint32_t(k / per), m.slots - 1); };
+  for (std::size_t k = 0; k < d.keypoints.size(); ++k)
+    m.normaliser[slotOf(k)] += coefficientOf(options, d.keypoints[k].weight);
+  std::vector<Vec3f> positions;
+  std::vector<double> share;
   for (std::size_t k = 0; k < d.keypoints.size(); ++k) {
+    positions.push_back(d.keypoints[k].position);
+    share.push_back(coefficientOf(options, d.keypoints[k].weight) / std::max(m.normaliser[slotOf(k)], 1e-300));
+  }
+  m.normaliser.assign(m.slots, 0.0);
+  for (const std::uint32_t k : scoringOrder(positions, share, 0.01f)) {
     const Keypoint& kp = d.keypoints[k];
     m.centroids.push_back(kp.position);
     m.begin.push_back(std::uint32_t(m.provenance.size()));
-    addKeypoint(m, options, kp.provenance, kp.weight, std::min<std::uint32_t>(std::uint32_t(k / per), m.slots - 1));
+    addKeypoint(m, options, kp.provenance, kp.weight, slotOf(k));
   }
   m.begin.push_back(std::uint32_t(m.provenance.size()));
   m.searchRadius = searchRadius > 0 ? searchRadius : float(options.radiusScale) * largestDiagonal(m.pairs);
@@ -110,37 +151,77 @@ PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, f
 }
 
 void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, const Vec3f& t, std::uint32_t self,
-                    ScoreScratch& scratch, float* scores) {
+                    ScoreScratch& scratch, float* scores, float threshold) {
   const std::size_t n = m.centroids.size();
-  scratch.nearest.resize(n);
+  const bool prune = threshold > 0;
   scratch.sums.assign(m.slots, 0.0);
-  search.nearest(t, self, m.searchRadius, m.centroids.data(), n, scratch.nearest.data());
   double* sums = scratch.sums.data();
-  // In blocks of centroids whose keypoints fit a small buffer: the exponents first, then one
-  // vectorised exp (Eigen's) over the block, then the sums in keypoint order (so any thread count
-  // adds the same terms in the same order).
-  constexpr std::uint32_t kBlock = 2048;
-  scratch.terms.resize(kBlock);
-  float* terms = scratch.terms.data();
+  const double* allowed = nullptr;
+  double* seen = nullptr;
+  if (prune) {
+    // A slot is abandoned once its deficit exceeds (1 - threshold) of its normaliser. The 1e-6
+    // keeps that decision safe from the rounding of the sums: an abandoned slot's score, rounded
+    // to float, is below the threshold for certain. Slots that can never score start abandoned.
+    scratch.allowed.resize(m.slots);
+    for (std::uint32_t s = 0; s < m.slots; ++s)
+      scratch.allowed[s] = m.normaliser[s] > 0 ? m.normaliser[s] * (1.0 - double(threshold) * (1.0 - 1e-6)) : -1.0;
+    allowed = scratch.allowed.data();
+    scratch.seen.assign(m.slots, 0.0);
+    seen = scratch.seen.data();
+  }
+  auto live = [&](std::size_t j) {
+    for (std::uint32_t k = m.begin[j]; k < m.begin[j + 1]; ++k)
+      if (seen[m.slot[k]] - sums[m.slot[k]] <= allowed[m.slot[k]]) return true;
+    return false;
+  };
+  // In batches of up to kBatch centroids (or one larger centroid): the live ones are searched
+  // together, their exponents written to one buffer, one vectorised exp (Eigen's) taken over it,
+  // and the sums added in keypoint order, so any thread count adds the same terms in the same order.
+  // The buffer is aligned and padded to whole vectors so that every term takes Eigen's vector path:
+  // a term's bits then do not depend on where in a batch it falls.
+  constexpr std::uint32_t kBatch = 256, kBlock = 2048, kPad = 16;
+  std::uint32_t start = self;
   for (std::size_t j = 0; j < n;) {
-    const std::uint32_t first = m.begin[j];
+    scratch.active.clear();
+    scratch.offsets.clear();
     std::uint32_t count = 0;
-    for (; j < n && (count == 0 || m.begin[j + 1] - first <= kBlock); ++j) {
-      const Vec3f v = search.position(scratch.nearest[j]) - (t + m.centroids[j]);
-      if (m.begin[j + 1] - first > scratch.terms.size()) {  // one centroid larger than a block
-        scratch.terms.resize(m.begin[j + 1] - first);
-        terms = scratch.terms.data();
+    for (const std::size_t end = std::min(n, j + kBatch);
+         j < end && (count == 0 || count + m.begin[j + 1] - m.begin[j] <= kBlock); ++j)
+      if (!prune || live(j)) {
+        scratch.active.push_back(std::uint32_t(j));
+        scratch.offsets.push_back(m.centroids[j]);
+        count += m.begin[j + 1] - m.begin[j];
       }
-      for (std::uint32_t k = m.begin[j]; k < m.begin[j + 1]; ++k)
-        terms[k - first] = -m.rate[k] * squaredDistance(v, m.provenance[k]);
-      count = m.begin[j + 1] - first;
+    const std::size_t batch = scratch.active.size();
+    if (batch == 0) continue;
+    scratch.nearest.resize(batch);
+    search.nearest(t, start, m.searchRadius, scratch.offsets.data(), batch, scratch.nearest.data());
+    start = scratch.nearest[batch - 1];
+    const std::uint32_t padded = (count + kPad - 1) / kPad * kPad;
+    scratch.terms.resize(std::max<std::size_t>(scratch.terms.size(), padded));
+    float* terms = scratch.terms.data();
+    float* out = terms;
+    for (std::size_t a = 0; a < batch; ++a) {
+      const std::uint32_t c = scratch.active[a];
+      const Vec3f v = search.position(scratch.nearest[a]) - (t + m.centroids[c]);
+      for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k)
+        *out++ = -m.rate[k] * squaredDistance(v, m.provenance[k]);
     }
-    Eigen::Map<Eigen::ArrayXf> block(terms, Eigen::Index(count));
+    std::fill(out, terms + padded, 0.f);
+    Eigen::Map<Eigen::ArrayXf, Eigen::AlignedMax> block(terms, Eigen::Index(padded));
     block = block.exp();
-    for (std::uint32_t i = 0; i < count; ++i) sums[m.slot[first + i]] += double(m.coefficient[first + i] * terms[i]);
+    const float* term = terms;
+    for (std::size_t a = 0; a < batch; ++a) {
+      const std::uint32_t c = scratch.active[a];
+      for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k) sums[m.slot[k]] += double(m.coefficient[k] * *term++);
+      if (prune)
+        for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k) seen[m.slot[k]] = m.through[k];
+    }
   }
   for (std::uint32_t s = 0; s < m.slots; ++s)
-    scores[s] = m.normaliser[s] > 0 ? float(std::min(1.0, sums[s] / m.normaliser[s])) : 0.f;
+    scores[s] = prune && m.normaliser[s] - sums[s] > allowed[s] ? -1.f
+                : m.normaliser[s] > 0                           ? float(std::min(1.0, sums[s] / m.normaliser[s]))
+                                                                : 0.f;
 }
 
 Mat4d predictedPose(const AgglomeratedPair& pair, int orientation, const Vec3f& t) {

@@ -7,8 +7,19 @@
 // The authors' kernel: a_k = w_k, b_k = 1 / (2 sigma_k^2), sigma_k = 0.4 (1 + w_k).
 // The paper's printed Eq. 3: sigma_k = max(w_k, min_sigma), a_k = w_k / (sqrt(2 pi) sigma_k), so each
 // term is the Gaussian density and the score is that sum over its largest possible value.
+//
+// With a threshold, slots are abandoned as soon as they cannot reach it: every term is at most a_k,
+// so once a slot's deficit sum_k (a_k - term_k) over the keypoints seen exceeds (1 - threshold) of
+// its normaliser, no remaining keypoint can lift it back, and a centroid whose slots are all
+// abandoned is not searched at all. A slot still alive has seen all its keypoints so far, so its
+// deficit is the static sum of a_k through its last keypoint scored less its running sum: the
+// sums are all that is accumulated. The centroids are ordered so that this happens early: the 5 %
+// carrying the largest share of their slots' mass first, then the next 10 %, then the rest, each
+// tier in Morton order for the searches' warm starts. Scores that reach the threshold are the same
+// bits as without it: the surviving slots see every one of their terms, in the same order.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
@@ -38,6 +49,7 @@ struct PredictorModel {
   std::vector<float> coefficient;  // a_k
   std::vector<float> rate;         // b_k / |p_k|^2: the term is a_k exp(-rate_k |v - p_k|^2)
   std::vector<std::uint32_t> slot;
+  std::vector<double> through;     // sum of a_j over the keypoints j <= k of the same slot
   std::vector<double> normaliser;  // per slot: sum of a_k (0: the slot can never score)
   float searchRadius = 0;
   std::size_t keypoints() const { return provenance.size(); }
@@ -51,14 +63,18 @@ PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, f
 
 /// Reusable per-thread buffers for scoreTestPoint.
 struct ScoreScratch {
+  std::vector<std::uint32_t> active;  // one batch's centroids still worth searching
+  std::vector<Vec3f> offsets;         // and their positions
   std::vector<std::uint32_t> nearest;
-  std::vector<double> sums;
-  std::vector<float> terms;  // one block of keypoints' kernel values
+  std::vector<double> sums, seen, allowed;                    // per slot
+  std::vector<float, Eigen::aligned_allocator<float>> terms;  // one batch's kernel values
 };
 
 /// The score of every slot at test point t (scene point `self`), written to scores[0 .. slots).
+/// threshold > 0: slots that provably score below it are abandoned and get -1; the others get their
+/// exact scores. threshold = 0: every slot's score.
 void scoreTestPoint(const PredictorModel& model, const TestVectorSearch& search, const Vec3f& t, std::uint32_t self,
-                    ScoreScratch& scratch, float* scores);
+                    ScoreScratch& scratch, float* scores, float threshold = 0);
 
 /// The query object's pose for a match of `pair` in orientation `o` at test point t:
 /// Translate(t) * RotZ(2 pi o / orientations) * Translate(-r) * T_train.

@@ -3,6 +3,7 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -33,11 +34,11 @@ class EmbreeSearch final : public TestVectorSearch {
  public:
   explicit EmbreeSearch(const std::vector<Vec3f>& points) : index_(points) {}
 
-  void nearest(const Vec3f& t, std::uint32_t self, float radius, const Vec3f* offsets, std::size_t n,
+  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
                std::uint32_t* out) const override {
     // Consecutive centroids are neighbours on the agglomeration grid, so the previous answer, which
     // is in the ball, bounds this one's distance tightly: the BVH walk stays local.
-    std::uint32_t hint = self;
+    std::uint32_t hint = start;
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3f q = t + offsets[i];
       const auto hit = index_.nearestInBall(q, t, radius, warmBound(index_.position(hint), q));
@@ -57,10 +58,10 @@ class DelaunaySearch final : public TestVectorSearch {
  public:
   explicit DelaunaySearch(const std::vector<Vec3f>& points) : walk_(points), ball_(points, 8) {}
 
-  void nearest(const Vec3f& t, std::uint32_t self, float radius, const Vec3f* offsets, std::size_t n,
+  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
                std::uint32_t* out) const override {
     const float r2 = radius * radius;
-    std::uint32_t hint = self;
+    std::uint32_t hint = start;
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3f q = t + offsets[i];
       std::uint32_t found = walk_.nearest(q, hint);
@@ -125,38 +126,62 @@ using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<
 class KdTreeSearch final : public TestVectorSearch {
  public:
   explicit KdTreeSearch(const std::vector<Vec3f>& points)
-      : points_(points), cloud_{&points_, nullptr}, tree_(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
+      : points_(points),
+        cloud_{&points_, nullptr},
+        tree_(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(16)),
+        id_(++instances_) {}
 
   void nearest(const Vec3f& t, std::uint32_t, float radius, const Vec3f* offsets, std::size_t n,
                std::uint32_t* out) const override {
-    std::vector<std::pair<std::uint32_t, float>> found;
-    nanoflann::SearchParams params;
-    params.sorted = false;
-    // nanoflann's radius test is strict; widen it and apply the project's inclusive test.
-    const float r2 = radius * radius;
-    tree_.radiusSearch(t.data(), std::nextafter(r2, std::numeric_limits<float>::infinity()), found, params);
-    std::vector<std::uint32_t> ball;
-    ball.reserve(found.size());
-    for (const auto& f : found)
-      if (inBall(points_[f.first], t, r2)) ball.push_back(f.first);
-    std::sort(ball.begin(), ball.end());
-    const Cloud local{&points_, &ball};
-    KdTree tree(3, local, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    const Region& region = regionOf(t, radius);
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3f q = t + offsets[i];
       std::uint32_t index = 0;
       float d2 = 0;
-      tree.knnSearch(q.data(), 1, &index, &d2);
-      out[i] = ball[index];
+      region.tree->knnSearch(q.data(), 1, &index, &d2);
+      out[i] = region.ball[index];
     }
   }
   std::size_t size() const override { return points_.size(); }
   const Vec3f& position(std::size_t i) const override { return points_[i]; }
 
  private:
+  struct Region {
+    std::uint64_t owner = 0;
+    Vec3f t = Vec3f::Zero();
+    float radius = -1;
+    std::vector<std::uint32_t> ball;
+    Cloud cloud{nullptr, nullptr};
+    std::unique_ptr<KdTree> tree;
+  };
+
+  // Scoring asks for one test point's centroids in several batches, so each thread keeps the last
+  // region it built and builds again only for another test point, radius or index.
+  const Region& regionOf(const Vec3f& t, float radius) const {
+    thread_local Region region;
+    if (region.tree && region.owner == id_ && region.t == t && region.radius == radius) return region;
+    std::vector<std::pair<std::uint32_t, float>> found;
+    nanoflann::SearchParams params;
+    params.sorted = false;
+    // nanoflann's radius test is strict; widen it and apply the project's inclusive test.
+    const float r2 = radius * radius;
+    tree_.radiusSearch(t.data(), std::nextafter(r2, std::numeric_limits<float>::infinity()), found, params);
+    region.tree.reset();
+    region.ball.clear();
+    for (const auto& f : found)
+      if (inBall(points_[f.first], t, r2)) region.ball.push_back(f.first);
+    std::sort(region.ball.begin(), region.ball.end());
+    region.cloud = Cloud{&points_, &region.ball};
+    region.tree = std::make_unique<KdTree>(3, region.cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    region.owner = id_, region.t = t, region.radius = radius;
+    return region;
+  }
+
+  static inline std::atomic<std::uint64_t> instances_{0};
   std::vector<Vec3f> points_;
   Cloud cloud_;
   KdTree tree_;
+  std::uint64_t id_;
 };
 
 }  // namespace

@@ -25,10 +25,11 @@ class TestVectorSearch {
   virtual ~TestVectorSearch() = default;
 
   /// For i < n: out[i] = the index of the scene point nearest to t + offsets[i] (summed in float)
-  /// among the points p with |p - t|^2 <= radius^2. `self` is the index of t among the scene
-  /// points. Ties go to the lowest index (Embree, brute force; the KD-tree keeps nanoflann's
+  /// among the points p with |p - t|^2 <= radius^2. `start` is a scene point inside that region
+  /// where the searches begin: t's own index, or an answer of an earlier batch near the first
+  /// offset. Ties go to the lowest index (Embree, brute force; the KD-tree keeps nanoflann's
   /// choice). Thread-safe.
-  virtual void nearest(const Vec3f& t, std::uint32_t self, float radius, const Vec3f* offsets, std::size_t n,
+  virtual void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
                        std::uint32_t* out) const = 0;
 
   virtual std::size_t size() const = 0;

@@ -55,12 +55,13 @@ std::vector<Vec3f> roomScene(std::size_t n) {
 struct Timing {
   double seconds = 0;
   std::size_t tests = 0;
+  float threshold = 0;
   double perSecond() const { return seconds > 0 ? double(tests) / seconds : 0; }
 };
 
 // Scores `tests` test points with every model in turn (one model: agglomerated; several: single).
 double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearch& search,
-                const std::vector<std::uint32_t>& tests) {
+                const std::vector<std::uint32_t>& tests, float threshold) {
   std::uint32_t slots = 0;
   for (const auto& m : models) slots = std::max(slots, m.slots);
   tbb::enumerable_thread_specific<ScoreScratch> scratch;
@@ -69,17 +70,22 @@ double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearc
   for (const auto& m : models)
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tests.size(), 1), [&](const auto& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i)
-        scoreTestPoint(m, search, search.position(tests[i]), tests[i], scratch.local(), scores.local().data());
+        scoreTestPoint(m, search, search.position(tests[i]), tests[i], scratch.local(), scores.local().data(),
+                       threshold);
     });
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // The same seeded test points for every row, so that rows compare like with like (test points
 // differ a lot in cost: a corner has more surface in its search region than the middle of a floor).
-Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch& search, std::size_t tests) {
+// threshold: the predict stage's default 0.7, below which slots are abandoned early; 0: every score
+// (write_all_scores).
+Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch& search, std::size_t tests,
+               float threshold = 0.7f) {
   Timing t;
   t.tests = std::min(tests, search.size());
-  t.seconds = scoreAll(models, search, selectTestPoints(search.size(), t.tests, 2));
+  t.threshold = threshold;
+  t.seconds = scoreAll(models, search, selectTestPoints(search.size(), t.tests, 2), threshold);
   return t;
 }
 
@@ -128,14 +134,16 @@ int main(int argc, char** argv) {
   };
   auto row = [](const char* what, std::size_t pairs, double e, std::size_t points, std::size_t centroids,
                 std::size_t keypoints, const char* backend, const Timing& t) {
-    std::printf("| %-13s | %5zu | %6s | %9zu | %9zu | %9zu | %-11s | %10.1f | %8.3f |\n", what, pairs,
+    std::printf("| %-13s | %5zu | %6s | %9zu | %9zu | %9zu | %-11s | %9s | %10.1f | %8.3f |\n", what, pairs,
                 e > 0 ? (std::to_string(e * 100).substr(0, 4)).c_str() : "-", points, centroids, keypoints, backend,
-                t.perSecond(), 1e3 / std::max(t.perSecond(), 1e-9));
+                t.threshold > 0 ? std::to_string(t.threshold).substr(0, 3).c_str() : "all", t.perSecond(),
+                1e3 / std::max(t.perSecond(), 1e-9));
     std::fflush(stdout);
   };
   std::printf(
-      "| mode          | pairs | e (cm) | points    | centroids | keypoints | backend     | test pts/s | ms/point |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+      "| mode          | pairs | e (cm) | points    | centroids | keypoints | backend     | threshold | test pts/s | "
+      "ms/point |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
 
   const std::vector<Vec3f> scene = roomScene(300000);
   for (const char* backend : {"embree", "delaunay", "kdtree"}) {
@@ -145,6 +153,9 @@ int main(int argc, char** argv) {
       const PredictorModel m = agglomerated(all, e);
       row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend,
           measure({m}, *search, tests));
+      if (e == 0.01)  // every score, as write_all_scores asks
+        row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend,
+            measure({m}, *search, tests, 0.f));
     }
   }
   const auto embree = makeTestVectorSearch(SearchBackend::Embree, scene);
@@ -155,6 +166,9 @@ int main(int argc, char** argv) {
     for (const auto& m : models) keypoints += m.keypoints();
     row("single", all.size(), 0, scene.size(), keypoints, keypoints, search == embree.get() ? "embree" : "delaunay",
         measure(models, *search, tests));
+    if (search == delaunay.get())
+      row("single", all.size(), 0, scene.size(), keypoints, keypoints, "delaunay",
+          measure(models, *search, tests, 0.f));
   }
   std::printf("peak memory after the 300K-point rows: %zu MB\n\n", peakRssMb());
 

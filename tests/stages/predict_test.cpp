@@ -172,6 +172,94 @@ TEST(Predictor, ScoresEqualThePlainReference) {
     }
 }
 
+// Counts the centroids a search is asked for, to show that abandoned slots save searches.
+class CountingSearch final : public TestVectorSearch {
+ public:
+  explicit CountingSearch(const TestVectorSearch& inner) : inner_(inner) {}
+  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
+               std::uint32_t* out) const override {
+    queries += n;
+    inner_.nearest(t, start, radius, offsets, n, out);
+  }
+  std::size_t size() const override { return inner_.size(); }
+  const Vec3f& position(std::size_t i) const override { return inner_.position(i); }
+  mutable std::size_t queries = 0;
+
+ private:
+  const TestVectorSearch& inner_;
+};
+
+// With a threshold, a slot gets -1 only where its full score is below the threshold, and every
+// other slot gets the very bits it gets without one; for agglomerated and single models, on both
+// exact backends, over floor points (high scores) and clutter points (low ones).
+TEST(Predictor, AThresholdAbandonsOnlySlotsBelowItAndLeavesTheOthersBitForBit) {
+  const std::vector<Vec3f> points = clutteredScene(11, 400);
+  const std::vector<Descriptor> ds = {planeDescriptor("Place-a", 1, 8, 96), planeDescriptor("Place-b", 2, 8, 96),
+                                      planeDescriptor("Place-c", 3, 4, 64)};
+  const AgglomerationKey key = AgglomerationKey::Affordance;
+  const std::vector<PredictorModel> models = {
+      compileAgglomerated(makeAgglomeratedDescriptor(ds, agglomerate(ds, 0.01, key), key), ScoreOptions{}),
+      compileSingle(ds[1], ScoreOptions{})};
+  std::vector<std::uint32_t> tests;
+  for (std::uint32_t i = 0; i < 40; ++i) tests.push_back(i * 997 % 40000), tests.push_back(40000 + i * 7);
+  for (const auto backend : {SearchBackend::Delaunay, SearchBackend::Embree}) {
+    const auto inner = makeTestVectorSearch(backend, points);
+    for (const PredictorModel& m : models) {
+      ScoreScratch scratch;
+      std::vector<float> all(tests.size() * m.slots), some(m.slots);
+      for (std::size_t i = 0; i < tests.size(); ++i)
+        scoreTestPoint(m, *inner, points[tests[i]], tests[i], scratch, all.data() + i * m.slots);
+      const float highest = *std::max_element(all.begin(), all.end());
+      ASSERT_GT(highest, 0.5f);
+      // Up to the highest score, so that at every threshold some slot reaches it.
+      for (const float threshold : {0.5f * highest, 0.8f * highest, highest}) {
+        std::size_t kept = 0, abandoned = 0, searched = 0;
+        for (std::size_t i = 0; i < tests.size(); ++i) {
+          CountingSearch counting(*inner);
+          scoreTestPoint(m, counting, points[tests[i]], tests[i], scratch, some.data(), threshold);
+          searched += counting.queries;
+          for (std::uint32_t s = 0; s < m.slots; ++s) {
+            const float full = all[i * m.slots + s];
+            if (some[s] == -1.f) {
+              EXPECT_LT(full, threshold) << "slot " << s << " at point " << tests[i];
+              ++abandoned;
+            } else {
+              EXPECT_EQ(some[s], full) << "slot " << s << " at point " << tests[i];
+              kept += full >= threshold;
+            }
+          }
+        }
+        EXPECT_GT(kept, 0u) << "threshold " << threshold;
+        EXPECT_GT(abandoned, 0u) << "threshold " << threshold;
+        if (threshold == highest) EXPECT_LT(searched, tests.size() * m.centroids.size() * 9 / 10);
+      }
+      // At each test point's own best score, with no margin at all, the best slot survives.
+      for (std::size_t i = 0; i < tests.size(); ++i) {
+        const float* full = all.data() + i * m.slots;
+        const std::size_t best = std::size_t(std::max_element(full, full + m.slots) - full);
+        scoreTestPoint(m, *inner, points[tests[i]], tests[i], scratch, some.data(), full[best]);
+        EXPECT_EQ(some[best], full[best]) << "at point " << tests[i];
+      }
+    }
+  }
+}
+
+// Threshold 1: only a perfect score survives, and a slot that can never score is abandoned from
+// the start.
+TEST(Predictor, AThresholdOfOneAndEmptySlotsAreAbandonedSafely) {
+  const std::vector<Vec3f> points = clutteredScene(12, 100);
+  PredictorModel m = compileSingle(planeDescriptor("Place-a", 5, 4, 32), ScoreOptions{});
+  m.normaliser[2] = 0;  // as if every keypoint of orientation 2 had weight 0
+  const auto search = makeTestVectorSearch(SearchBackend::Delaunay, points);
+  ScoreScratch scratch;
+  std::vector<float> scores(m.slots);
+  scoreTestPoint(m, *search, points[20100], 20100, scratch, scores.data(), 1.f);
+  for (std::uint32_t s = 0; s < m.slots; ++s) EXPECT_EQ(scores[s], -1.f) << "slot " << s;
+  scoreTestPoint(m, *search, points[20100], 20100, scratch, scores.data());
+  EXPECT_EQ(scores[2], 0.f);
+  EXPECT_GT(scores[0], 0.5f);
+}
+
 TEST(Predictor, SingleModeScoresEachPairFromItsOwnKeypoints) {
   const std::vector<Vec3f> points = clutteredScene(9, 2000);
   const Descriptor d = planeDescriptor("Place-a", 4, 8, 64);
