@@ -8,6 +8,7 @@
 #include <random>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/float_env.h"
 #include "pipeline/spatial/morton.h"
 
 namespace aff {
@@ -36,14 +37,11 @@ void addKeypoint(PredictorModel& m, const ScoreOptions& o, const Vec3f& provenan
   float a = 0, b = 0;
   kernelOf(o, weight, a, b);
   const double length2 = double(provenance.squaredNorm());
-  m.provenance.push_back(provenance);
-  m.coefficient.push_back(a);
   // D_k^2 = |v - p_k|^2 / |p_k|^2, so the 1 / |p_k|^2 folds into the rate. A zero provenance vector
   // cannot occur on an IBS (it lies strictly between the objects); guard anyway.
-  m.rate.push_back(float(double(b) / std::max(length2, 1e-24)));
-  m.slot.push_back(slot);
   m.normaliser[slot] += a;
-  m.through.push_back(m.normaliser[slot]);
+  m.kept.push_back({provenance, float(double(b) / std::max(length2, 1e-24)), a, slot, m.normaliser[slot]});
+  m.slot.push_back(slot);
 }
 
 void assignSlots(PredictorModel& m) {
@@ -112,13 +110,13 @@ PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreO
   for (const std::uint32_t i : scoringOrder(positions, share, float(d.grid.cellSize))) {
     const Centroid& c = d.grid.centroids[i];
     m.centroids.push_back(c.position);
-    m.begin.push_back(std::uint32_t(m.provenance.size()));
+    m.begin.push_back(std::uint32_t(m.kept.size()));
     for (std::uint32_t i = c.first; i < c.first + c.count; ++i) {
       const KeptKeypoint& k = d.grid.kept[i];
       addKeypoint(m, options, k.provenance, k.weight, slotOf(k));
     }
   }
-  m.begin.push_back(std::uint32_t(m.provenance.size()));
+  m.begin.push_back(std::uint32_t(m.kept.size()));
   m.searchRadius = float(options.radiusScale) * largestDiagonal(m.pairs);
   return m;
 }
@@ -142,16 +140,17 @@ PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, f
   for (const std::uint32_t k : scoringOrder(positions, share, 0.01f)) {
     const Keypoint& kp = d.keypoints[k];
     m.centroids.push_back(kp.position);
-    m.begin.push_back(std::uint32_t(m.provenance.size()));
+    m.begin.push_back(std::uint32_t(m.kept.size()));
     addKeypoint(m, options, kp.provenance, kp.weight, slotOf(k));
   }
-  m.begin.push_back(std::uint32_t(m.provenance.size()));
+  m.begin.push_back(std::uint32_t(m.kept.size()));
   m.searchRadius = searchRadius > 0 ? searchRadius : float(options.radiusScale) * largestDiagonal(m.pairs);
   return m;
 }
 
 void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, const Vec3f& t, std::uint32_t self,
                     ScoreScratch& scratch, float* scores, float threshold) {
+  const FlushSubnormals flush;  // the same on every thread, so the bits do not depend on which runs it
   const std::size_t n = m.centroids.size();
   const bool prune = threshold > 0;
   scratch.sums.assign(m.slots, 0.0);
@@ -168,10 +167,20 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
     allowed = scratch.allowed.data();
     scratch.seen.assign(m.slots, 0.0);
     seen = scratch.seen.data();
+    scratch.dead.resize(m.slots);
+    for (std::uint32_t s = 0; s < m.slots; ++s) scratch.dead[s] = allowed[s] < 0;
   }
+  // Deaths are noted as the scan meets them; once every slot is known dead, the rest is skipped.
+  std::uint8_t* dead = scratch.dead.data();
+  std::size_t living = prune ? std::size_t(std::count(scratch.dead.begin(), scratch.dead.end(), 0)) : 1;
   auto live = [&](std::size_t j) {
-    for (std::uint32_t k = m.begin[j]; k < m.begin[j + 1]; ++k)
-      if (seen[m.slot[k]] - sums[m.slot[k]] <= allowed[m.slot[k]]) return true;
+    for (std::uint32_t k = m.begin[j]; k < m.begin[j + 1]; ++k) {
+      const std::uint32_t s = m.slot[k];
+      if (dead[s]) continue;
+      if (seen[s] - sums[s] <= allowed[s]) return true;
+      dead[s] = 1;
+      --living;
+    }
     return false;
   };
   // In batches of up to kBatch centroids (or one larger centroid): the live ones are searched
@@ -181,7 +190,7 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
   // a term's bits then do not depend on where in a batch it falls.
   constexpr std::uint32_t kBatch = 256, kBlock = 2048, kPad = 16;
   std::uint32_t start = self;
-  for (std::size_t j = 0; j < n;) {
+  for (std::size_t j = 0; j < n && living > 0;) {
     scratch.active.clear();
     scratch.offsets.clear();
     std::uint32_t count = 0;
@@ -205,7 +214,7 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
       const std::uint32_t c = scratch.active[a];
       const Vec3f v = search.position(scratch.nearest[a]) - (t + m.centroids[c]);
       for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k)
-        *out++ = -m.rate[k] * squaredDistance(v, m.provenance[k]);
+        *out++ = -m.kept[k].rate * squaredDistance(v, m.kept[k].provenance);
     }
     std::fill(out, terms + padded, 0.f);
     Eigen::Map<Eigen::ArrayXf, Eigen::AlignedMax> block(terms, Eigen::Index(padded));
@@ -213,9 +222,11 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
     const float* term = terms;
     for (std::size_t a = 0; a < batch; ++a) {
       const std::uint32_t c = scratch.active[a];
-      for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k) sums[m.slot[k]] += double(m.coefficient[k] * *term++);
-      if (prune)
-        for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k) seen[m.slot[k]] = m.through[k];
+      for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k) {
+        const ScoringKeypoint& kp = m.kept[k];
+        sums[kp.slot] += double(kp.coefficient * *term++);
+        if (prune) seen[kp.slot] = kp.through;
+      }
     }
   }
   for (std::uint32_t s = 0; s < m.slots; ++s)

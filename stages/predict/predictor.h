@@ -37,22 +37,28 @@ struct ScoreOptions {
   double radiusScale = 0.5;     // search region radius = radiusScale * the largest query diagonal
 };
 
+/// What scoring needs of one kept keypoint, side by side: the scoring skips most centroids, so a
+/// centroid's keypoints should be one or two cache lines, not a line in each of five arrays.
+struct ScoringKeypoint {
+  Vec3f provenance;
+  float rate = 0;         // b_k / |p_k|^2: the term is a_k exp(-rate_k |v - p_k|^2)
+  float coefficient = 0;  // a_k
+  std::uint32_t slot = 0;
+  double through = 0;  // sum of a_j over the keypoints j <= k of the same slot
+};
+
 /// A descriptor compiled for scoring. Slots number the (pair, orientation) combinations.
 struct PredictorModel {
   std::vector<AgglomeratedPair> pairs;
   std::vector<std::uint32_t> slotOffset;  // per pair: its first slot; slot = offset + orientation
   std::uint32_t slots = 0;
-  std::vector<Vec3f> centroids;      // relative to the reference point
-  std::vector<std::uint32_t> begin;  // centroids.size() + 1: each centroid's keypoint range
-  // Per kept keypoint, in centroid order.
-  std::vector<Vec3f> provenance;
-  std::vector<float> coefficient;  // a_k
-  std::vector<float> rate;         // b_k / |p_k|^2: the term is a_k exp(-rate_k |v - p_k|^2)
-  std::vector<std::uint32_t> slot;
-  std::vector<double> through;     // sum of a_j over the keypoints j <= k of the same slot
-  std::vector<double> normaliser;  // per slot: sum of a_k (0: the slot can never score)
+  std::vector<Vec3f> centroids;       // relative to the reference point
+  std::vector<std::uint32_t> begin;   // centroids.size() + 1: each centroid's keypoint range
+  std::vector<ScoringKeypoint> kept;  // in centroid order
+  std::vector<std::uint32_t> slot;    // kept[k].slot again, packed for the scan for live centroids
+  std::vector<double> normaliser;     // per slot: sum of a_k (0: the slot can never score)
   float searchRadius = 0;
-  std::size_t keypoints() const { return provenance.size(); }
+  std::size_t keypoints() const { return kept.size(); }
 };
 
 /// Compiles the agglomerated descriptor. Throws aff::Error if it has no centroids.
@@ -67,6 +73,7 @@ struct ScoreScratch {
   std::vector<Vec3f> offsets;         // and their positions
   std::vector<std::uint32_t> nearest;
   std::vector<double> sums, seen, allowed;                    // per slot
+  std::vector<std::uint8_t> dead;                             // per slot: known to be abandoned
   std::vector<float, Eigen::aligned_allocator<float>> terms;  // one batch's kernel values
 };
 

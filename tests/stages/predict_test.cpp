@@ -291,18 +291,17 @@ TEST(Predictor, CentroidsLargerThanAScoringBlockScoreAsADirectSum) {
   const std::uint32_t sizes[] = {3, 5000, 7};
   for (const std::uint32_t size : sizes) {
     m.centroids.emplace_back(u(rng), u(rng), u(rng));
-    m.begin.push_back(std::uint32_t(m.provenance.size()));
+    m.begin.push_back(std::uint32_t(m.kept.size()));
     for (std::uint32_t k = 0; k < size; ++k) {
       const Vec3f p(u(rng), u(rng), u(rng) - 0.25f);
       const float w = 0.5f + u(rng);
-      m.provenance.push_back(p);
-      m.coefficient.push_back(w);
-      m.rate.push_back(float(1.0 / (2 * 0.16 * (1 + w) * (1 + w)) / p.squaredNorm()));
-      m.slot.push_back(k % m.slots);
       m.normaliser[k % m.slots] += w;
+      m.kept.push_back({p, float(1.0 / (2 * 0.16 * (1 + w) * (1 + w)) / p.squaredNorm()), w, k % m.slots,
+                        m.normaliser[k % m.slots]});
+      m.slot.push_back(k % m.slots);
     }
   }
-  m.begin.push_back(std::uint32_t(m.provenance.size()));
+  m.begin.push_back(std::uint32_t(m.kept.size()));
   m.searchRadius = 1;
   const std::vector<Vec3f> points = clutteredScene(4, 400);
   const auto search = makeTestVectorSearch(SearchBackend::BruteForce, points);
@@ -316,8 +315,8 @@ TEST(Predictor, CentroidsLargerThanAScoringBlockScoreAsADirectSum) {
   for (std::size_t j = 0; j < m.centroids.size(); ++j) {
     const Vec3d v = (points[nearest[j]] - points[self] - m.centroids[j]).cast<double>();
     for (std::uint32_t k = m.begin[j]; k < m.begin[j + 1]; ++k)
-      sums[m.slot[k]] +=
-          m.coefficient[k] * std::exp(-double(m.rate[k]) * (v - m.provenance[k].cast<double>()).squaredNorm());
+      sums[m.slot[k]] += m.kept[k].coefficient *
+                         std::exp(-double(m.kept[k].rate) * (v - m.kept[k].provenance.cast<double>()).squaredNorm());
   }
   double highest = 0;
   for (std::uint32_t s = 0; s < m.slots; ++s) {
