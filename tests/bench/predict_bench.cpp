@@ -1,6 +1,8 @@
 // Prediction speed (not a test): test points per second on a ScanNet-sized synthetic room for the
 // agglomerated descriptor at several cell sizes, the one-pair-at-a-time baseline, each test-vector
-// backend, 1 to 85 pairs (the paper's Fig. 8) and 10K to 1M scene points. Reads the descriptors of a
+// backend, 1 to 85 pairs (the paper's Fig. 8) and 10K to 1M scene points; with the predict stage's
+// default threshold (slots abandoned early) and, for some rows, every score. "searched" is the
+// percentage of centroid queries made. Reads the descriptors of a
 // finished training run (configs/train.yaml); run it with scripts/bench-predict.sh.
 #include <sys/resource.h>
 #include <tbb/blocked_range.h>
@@ -10,6 +12,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -55,8 +58,26 @@ std::vector<Vec3f> roomScene(std::size_t n) {
 struct Timing {
   double seconds = 0;
   std::size_t tests = 0;
+  double searched = 0;  // the share of the centroids searched, over all test points
   float threshold = 0;
   double perSecond() const { return seconds > 0 ? double(tests) / seconds : 0; }
+};
+
+// Counts the centroids searched (the abandoned slots' savings), at a batch call's cost.
+class CountingSearch final : public TestVectorSearch {
+ public:
+  explicit CountingSearch(const TestVectorSearch& inner) : inner_(inner) {}
+  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
+               std::uint32_t* out) const override {
+    queries += n;
+    inner_.nearest(t, start, radius, offsets, n, out);
+  }
+  std::size_t size() const override { return inner_.size(); }
+  const Vec3f& position(std::size_t i) const override { return inner_.position(i); }
+  mutable std::atomic<std::size_t> queries{0};
+
+ private:
+  const TestVectorSearch& inner_;
 };
 
 // Scores `tests` test points with every model in turn (one model: agglomerated; several: single).
@@ -85,7 +106,11 @@ Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch
   Timing t;
   t.tests = std::min(tests, search.size());
   t.threshold = threshold;
-  t.seconds = scoreAll(models, search, selectTestPoints(search.size(), t.tests, 2), threshold);
+  const CountingSearch counting(search);
+  t.seconds = scoreAll(models, counting, selectTestPoints(search.size(), t.tests, 2), threshold);
+  std::size_t centroids = 0;
+  for (const auto& m : models) centroids += m.centroids.size();
+  t.searched = double(counting.queries) / double(std::max<std::size_t>(1, centroids * t.tests));
   return t;
 }
 
@@ -134,16 +159,16 @@ int main(int argc, char** argv) {
   };
   auto row = [](const char* what, std::size_t pairs, double e, std::size_t points, std::size_t centroids,
                 std::size_t keypoints, const char* backend, const Timing& t) {
-    std::printf("| %-13s | %5zu | %6s | %9zu | %9zu | %9zu | %-11s | %9s | %10.1f | %8.3f |\n", what, pairs,
+    std::printf("| %-13s | %5zu | %6s | %9zu | %9zu | %9zu | %-11s | %9s | %8.1f | %10.1f | %8.3f |\n", what, pairs,
                 e > 0 ? (std::to_string(e * 100).substr(0, 4)).c_str() : "-", points, centroids, keypoints, backend,
-                t.threshold > 0 ? std::to_string(t.threshold).substr(0, 3).c_str() : "all", t.perSecond(),
-                1e3 / std::max(t.perSecond(), 1e-9));
+                t.threshold > 0 ? std::to_string(t.threshold).substr(0, 3).c_str() : "all", 100 * t.searched,
+                t.perSecond(), 1e3 / std::max(t.perSecond(), 1e-9));
     std::fflush(stdout);
   };
   std::printf(
-      "| mode          | pairs | e (cm) | points    | centroids | keypoints | backend     | threshold | test pts/s | "
-      "ms/point |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+      "| mode          | pairs | e (cm) | points    | centroids | keypoints | backend     | threshold | searched | "
+      "test pts/s | ms/point |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
 
   const std::vector<Vec3f> scene = roomScene(300000);
   for (const char* backend : {"embree", "delaunay", "kdtree"}) {
