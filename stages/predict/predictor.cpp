@@ -55,10 +55,13 @@ void assignSlots(PredictorModel& m) {
 }
 
 // The order the centroids are scored in (see predictor.h): tiers by the share of their slots' mass
-// they carry, largest first, each tier in Morton order of the centroids' cells (consecutive queries
-// are then neighbours in space, which the searches' warm starts need).
+// they carry, largest first, then, last of all, the centroids beyond 0.8 of the search radius (their
+// queries are the ones that most often find the nearest scene point outside the search region and
+// need Embree's ball-constrained search, at about 30 walks' cost); each tier in Morton order of the
+// centroids' cells (consecutive queries are then neighbours in space, which the searches' warm
+// starts need).
 std::vector<std::uint32_t> scoringOrder(const std::vector<Vec3f>& positions, const std::vector<double>& share,
-                                        float cell) {
+                                        float cell, float searchRadius) {
   const std::size_t n = positions.size();
   Vec3f lo = Vec3f::Constant(std::numeric_limits<float>::max());
   for (const auto& p : positions) lo = lo.cwiseMin(p);
@@ -68,6 +71,7 @@ std::vector<std::uint32_t> scoringOrder(const std::vector<Vec3f>& positions, con
     auto axis = [&](int a) { return std::uint32_t(std::clamp(c[a], 0.f, 2097151.f)); };
     code[i] = mortonCode(axis(0), axis(1), axis(2));
   }
+  auto morton = [&](std::uint32_t a, std::uint32_t b) { return code[a] < code[b]; };
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return share[a] > share[b]; });
@@ -75,8 +79,12 @@ std::vector<std::uint32_t> scoringOrder(const std::vector<Vec3f>& positions, con
   // with these tiers, 21 % with a full sort by share (but no locality), 32 % in Morton order alone.
   const std::size_t bounds[] = {0, n / 20, n * 3 / 20, n};
   for (int t = 0; t < 3; ++t)
-    std::stable_sort(order.begin() + std::ptrdiff_t(bounds[t]), order.begin() + std::ptrdiff_t(bounds[t + 1]),
-                     [&](std::uint32_t a, std::uint32_t b) { return code[a] < code[b]; });
+    std::stable_sort(order.begin() + std::ptrdiff_t(bounds[t]), order.begin() + std::ptrdiff_t(bounds[t + 1]), morton);
+  // There, the far tier halves the constrained searches (from 442 to 189 per test point).
+  const float far = 0.8f * searchRadius;
+  const auto last =
+      std::stable_partition(order.begin(), order.end(), [&](std::uint32_t i) { return positions[i].norm() <= far; });
+  std::stable_sort(last, order.end(), morton);
   return order;
 }
 
@@ -107,7 +115,8 @@ PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreO
   m.normaliser.assign(m.slots, 0.0);
   m.centroids.reserve(d.grid.centroids.size());
   m.begin.reserve(d.grid.centroids.size() + 1);
-  for (const std::uint32_t i : scoringOrder(positions, share, float(d.grid.cellSize))) {
+  m.searchRadius = float(options.radiusScale) * largestDiagonal(m.pairs);
+  for (const std::uint32_t i : scoringOrder(positions, share, float(d.grid.cellSize), m.searchRadius)) {
     const Centroid& c = d.grid.centroids[i];
     m.centroids.push_back(c.position);
     m.begin.push_back(std::uint32_t(m.kept.size()));
@@ -117,7 +126,6 @@ PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreO
     }
   }
   m.begin.push_back(std::uint32_t(m.kept.size()));
-  m.searchRadius = float(options.radiusScale) * largestDiagonal(m.pairs);
   return m;
 }
 
@@ -137,14 +145,14 @@ PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, f
     share.push_back(coefficientOf(options, d.keypoints[k].weight) / std::max(m.normaliser[slotOf(k)], 1e-300));
   }
   m.normaliser.assign(m.slots, 0.0);
-  for (const std::uint32_t k : scoringOrder(positions, share, 0.01f)) {
+  m.searchRadius = searchRadius > 0 ? searchRadius : float(options.radiusScale) * largestDiagonal(m.pairs);
+  for (const std::uint32_t k : scoringOrder(positions, share, 0.01f, m.searchRadius)) {
     const Keypoint& kp = d.keypoints[k];
     m.centroids.push_back(kp.position);
     m.begin.push_back(std::uint32_t(m.kept.size()));
     addKeypoint(m, options, kp.provenance, kp.weight, slotOf(k));
   }
   m.begin.push_back(std::uint32_t(m.kept.size()));
-  m.searchRadius = searchRadius > 0 ? searchRadius : float(options.radiusScale) * largestDiagonal(m.pairs);
   return m;
 }
 

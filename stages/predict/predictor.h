@@ -15,7 +15,8 @@
 // deficit is the static sum of a_k through its last keypoint scored less its running sum: the
 // sums are all that is accumulated. The centroids are ordered so that this happens early: the 5 %
 // carrying the largest share of their slots' mass first, then the next 10 %, then the rest, each
-// tier in Morton order for the searches' warm starts. Scores that reach the threshold are the same
+// tier in Morton order for the searches' warm starts; the centroids beyond 0.8 of the search
+// radius come last, as their searches cost the most. Scores that reach the threshold are the same
 // bits as without it: the surviving slots see every one of their terms, in the same order.
 #pragma once
 
