@@ -104,7 +104,7 @@ void PredictStage::declareOptions(OptionTable& o) {
       .oneOf({"delaunay", "embree", "brute_force", "kdtree"});
   o.add("write_all_scores", &writeAllScores_, false,
         "Write every (test point, pair, orientation) score to the CSV, not only those at or above the threshold "
-        "(for ROC curves; large, and about 2.5x slower: without it, a pair and orientation is abandoned at a test "
+        "(for ROC curves; large, and about 3x slower: without it, a pair and orientation is abandoned at a test "
         "point as soon as it cannot reach the threshold, and centroids no live one needs are not searched).");
   o.add("scenes", &scenes_, {}, "Scene names or shell globs; empty: every scene of the input.").selectsItems();
 }
