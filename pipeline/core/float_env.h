@@ -14,18 +14,17 @@ namespace aff {
 /// anything a sum in double or a printed score can show. A no-op where SSE is not available.
 class FlushSubnormals {
  public:
+  FlushSubnormals(const FlushSubnormals&) = delete;
+  FlushSubnormals& operator=(const FlushSubnormals&) = delete;
 #if defined(__SSE__) || defined(__x86_64__)
-  FlushSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040u); }
+  FlushSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040u); }  // FTZ | DAZ
   ~FlushSubnormals() { _mm_setcsr(saved_); }
 
  private:
   unsigned saved_;
 #else
-  FlushSubnormals() {}
+  FlushSubnormals() = default;
 #endif
- public:
-  FlushSubnormals(const FlushSubnormals&) = delete;
-  FlushSubnormals& operator=(const FlushSubnormals&) = delete;
 };
 
 }  // namespace aff

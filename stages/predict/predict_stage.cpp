@@ -239,7 +239,7 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
   std::vector<float> scores(tests.size() * model.slots, 0.f);
   // Only the scores at or above the threshold are written, unless all are asked for: the others
   // may be abandoned as soon as they cannot reach it.
-  const float prune = writeAllScores_ ? 0.f : float(threshold_);
+  const float abandonBelow = writeAllScores_ ? 0.f : float(threshold_);
   tbb::enumerable_thread_specific<ScoreScratch> scratch;
   std::vector<double> secondsPerModel;
   Progress progress("[" + tag() + "] " + scene + " test points", tests.size() * model.models.size());
@@ -247,13 +247,14 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
     const PredictorModel& pm = model.models[m];
     const std::uint32_t offset = model.models.size() == 1 ? 0 : model.slotOffset[m];
     const auto start = Clock::now();
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, tests.size(), 4), [&](const tbb::blocked_range<std::size_t>& r) {
-          ScoreScratch& s = scratch.local();
-          for (std::size_t i = r.begin(); i != r.end(); ++i)
-            scoreTestPoint(pm, *search, points[tests[i]], tests[i], s, scores.data() + i * model.slots + offset, prune);
-          progress.advance(r.size());
-        });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tests.size(), 4),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        ScoreScratch& s = scratch.local();
+                        for (std::size_t i = r.begin(); i != r.end(); ++i)
+                          scoreTestPoint(pm, *search, points[tests[i]], tests[i], s,
+                                         scores.data() + i * model.slots + offset, abandonBelow);
+                        progress.advance(r.size());
+                      });
     secondsPerModel.push_back(std::chrono::duration<double>(Clock::now() - start).count());
   }
   progress.finish();

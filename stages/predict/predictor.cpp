@@ -27,21 +27,15 @@ void kernelOf(const ScoreOptions& o, float w, float& a, float& b) {
   }
 }
 
-float coefficientOf(const ScoreOptions& o, float w) {
-  float a = 0, b = 0;
-  kernelOf(o, w, a, b);
-  return a;
-}
-
 void addKeypoint(PredictorModel& m, const ScoreOptions& o, const Vec3f& provenance, float weight, std::uint32_t slot) {
   float a = 0, b = 0;
   kernelOf(o, weight, a, b);
   const double length2 = double(provenance.squaredNorm());
   // D_k^2 = |v - p_k|^2 / |p_k|^2, so the 1 / |p_k|^2 folds into the rate. A zero provenance vector
   // cannot occur on an IBS (it lies strictly between the objects); guard anyway.
-  m.normaliser[slot] += a;
-  m.kept.push_back({provenance, float(double(b) / std::max(length2, 1e-24)), a, slot, m.normaliser[slot]});
+  m.kept.push_back({provenance, float(double(b) / std::max(length2, 1e-24)), a, slot, 0.0});
   m.slot.push_back(slot);
+  m.normaliser[slot] += a;
 }
 
 void assignSlots(PredictorModel& m) {
@@ -94,6 +88,38 @@ float largestDiagonal(const std::vector<AgglomeratedPair>& pairs) {
   return float(d);
 }
 
+// Puts a model compiled in file order into scoring order, and sums the normalisers and the running
+// sums `through` in that order.
+void orderForScoring(PredictorModel& m, float cell) {
+  std::vector<double> share(m.centroids.size(), 0.0);
+  for (std::size_t j = 0; j < m.centroids.size(); ++j)
+    for (std::uint32_t k = m.begin[j]; k < m.begin[j + 1]; ++k)
+      share[j] += m.kept[k].coefficient / std::max(m.normaliser[m.kept[k].slot], 1e-300);
+  PredictorModel ordered;
+  ordered.centroids.reserve(m.centroids.size());
+  ordered.begin.reserve(m.begin.size());
+  ordered.kept.reserve(m.kept.size());
+  ordered.slot.reserve(m.slot.size());
+  ordered.normaliser.assign(m.slots, 0.0);
+  for (const std::uint32_t j : scoringOrder(m.centroids, share, cell, m.searchRadius)) {
+    ordered.centroids.push_back(m.centroids[j]);
+    ordered.begin.push_back(std::uint32_t(ordered.kept.size()));
+    for (std::uint32_t k = m.begin[j]; k < m.begin[j + 1]; ++k) {
+      ScoringKeypoint kp = m.kept[k];
+      ordered.normaliser[kp.slot] += kp.coefficient;
+      kp.through = ordered.normaliser[kp.slot];
+      ordered.kept.push_back(kp);
+      ordered.slot.push_back(kp.slot);
+    }
+  }
+  ordered.begin.push_back(std::uint32_t(ordered.kept.size()));
+  m.centroids = std::move(ordered.centroids);
+  m.begin = std::move(ordered.begin);
+  m.kept = std::move(ordered.kept);
+  m.slot = std::move(ordered.slot);
+  m.normaliser = std::move(ordered.normaliser);
+}
+
 }  // namespace
 
 PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreOptions& options) {
@@ -101,31 +127,17 @@ PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreO
   PredictorModel m;
   m.pairs = d.pairs;
   assignSlots(m);
-  auto slotOf = [&](const KeptKeypoint& k) { return m.slotOffset[k.pair] + k.orientation; };
-  for (const KeptKeypoint& k : d.grid.kept) m.normaliser[slotOf(k)] += coefficientOf(options, k.weight);
-  std::vector<Vec3f> positions;
-  std::vector<double> share;
-  for (const Centroid& c : d.grid.centroids) {
-    positions.push_back(c.position);
-    double s = 0;
-    for (std::uint32_t i = c.first; i < c.first + c.count; ++i)
-      s += coefficientOf(options, d.grid.kept[i].weight) / std::max(m.normaliser[slotOf(d.grid.kept[i])], 1e-300);
-    share.push_back(s);
-  }
-  m.normaliser.assign(m.slots, 0.0);
-  m.centroids.reserve(d.grid.centroids.size());
-  m.begin.reserve(d.grid.centroids.size() + 1);
   m.searchRadius = float(options.radiusScale) * largestDiagonal(m.pairs);
-  for (const std::uint32_t i : scoringOrder(positions, share, float(d.grid.cellSize), m.searchRadius)) {
-    const Centroid& c = d.grid.centroids[i];
+  for (const Centroid& c : d.grid.centroids) {
     m.centroids.push_back(c.position);
     m.begin.push_back(std::uint32_t(m.kept.size()));
     for (std::uint32_t i = c.first; i < c.first + c.count; ++i) {
       const KeptKeypoint& k = d.grid.kept[i];
-      addKeypoint(m, options, k.provenance, k.weight, slotOf(k));
+      addKeypoint(m, options, k.provenance, k.weight, m.slotOffset[k.pair] + k.orientation);
     }
   }
   m.begin.push_back(std::uint32_t(m.kept.size()));
+  orderForScoring(m, float(d.grid.cellSize));
   return m;
 }
 
@@ -134,25 +146,16 @@ PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, f
   PredictorModel m;
   m.pairs = {pairInfoOf(d)};
   assignSlots(m);
-  const std::uint32_t per = std::max<std::uint32_t>(d.perOrientation, 1);
-  auto slotOf = [&](std::size_t k) { return std::min<std::uint32_t>(std::uint32_t(k / per), m.slots - 1); };
-  for (std::size_t k = 0; k < d.keypoints.size(); ++k)
-    m.normaliser[slotOf(k)] += coefficientOf(options, d.keypoints[k].weight);
-  std::vector<Vec3f> positions;
-  std::vector<double> share;
-  for (std::size_t k = 0; k < d.keypoints.size(); ++k) {
-    positions.push_back(d.keypoints[k].position);
-    share.push_back(coefficientOf(options, d.keypoints[k].weight) / std::max(m.normaliser[slotOf(k)], 1e-300));
-  }
-  m.normaliser.assign(m.slots, 0.0);
   m.searchRadius = searchRadius > 0 ? searchRadius : float(options.radiusScale) * largestDiagonal(m.pairs);
-  for (const std::uint32_t k : scoringOrder(positions, share, 0.01f, m.searchRadius)) {
+  const std::uint32_t per = std::max<std::uint32_t>(d.perOrientation, 1);
+  for (std::size_t k = 0; k < d.keypoints.size(); ++k) {
     const Keypoint& kp = d.keypoints[k];
     m.centroids.push_back(kp.position);
     m.begin.push_back(std::uint32_t(m.kept.size()));
-    addKeypoint(m, options, kp.provenance, kp.weight, slotOf(k));
+    addKeypoint(m, options, kp.provenance, kp.weight, std::min<std::uint32_t>(std::uint32_t(k / per), m.slots - 1));
   }
   m.begin.push_back(std::uint32_t(m.kept.size()));
+  orderForScoring(m, 0.01f);
   return m;
 }
 

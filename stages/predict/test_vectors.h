@@ -6,6 +6,7 @@
 // compare with) and a nanoflann KD-tree (what a peer would pick; for benchmarks).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -34,6 +35,26 @@ class TestVectorSearch {
 
   virtual std::size_t size() const = 0;
   virtual const Vec3f& position(std::size_t i) const = 0;
+};
+
+/// Passes every call on to another search and counts the queries (for benchmarks and tests: how
+/// many centroids abandoned slots saved).
+class CountingSearch final : public TestVectorSearch {
+ public:
+  explicit CountingSearch(const TestVectorSearch& inner) : inner_(inner) {}
+  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
+               std::uint32_t* out) const override {
+    queries_ += n;
+    inner_.nearest(t, start, radius, offsets, n, out);
+  }
+  std::size_t size() const override { return inner_.size(); }
+  const Vec3f& position(std::size_t i) const override { return inner_.position(i); }
+  /// Queries passed on so far, over all threads.
+  std::size_t queries() const { return queries_.load(); }
+
+ private:
+  const TestVectorSearch& inner_;
+  mutable std::atomic<std::size_t> queries_{0};
 };
 
 /// Builds the backend's index over `points` (copied). Throws aff::Error if the index cannot be built.

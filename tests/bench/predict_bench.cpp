@@ -63,23 +63,6 @@ struct Timing {
   double perSecond() const { return seconds > 0 ? double(tests) / seconds : 0; }
 };
 
-// Counts the centroids searched (the abandoned slots' savings), at a batch call's cost.
-class CountingSearch final : public TestVectorSearch {
- public:
-  explicit CountingSearch(const TestVectorSearch& inner) : inner_(inner) {}
-  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
-               std::uint32_t* out) const override {
-    queries += n;
-    inner_.nearest(t, start, radius, offsets, n, out);
-  }
-  std::size_t size() const override { return inner_.size(); }
-  const Vec3f& position(std::size_t i) const override { return inner_.position(i); }
-  mutable std::atomic<std::size_t> queries{0};
-
- private:
-  const TestVectorSearch& inner_;
-};
-
 // Scores `tests` test points with every model in turn (one model: agglomerated; several: single).
 double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearch& search,
                 const std::vector<std::uint32_t>& tests, float threshold) {
@@ -110,7 +93,7 @@ Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch
   t.seconds = scoreAll(models, counting, selectTestPoints(search.size(), t.tests, 2), threshold);
   std::size_t centroids = 0;
   for (const auto& m : models) centroids += m.centroids.size();
-  t.searched = double(counting.queries) / double(std::max<std::size_t>(1, centroids * t.tests));
+  t.searched = double(counting.queries()) / double(std::max<std::size_t>(1, centroids * t.tests));
   return t;
 }
 

@@ -172,23 +172,6 @@ TEST(Predictor, ScoresEqualThePlainReference) {
     }
 }
 
-// Counts the centroids a search is asked for, to show that abandoned slots save searches.
-class CountingSearch final : public TestVectorSearch {
- public:
-  explicit CountingSearch(const TestVectorSearch& inner) : inner_(inner) {}
-  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
-               std::uint32_t* out) const override {
-    queries += n;
-    inner_.nearest(t, start, radius, offsets, n, out);
-  }
-  std::size_t size() const override { return inner_.size(); }
-  const Vec3f& position(std::size_t i) const override { return inner_.position(i); }
-  mutable std::size_t queries = 0;
-
- private:
-  const TestVectorSearch& inner_;
-};
-
 // With a threshold, a slot gets -1 only where its full score is below the threshold, and every
 // other slot gets the very bits it gets without one; for agglomerated and single models, on both
 // exact backends, over floor points (high scores) and clutter points (low ones).
@@ -217,7 +200,7 @@ TEST(Predictor, AThresholdAbandonsOnlySlotsBelowItAndLeavesTheOthersBitForBit) {
         for (std::size_t i = 0; i < tests.size(); ++i) {
           CountingSearch counting(*inner);
           scoreTestPoint(m, counting, points[tests[i]], tests[i], scratch, some.data(), threshold);
-          searched += counting.queries;
+          searched += counting.queries();
           for (std::uint32_t s = 0; s < m.slots; ++s) {
             const float full = all[i * m.slots + s];
             if (some[s] == -1.f) {
