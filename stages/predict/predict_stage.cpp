@@ -240,6 +240,7 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
   // Only the scores at or above the threshold are written, unless all are asked for: the others
   // may be abandoned as soon as they cannot reach it.
   const float abandonBelow = writeAllScores_ ? 0.f : float(threshold_);
+  const std::vector<std::uint32_t> order = spatialOrder(points, tests);
   tbb::enumerable_thread_specific<ScoreScratch> scratch;
   std::vector<double> secondsPerModel;
   Progress progress("[" + tag() + "] " + scene + " test points", tests.size() * model.models.size());
@@ -250,9 +251,11 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tests.size(), 4),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         ScoreScratch& s = scratch.local();
-                        for (std::size_t i = r.begin(); i != r.end(); ++i)
+                        for (std::size_t k = r.begin(); k != r.end(); ++k) {
+                          const std::size_t i = order[k];
                           scoreTestPoint(pm, *search, points[tests[i]], tests[i], s,
                                          scores.data() + i * model.slots + offset, abandonBelow);
+                        }
                         progress.advance(r.size());
                       });
     secondsPerModel.push_back(std::chrono::duration<double>(Clock::now() - start).count());

@@ -264,4 +264,15 @@ std::vector<std::uint32_t> selectTestPoints(std::size_t n, std::size_t count, st
   return index;
 }
 
+std::vector<std::uint32_t> spatialOrder(const std::vector<Vec3f>& points, const std::vector<std::uint32_t>& tests) {
+  std::vector<Vec3f> at;
+  at.reserve(tests.size());
+  for (const std::uint32_t i : tests) at.push_back(points[i]);
+  const std::vector<std::uint64_t> code = mortonCodes(at);
+  std::vector<std::uint32_t> order(tests.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return code[a] < code[b]; });
+  return order;
+}
+
 }  // namespace aff

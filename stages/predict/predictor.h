@@ -92,4 +92,9 @@ Mat4d predictedPose(const AgglomeratedPair& pair, int orientation, const Vec3f& 
 /// mt19937_64 output, so every platform draws the same), returned in ascending order.
 std::vector<std::uint32_t> selectTestPoints(std::size_t n, std::size_t count, std::uint64_t seed);
 
+/// The order to score test points in: positions in `tests` sorted by the Morton code of their
+/// points (ties by position in `tests`). Test points scored one after another on a thread are then
+/// neighbours, and find the scene's index around them still in cache. Scores do not depend on it.
+std::vector<std::uint32_t> spatialOrder(const std::vector<Vec3f>& points, const std::vector<std::uint32_t>& tests);
+
 }  // namespace aff

@@ -70,12 +70,17 @@ double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearc
   for (const auto& m : models) slots = std::max(slots, m.slots);
   tbb::enumerable_thread_specific<ScoreScratch> scratch;
   tbb::enumerable_thread_specific<std::vector<float>> scores{std::vector<float>(slots)};
+  std::vector<Vec3f> points(search.size());
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = search.position(i);
   const auto t0 = std::chrono::steady_clock::now();
+  // In the stage's order: neighbours one after another (spatialOrder, part of the timing).
+  const std::vector<std::uint32_t> order = spatialOrder(points, tests);
   for (const auto& m : models)
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tests.size(), 1), [&](const auto& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i)
-        scoreTestPoint(m, search, search.position(tests[i]), tests[i], scratch.local(), scores.local().data(),
-                       threshold);
+      for (std::size_t k = r.begin(); k != r.end(); ++k) {
+        const std::uint32_t i = tests[order[k]];
+        scoreTestPoint(m, search, search.position(i), i, scratch.local(), scores.local().data(), threshold);
+      }
     });
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

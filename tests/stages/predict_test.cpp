@@ -381,6 +381,21 @@ TEST(Predictor, TestPointsAreDistinctSortedAndSeeded) {
   EXPECT_TRUE(selectTestPoints(0, 10, 1).empty());
 }
 
+TEST(Predictor, TestPointsAreScoredInSpaceFillingOrder) {
+  // Points along a line, indexed in a shuffled order: the scoring order walks the line.
+  std::vector<Vec3f> points;
+  for (int i = 0; i < 64; ++i) points.emplace_back(float((i * 37) % 64) * 0.1f, 0.f, 0.f);
+  const std::vector<std::uint32_t> tests = {3, 10, 11, 20, 33, 40, 41, 63};
+  const std::vector<std::uint32_t> order = spatialOrder(points, tests);
+  ASSERT_EQ(order.size(), tests.size());
+  EXPECT_EQ(std::set<std::uint32_t>(order.begin(), order.end()).size(), tests.size());
+  for (std::size_t k = 1; k < order.size(); ++k)
+    EXPECT_LT(points[tests[order[k - 1]]].x(), points[tests[order[k]]].x()) << k;
+  // Equal positions keep their order in `tests`; no test points, no order.
+  EXPECT_EQ(spatialOrder(std::vector<Vec3f>(5, Vec3f(1, 2, 3)), {0, 2, 4}), (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_TRUE(spatialOrder(points, {}).empty());
+}
+
 TEST(Predictor, RejectsEmptyDescriptors) {
   AgglomeratedDescriptor empty;
   try {
