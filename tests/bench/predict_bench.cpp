@@ -2,8 +2,10 @@
 // agglomerated descriptor at several cell sizes, the one-pair-at-a-time baseline, each test-vector
 // backend, 1 to 85 pairs (the paper's Fig. 8) and 10K to 1M scene points; with the predict stage's
 // default threshold (slots abandoned early) and, for some rows, every score. "searched" is the
-// percentage of centroid queries made. Reads the descriptors of a
-// finished training run (configs/train.yaml); run it with scripts/bench-predict.sh.
+// percentage of centroid queries made. Each row is timed --repeat times (default 3) and reports the
+// median and the best: this machine's timings drift by up to 25 % from one run to the next. Reads
+// the descriptors of a finished training run (configs/train.yaml); run it with
+// scripts/bench-predict.sh.
 #include <sys/resource.h>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -56,16 +58,25 @@ std::vector<Vec3f> roomScene(std::size_t n) {
 }
 
 struct Timing {
-  double seconds = 0;
+  std::vector<double> seconds;  // one per repetition
   std::size_t tests = 0;
   double searched = 0;  // the share of the centroids searched, over all test points
   float threshold = 0;
-  double perSecond() const { return seconds > 0 ? double(tests) / seconds : 0; }
+  bool spatial = true;  // scored in spatialOrder (the stage's order), not in index order
+  double rate(double s) const { return s > 0 ? double(tests) / s : 0; }
+  double median() const {
+    std::vector<double> v = seconds;
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : rate(v[v.size() / 2]);
+  }
+  double best() const { return seconds.empty() ? 0 : rate(*std::min_element(seconds.begin(), seconds.end())); }
 };
+
+int repeats = 3;
 
 // Scores `tests` test points with every model in turn (one model: agglomerated; several: single).
 double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearch& search,
-                const std::vector<std::uint32_t>& tests, float threshold) {
+                const std::vector<std::uint32_t>& tests, float threshold, bool spatial) {
   std::uint32_t slots = 0;
   for (const auto& m : models) slots = std::max(slots, m.slots);
   tbb::enumerable_thread_specific<ScoreScratch> scratch;
@@ -74,7 +85,9 @@ double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearc
   for (std::size_t i = 0; i < points.size(); ++i) points[i] = search.position(i);
   const auto t0 = std::chrono::steady_clock::now();
   // In the stage's order: neighbours one after another (spatialOrder, part of the timing).
-  const std::vector<std::uint32_t> order = spatialOrder(points, tests);
+  std::vector<std::uint32_t> order(tests.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = std::uint32_t(k);
+  if (spatial) order = spatialOrder(points, tests);
   for (const auto& m : models)
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tests.size(), 1), [&](const auto& r) {
       for (std::size_t k = r.begin(); k != r.end(); ++k) {
@@ -90,15 +103,19 @@ double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearc
 // threshold: the predict stage's default 0.7, below which slots are abandoned early; 0: every score
 // (write_all_scores).
 Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch& search, std::size_t tests,
-               float threshold = 0.7f) {
+               float threshold = 0.7f, bool spatial = true) {
   Timing t;
   t.tests = std::min(tests, search.size());
   t.threshold = threshold;
-  const CountingSearch counting(search);
-  t.seconds = scoreAll(models, counting, selectTestPoints(search.size(), t.tests, 2), threshold);
-  std::size_t centroids = 0;
-  for (const auto& m : models) centroids += m.centroids.size();
-  t.searched = double(counting.queries()) / double(std::max<std::size_t>(1, centroids * t.tests));
+  t.spatial = spatial;
+  const std::vector<std::uint32_t> chosen = selectTestPoints(search.size(), t.tests, 2);
+  for (int r = 0; r < std::max(repeats, 1); ++r) {
+    const CountingSearch counting(search);
+    t.seconds.push_back(scoreAll(models, counting, chosen, threshold, spatial));
+    std::size_t centroids = 0;
+    for (const auto& m : models) centroids += m.centroids.size();
+    t.searched = double(counting.queries()) / double(std::max<std::size_t>(1, centroids * t.tests));
+  }
   return t;
 }
 
@@ -121,6 +138,8 @@ int main(int argc, char** argv) {
       tests = std::size_t(std::atol(argv[++i]));
     else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
       threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc)
+      repeats = std::max(1, std::atoi(argv[++i]));
     else
       dir = argv[i];
   }
@@ -131,8 +150,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "predict_bench: no .desc files in %s (run configs/train.yaml first)\n", dir.c_str());
     return 1;
   }
-  std::printf("%zu descriptors from %s, %d threads, the same %zu seeded test points per row\n\n", all.size(),
-              dir.c_str(), threads, tests);
+  std::printf(
+      "%zu descriptors from %s, %d threads, the same %zu seeded test points per row, each row timed %d times\n\n",
+      all.size(), dir.c_str(), threads, tests, repeats);
   const ScoreOptions options;
   auto agglomerated = [&](const std::vector<Descriptor>& ds, double e) {
     const AgglomerationKey key = AgglomerationKey::Affordance;
@@ -147,16 +167,17 @@ int main(int argc, char** argv) {
   };
   auto row = [](const char* what, std::size_t pairs, double e, std::size_t points, std::size_t centroids,
                 std::size_t keypoints, const char* backend, const Timing& t) {
-    std::printf("| %-13s | %5zu | %6s | %9zu | %9zu | %9zu | %-11s | %9s | %8.1f | %10.1f | %8.3f |\n", what, pairs,
-                e > 0 ? (std::to_string(e * 100).substr(0, 4)).c_str() : "-", points, centroids, keypoints, backend,
+    std::printf("| %-13s | %5zu | %6s | %9zu | %9zu | %9zu | %-11s | %9s | %8.1f | %10.1f | %10.1f | %8.3f |\n", what,
+                pairs, e > 0 ? (std::to_string(e * 100).substr(0, 4)).c_str() : "-", points, centroids, keypoints,
+                (std::string(backend) + (t.spatial ? "" : " (index order)")).c_str(),
                 t.threshold > 0 ? std::to_string(t.threshold).substr(0, 3).c_str() : "all", 100 * t.searched,
-                t.perSecond(), 1e3 / std::max(t.perSecond(), 1e-9));
+                t.median(), t.best(), 1e3 / std::max(t.median(), 1e-9));
     std::fflush(stdout);
   };
   std::printf(
       "| mode          | pairs | e (cm) | points    | centroids | keypoints | backend     | threshold | searched | "
-      "test pts/s | ms/point |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "test pts/s | best       | ms/point |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 
   const std::vector<Vec3f> scene = roomScene(300000);
   for (const char* backend : {"embree", "delaunay", "kdtree"}) {
@@ -169,6 +190,9 @@ int main(int argc, char** argv) {
       if (e == 0.01)  // every score, as write_all_scores asks
         row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend,
             measure({m}, *search, tests, 0.f));
+      if (e == 0.01 && std::string(backend) == "delaunay")  // what the stage's spatialOrder saves
+        row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend,
+            measure({m}, *search, tests, 0.7f, false));
     }
   }
   const auto embree = makeTestVectorSearch(SearchBackend::Embree, scene);

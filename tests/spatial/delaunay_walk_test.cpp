@@ -30,7 +30,9 @@ void expectBruteForce(const std::vector<Vec3f>& points, const std::vector<Vec3f>
     // The distance always; the index too, but for float coincidences of two points that are not
     // Delaunay neighbours (lattice ties are real ties, and are neighbours).
     ASSERT_EQ(squaredDistance(points[got], queries[i]), squaredDistance(points[want], queries[i])) << "query " << i;
-    if (indices) ASSERT_EQ(got, want) << "query " << i;
+    if (indices) {
+      ASSERT_EQ(got, want) << "query " << i;
+    }
     start = got;
   }
 }

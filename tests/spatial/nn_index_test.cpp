@@ -82,7 +82,9 @@ TEST(NearestNeighbourIndex, BallConstrainedQueriesEqualBruteForce) {
       }
       const auto got = index.nearestInBall(q, centre, ball);
       ASSERT_EQ(got.found, want.found) << ball;
-      if (want.found) EXPECT_EQ(got.index, want.index);
+      if (want.found) {
+        EXPECT_EQ(got.index, want.index);
+      }
     }
 }
 

@@ -214,7 +214,9 @@ TEST(Predictor, AThresholdAbandonsOnlySlotsBelowItAndLeavesTheOthersBitForBit) {
         }
         EXPECT_GT(kept, 0u) << "threshold " << threshold;
         EXPECT_GT(abandoned, 0u) << "threshold " << threshold;
-        if (threshold == highest) EXPECT_LT(searched, tests.size() * m.centroids.size() * 9 / 10);
+        if (threshold == highest) {
+          EXPECT_LT(searched, tests.size() * m.centroids.size() * 9 / 10);
+        }
       }
       // At each test point's own best score, with no margin at all, the best slot survives.
       for (std::size_t i = 0; i < tests.size(); ++i) {
@@ -449,7 +451,7 @@ TEST_F(PredictStageTest, SameBytesAtAnyThreadCountAndShardSplit) {
   ASSERT_EQ(run("split", 2, Shard{0, 2}), kExitOk);
   ASSERT_EQ(run("split", 2, Shard{1, 2}), kExitOk);
   for (const std::string scene : {"scene9000_00", "scene9001_00", "scene9002_00"})
-    for (const std::string file : {"predict/" + scene + ".csv", "predict/" + scene + "_predictions.ply",
+    for (const std::string& file : {"predict/" + scene + ".csv", "predict/" + scene + "_predictions.ply",
                                    "predict/" + scene + ".json", "single/" + scene + ".csv"}) {
       const std::string one = readFile(dir_ / ("one/" + file));
       EXPECT_EQ(one, readFile(dir_ / ("eight/" + file))) << file;
