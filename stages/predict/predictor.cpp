@@ -219,25 +219,29 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
     start = scratch.nearest[batch - 1];
     const std::uint32_t padded = (count + kPad - 1) / kPad * kPad;
     scratch.terms.resize(std::max<std::size_t>(scratch.terms.size(), padded));
+    scratch.kept.resize(std::max<std::size_t>(scratch.kept.size(), count));
     float* terms = scratch.terms.data();
     float* out = terms;
+    // Only the keypoints of live slots: an abandoned slot's sum is never read (a quarter of the
+    // keypoints of the centroids searched, on the benchmark room).
+    std::uint32_t* kept = scratch.kept.data();
+    std::uint32_t live = 0;
     for (std::size_t a = 0; a < batch; ++a) {
       const std::uint32_t c = scratch.active[a];
       const Vec3f v = search.position(scratch.nearest[a]) - (t + m.centroids[c]);
-      for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k)
+      for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k) {
+        if (prune && dead[m.slot[k]]) continue;
+        kept[live++] = k;
         *out++ = -m.kept[k].rate * squaredDistance(v, m.kept[k].provenance);
+      }
     }
     std::fill(out, terms + padded, 0.f);
     Eigen::Map<Eigen::ArrayXf, Eigen::AlignedMax> block(terms, Eigen::Index(padded));
     block = block.exp();
-    const float* term = terms;
-    for (std::size_t a = 0; a < batch; ++a) {
-      const std::uint32_t c = scratch.active[a];
-      for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k) {
-        const ScoringKeypoint& kp = m.kept[k];
-        sums[kp.slot] += double(kp.coefficient * *term++);
-        if (prune) seen[kp.slot] = kp.through;
-      }
+    for (std::uint32_t i = 0; i < live; ++i) {
+      const ScoringKeypoint& kp = m.kept[kept[i]];
+      sums[kp.slot] += double(kp.coefficient * terms[i]);
+      if (prune) seen[kp.slot] = kp.through;
     }
   }
   for (std::uint32_t s = 0; s < m.slots; ++s)
