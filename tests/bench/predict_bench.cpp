@@ -119,6 +119,22 @@ Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch
   return t;
 }
 
+// The stage's spatial order and index order, timed turn about (this machine's speed drifts over tens
+// of seconds, which consecutive repetitions would take for a difference between the two).
+std::pair<Timing, Timing> measureOrders(const PredictorModel& m, const TestVectorSearch& search, std::size_t tests) {
+  Timing spatial, index;
+  for (int r = 0; r < std::max(repeats, 1); ++r) {
+    const int saved = repeats;
+    repeats = 1;
+    const Timing a = measure({m}, search, tests, 0.7f, true), b = measure({m}, search, tests, 0.7f, false);
+    repeats = saved;
+    if (r == 0) spatial = a, index = b, spatial.seconds.clear(), index.seconds.clear();
+    spatial.seconds.push_back(a.seconds.at(0));
+    index.seconds.push_back(b.seconds.at(0));
+  }
+  return {spatial, index};
+}
+
 std::size_t peakRssMb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -185,14 +201,17 @@ int main(int argc, char** argv) {
     for (double e : {0.005, 0.0075, 0.01}) {
       if (std::string(backend) == "kdtree" && e != 0.01) continue;
       const PredictorModel m = agglomerated(all, e);
-      row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend,
-          measure({m}, *search, tests));
+      if (e == 0.01 && std::string(backend) == "delaunay") {  // and what the stage's spatialOrder saves
+        const auto [spatial, index] = measureOrders(m, *search, tests);
+        row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend, spatial);
+        row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend, index);
+      } else {
+        row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend,
+            measure({m}, *search, tests));
+      }
       if (e == 0.01)  // every score, as write_all_scores asks
         row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend,
             measure({m}, *search, tests, 0.f));
-      if (e == 0.01 && std::string(backend) == "delaunay")  // what the stage's spatialOrder saves
-        row("agglomerated", all.size(), e, scene.size(), m.centroids.size(), m.keypoints(), backend,
-            measure({m}, *search, tests, 0.7f, false));
     }
   }
   const auto embree = makeTestVectorSearch(SearchBackend::Embree, scene);
