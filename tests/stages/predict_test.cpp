@@ -15,6 +15,7 @@
 #include "pipeline/engine/runner.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/vdb_store.h"
+#include "stages/agglomerate/agglomeration.h"
 #include "stages/builtin.h"
 #include "stages/predict/predictor.h"
 #include "tests/test_util.h"
@@ -265,6 +266,38 @@ TEST(Predictor, SingleModeScoresEachPairFromItsOwnKeypoints) {
   for (std::uint32_t s = 0; s < 8; ++s) EXPECT_NEAR(scores[s], ref[s], 1e-5);
 }
 
+TEST(Predictor, AgglomeratingInCellsTooSmallToMergeAnythingScoresAsTheSingleBaseline) {
+  // Keyed by pair and orientation, at 0.5 mm no two keypoints share a cell: every centroid is one
+  // keypoint, and the agglomerated model must score what each pair's own model scores.
+  const std::vector<Vec3f> points = clutteredScene(13, 3000);
+  const std::vector<Descriptor> ds = {planeDescriptor("Place-a", 5, 8, 64), planeDescriptor("Place-b", 6, 4, 96)};
+  const AgglomerationKey key = AgglomerationKey::AffordanceOrientation;
+  const Agglomerated grid = agglomerate(ds, 0.0005, key);
+  std::size_t keypoints = 0;
+  for (const auto& d : ds) keypoints += d.keypoints.size();
+  ASSERT_EQ(grid.centroids.size(), keypoints);
+  const PredictorModel agglomerated = compileAgglomerated(makeAgglomeratedDescriptor(ds, grid, key), ScoreOptions{});
+  const auto search = makeTestVectorSearch(SearchBackend::Delaunay, points);
+  ScoreScratch scratch;
+  float best = 0;
+  for (const std::uint32_t self : {20100u, 30303u, 40000u, 40500u}) {
+    std::vector<float> all(agglomerated.slots);
+    scoreTestPoint(agglomerated, *search, points[self], self, scratch, all.data());
+    std::uint32_t offset = 0;
+    for (const auto& d : ds) {
+      const PredictorModel single = compileSingle(d, ScoreOptions{}, agglomerated.searchRadius);
+      std::vector<float> own(single.slots);
+      scoreTestPoint(single, *search, points[self], self, scratch, own.data());
+      for (std::uint32_t s = 0; s < single.slots; ++s)
+        EXPECT_NEAR(all[offset + s], own[s], 1e-5) << d.pair << " slot " << s << " at " << self;
+      for (const float v : own) best = std::max(best, v);
+      offset += single.slots;
+    }
+    EXPECT_EQ(offset, agglomerated.slots);
+  }
+  EXPECT_GT(best, 0.3f);  // the cluttered floor still half affords placing: not a comparison of zeros
+}
+
 // A centroid holding more keypoints than one scoring block (2048), between two small ones: the
 // blocked, vectorised kernel must still give every slot its terms, as a direct sum does.
 TEST(Predictor, CentroidsLargerThanAScoringBlockScoreAsADirectSum) {
@@ -452,7 +485,7 @@ TEST_F(PredictStageTest, SameBytesAtAnyThreadCountAndShardSplit) {
   ASSERT_EQ(run("split", 2, Shard{1, 2}), kExitOk);
   for (const std::string scene : {"scene9000_00", "scene9001_00", "scene9002_00"})
     for (const std::string& file : {"predict/" + scene + ".csv", "predict/" + scene + "_predictions.ply",
-                                   "predict/" + scene + ".json", "single/" + scene + ".csv"}) {
+                                    "predict/" + scene + ".json", "single/" + scene + ".csv"}) {
       const std::string one = readFile(dir_ / ("one/" + file));
       EXPECT_EQ(one, readFile(dir_ / ("eight/" + file))) << file;
       EXPECT_EQ(one, readFile(dir_ / ("split/" + file))) << file;
