@@ -225,20 +225,20 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
     // Only the keypoints of live slots: an abandoned slot's sum is never read (a quarter of the
     // keypoints of the centroids searched, on the benchmark room).
     std::uint32_t* kept = scratch.kept.data();
-    std::uint32_t live = 0;
+    std::uint32_t scored = 0;
     for (std::size_t a = 0; a < batch; ++a) {
       const std::uint32_t c = scratch.active[a];
       const Vec3f v = search.position(scratch.nearest[a]) - (t + m.centroids[c]);
       for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k) {
         if (prune && dead[m.slot[k]]) continue;
-        kept[live++] = k;
+        kept[scored++] = k;
         *out++ = -m.kept[k].rate * squaredDistance(v, m.kept[k].provenance);
       }
     }
     std::fill(out, terms + padded, 0.f);
     Eigen::Map<Eigen::ArrayXf, Eigen::AlignedMax> block(terms, Eigen::Index(padded));
     block = block.exp();
-    for (std::uint32_t i = 0; i < live; ++i) {
+    for (std::uint32_t i = 0; i < scored; ++i) {
       const ScoringKeypoint& kp = m.kept[kept[i]];
       sums[kp.slot] += double(kp.coefficient * terms[i]);
       if (prune) seen[kp.slot] = kp.through;

@@ -20,6 +20,7 @@
 #include <cstring>
 #include <string>
 
+#include "pipeline/core/error.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/spatial/surface_sampling.h"
 #include "stages/agglomerate/agglomeration.h"
@@ -103,13 +104,13 @@ double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearc
 // threshold: the predict stage's default 0.7, below which slots are abandoned early; 0: every score
 // (write_all_scores).
 Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch& search, std::size_t tests,
-               float threshold = 0.7f, bool spatial = true) {
+               float threshold = 0.7f, bool spatial = true, int repetitions = repeats) {
   Timing t;
   t.tests = std::min(tests, search.size());
   t.threshold = threshold;
   t.spatial = spatial;
   const std::vector<std::uint32_t> chosen = selectTestPoints(search.size(), t.tests, 2);
-  for (int r = 0; r < std::max(repeats, 1); ++r) {
+  for (int r = 0; r < std::max(repetitions, 1); ++r) {
     const CountingSearch counting(search);
     t.seconds.push_back(scoreAll(models, counting, chosen, threshold, spatial));
     std::size_t centroids = 0;
@@ -122,15 +123,10 @@ Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch
 // The stage's spatial order and index order, timed turn about (this machine's speed drifts over tens
 // of seconds, which consecutive repetitions would take for a difference between the two).
 std::pair<Timing, Timing> measureOrders(const PredictorModel& m, const TestVectorSearch& search, std::size_t tests) {
-  Timing spatial, index;
-  for (int r = 0; r < std::max(repeats, 1); ++r) {
-    const int saved = repeats;
-    repeats = 1;
-    const Timing a = measure({m}, search, tests, 0.7f, true), b = measure({m}, search, tests, 0.7f, false);
-    repeats = saved;
-    if (r == 0) spatial = a, index = b, spatial.seconds.clear(), index.seconds.clear();
-    spatial.seconds.push_back(a.seconds.at(0));
-    index.seconds.push_back(b.seconds.at(0));
+  Timing spatial = measure({m}, search, tests, 0.7f, true, 1), index = measure({m}, search, tests, 0.7f, false, 1);
+  for (int r = 1; r < repeats; ++r) {
+    spatial.seconds.push_back(measure({m}, search, tests, 0.7f, true, 1).seconds.at(0));
+    index.seconds.push_back(measure({m}, search, tests, 0.7f, false, 1).seconds.at(0));
   }
   return {spatial, index};
 }
@@ -161,7 +157,12 @@ int main(int argc, char** argv) {
   }
   tbb::global_control control(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
   std::vector<Descriptor> all;
-  for (const auto& f : listFiles(dir, ".desc", "descriptor")) all.push_back(readDescriptor(f));
+  try {
+    for (const auto& f : listFiles(dir, ".desc", "descriptor")) all.push_back(readDescriptor(f));
+  } catch (const Error& e) {
+    std::fprintf(stderr, "predict_bench: %s\n", e.what());
+    return 1;
+  }
   if (all.empty()) {
     std::fprintf(stderr, "predict_bench: no .desc files in %s (run configs/train.yaml first)\n", dir.c_str());
     return 1;
