@@ -109,7 +109,7 @@ Lanes load(const float* p) {
 }
 }  // namespace
 
-std::uint32_t DelaunayWalkIndex::nearest(const Vec3f& query, std::uint32_t start) const {
+std::uint32_t DelaunayWalkIndex::nearest(const Vec3f& query, std::uint32_t start, Vec3f* position) const {
   const Quad* quads = quads_.data();
   std::uint32_t best = blockOf_[start];
   const float qx = query.x(), qy = query.y(), qz = query.z();
@@ -123,6 +123,10 @@ std::uint32_t DelaunayWalkIndex::nearest(const Vec3f& query, std::uint32_t start
   auto distance = [&](const Quad& q, std::uint32_t lane) {
     const float dx = q.x[lane] - qx, dy = q.y[lane] - qy, dz = q.z[lane] - qz;
     return dx * dx + dy * dy + dz * dz;
+  };
+  auto answer = [&](std::uint32_t block) {
+    if (position) *position = Vec3f(quads[block].x[0], quads[block].y[0], quads[block].z[0]);
+    return quads[block].link[1];
   };
   float bestDistance = distance(quads[best], 0);
   for (;;) {
@@ -156,7 +160,7 @@ std::uint32_t DelaunayWalkIndex::nearest(const Vec3f& query, std::uint32_t start
     // equally near (a plateau); the walk may then stop at a vertex that is not the float minimum or
     // not the lowest index. Explore the plateau connected to it, and go on from its best vertex.
     const float limit = bestDistance + bestDistance * 1e-4f;
-    if (nearest > limit) return quads[best].link[1];
+    if (nearest > limit) return answer(best);
     std::vector<std::uint32_t> stack = {best}, seen = {best};
     std::uint32_t arg = best;
     float argDistance = bestDistance;
@@ -174,7 +178,7 @@ std::uint32_t DelaunayWalkIndex::nearest(const Vec3f& query, std::uint32_t start
           if (d < argDistance || (d == argDistance && quads[v].link[1] < quads[arg].link[1])) arg = v, argDistance = d;
         }
     }
-    if (argDistance == bestDistance) return quads[arg].link[1];
+    if (argDistance == bestDistance) return answer(arg);
     best = arg;
     bestDistance = argDistance;
   }

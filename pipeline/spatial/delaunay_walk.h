@@ -24,7 +24,9 @@ class DelaunayWalkIndex {
   /// the Embree index, so the answer's distance equals theirs; among points at exactly that distance
   /// it is the lowest index of those the walk reaches (float coincidences between points that are
   /// not Delaunay neighbours can pick another one). Thread-safe.
-  std::uint32_t nearest(const Vec3f& query, std::uint32_t start) const;
+  /// `position`, when given, receives the answer's position, read from the block the walk ends on
+  /// (the point array is another cache miss).
+  std::uint32_t nearest(const Vec3f& query, std::uint32_t start, Vec3f* position = nullptr) const;
 
   std::size_t size() const { return points_.size(); }
   const Vec3f& position(std::size_t i) const { return points_[i]; }

@@ -215,7 +215,9 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
     const std::size_t batch = scratch.active.size();
     if (batch == 0) continue;
     scratch.nearest.resize(batch);
-    search.nearest(t, start, m.searchRadius, scratch.offsets.data(), batch, scratch.nearest.data());
+    scratch.found.resize(batch);
+    search.nearest(t, start, m.searchRadius, scratch.offsets.data(), batch, scratch.nearest.data(),
+                   scratch.found.data());
     start = scratch.nearest[batch - 1];
     const std::uint32_t padded = (count + kPad - 1) / kPad * kPad;
     scratch.terms.resize(std::max<std::size_t>(scratch.terms.size(), padded));
@@ -228,7 +230,7 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
     std::uint32_t scored = 0;
     for (std::size_t a = 0; a < batch; ++a) {
       const std::uint32_t c = scratch.active[a];
-      const Vec3f v = search.position(scratch.nearest[a]) - (t + m.centroids[c]);
+      const Vec3f v = scratch.found[a] - (t + m.centroids[c]);
       for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k) {
         if (prune && dead[m.slot[k]]) continue;
         kept[scored++] = k;

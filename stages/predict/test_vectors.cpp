@@ -35,7 +35,7 @@ class EmbreeSearch final : public TestVectorSearch {
   explicit EmbreeSearch(const std::vector<Vec3f>& points) : index_(points) {}
 
   void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
-               std::uint32_t* out) const override {
+               std::uint32_t* out, Vec3f* positions) const override {
     // Consecutive centroids are neighbours on the agglomeration grid, so the previous answer, which
     // is in the ball, bounds this one's distance tightly: the BVH walk stays local.
     std::uint32_t hint = start;
@@ -43,6 +43,7 @@ class EmbreeSearch final : public TestVectorSearch {
       const Vec3f q = t + offsets[i];
       const auto hit = index_.nearestInBall(q, t, radius, warmBound(index_.position(hint), q));
       out[i] = hint = hit.found ? hit.index : hint;
+      positions[i] = index_.position(hint);
     }
   }
   std::size_t size() const override { return index_.size(); }
@@ -59,17 +60,21 @@ class DelaunaySearch final : public TestVectorSearch {
   explicit DelaunaySearch(const std::vector<Vec3f>& points) : walk_(points), ball_(points, 8) {}
 
   void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
-               std::uint32_t* out) const override {
+               std::uint32_t* out, Vec3f* positions) const override {
     const float r2 = radius * radius;
     std::uint32_t hint = start;
+    Vec3f hintAt = walk_.position(start);
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3f q = t + offsets[i];
-      std::uint32_t found = walk_.nearest(q, hint);
-      if (!inBall(walk_.position(found), t, r2)) {
-        const auto hit = ball_.nearestInBall(q, t, radius, warmBound(walk_.position(hint), q));
+      Vec3f at;
+      std::uint32_t found = walk_.nearest(q, hint, &at);
+      if (!inBall(at, t, r2)) {
+        const auto hit = ball_.nearestInBall(q, t, radius, warmBound(hintAt, q));
         found = hit.found ? hit.index : hint;
+        at = walk_.position(found);
       }
       out[i] = hint = found;
+      positions[i] = hintAt = at;
     }
   }
   std::size_t size() const override { return walk_.size(); }
@@ -84,8 +89,8 @@ class BruteForceSearch final : public TestVectorSearch {
  public:
   explicit BruteForceSearch(const std::vector<Vec3f>& points) : points_(points) {}
 
-  void nearest(const Vec3f& t, std::uint32_t, float radius, const Vec3f* offsets, std::size_t n,
-               std::uint32_t* out) const override {
+  void nearest(const Vec3f& t, std::uint32_t, float radius, const Vec3f* offsets, std::size_t n, std::uint32_t* out,
+               Vec3f* positions) const override {
     const float r2 = radius * radius;
     std::vector<std::uint32_t> ball;
     for (std::size_t j = 0; j < points_.size(); ++j)
@@ -99,6 +104,7 @@ class BruteForceSearch final : public TestVectorSearch {
         if (d < best) best = d, arg = j;
       }
       out[i] = arg;
+      positions[i] = points_[arg];
     }
   }
   std::size_t size() const override { return points_.size(); }
@@ -131,8 +137,8 @@ class KdTreeSearch final : public TestVectorSearch {
         tree_(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(16)),
         id_(++instances_) {}
 
-  void nearest(const Vec3f& t, std::uint32_t, float radius, const Vec3f* offsets, std::size_t n,
-               std::uint32_t* out) const override {
+  void nearest(const Vec3f& t, std::uint32_t, float radius, const Vec3f* offsets, std::size_t n, std::uint32_t* out,
+               Vec3f* positions) const override {
     const Region& region = regionOf(t, radius);
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3f q = t + offsets[i];
@@ -140,6 +146,7 @@ class KdTreeSearch final : public TestVectorSearch {
       float d2 = 0;
       region.tree->knnSearch(q.data(), 1, &index, &d2);
       out[i] = region.ball[index];
+      positions[i] = points_[out[i]];
     }
   }
   std::size_t size() const override { return points_.size(); }

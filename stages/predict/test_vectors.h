@@ -26,12 +26,13 @@ class TestVectorSearch {
   virtual ~TestVectorSearch() = default;
 
   /// For i < n: out[i] = the index of the scene point nearest to t + offsets[i] (summed in float)
-  /// among the points p with |p - t|^2 <= radius^2. `start` is a scene point inside that region
-  /// where the searches begin: t's own index, or an answer of an earlier batch near the first
-  /// offset. Ties go to the lowest index (Embree, brute force; the KD-tree keeps nanoflann's
-  /// choice). Thread-safe.
+  /// among the points p with |p - t|^2 <= radius^2, and positions[i] = its position (the searches
+  /// have just read it; the caller's own lookup would be another cache miss). `start` is a scene
+  /// point inside that region where the searches begin: t's own index, or an answer of an earlier
+  /// batch near the first offset. Ties go to the lowest index (Embree, brute force; the KD-tree
+  /// keeps nanoflann's choice). Thread-safe.
   virtual void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
-                       std::uint32_t* out) const = 0;
+                       std::uint32_t* out, Vec3f* positions) const = 0;
 
   virtual std::size_t size() const = 0;
   virtual const Vec3f& position(std::size_t i) const = 0;
@@ -43,9 +44,9 @@ class CountingSearch final : public TestVectorSearch {
  public:
   explicit CountingSearch(const TestVectorSearch& inner) : inner_(inner) {}
   void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
-               std::uint32_t* out) const override {
+               std::uint32_t* out, Vec3f* positions) const override {
     queries_ += n;
-    inner_.nearest(t, start, radius, offsets, n, out);
+    inner_.nearest(t, start, radius, offsets, n, out, positions);
   }
   std::size_t size() const override { return inner_.size(); }
   const Vec3f& position(std::size_t i) const override { return inner_.position(i); }

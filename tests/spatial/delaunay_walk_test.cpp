@@ -26,7 +26,9 @@ void expectBruteForce(const std::vector<Vec3f>& points, const std::vector<Vec3f>
   for (std::size_t i = 0; i < queries.size(); ++i) {
     // Alternate warm starts (the previous answer) with random ones, far from the answer.
     if (i % 3 == 0) start = std::uint32_t(rng() % points.size());
-    const std::uint32_t got = index.nearest(queries[i], start), want = bruteForce(points, queries[i]);
+    Vec3f at;
+    const std::uint32_t got = index.nearest(queries[i], start, &at), want = bruteForce(points, queries[i]);
+    ASSERT_EQ(at, points[got]) << "query " << i;  // the position handed back is the answer's
     // The distance always; the index too, but for float coincidences of two points that are not
     // Delaunay neighbours (lattice ties are real ties, and are neighbours).
     ASSERT_EQ(squaredDistance(points[got], queries[i]), squaredDistance(points[want], queries[i])) << "query " << i;

@@ -113,12 +113,19 @@ TEST(TestVectorSearch, EveryBackendAnswersTheBruteForceNearestInTheBall) {
   for (std::uint32_t self : {0u, 20100u, 39999u, 40000u + 17u, 44999u}) {
     const float radius = 0.35f;
     std::vector<std::uint32_t> a(offsets.size()), b(offsets.size()), c(offsets.size()), d(offsets.size());
-    brute->nearest(points[self], self, radius, offsets.data(), offsets.size(), a.data());
-    embree->nearest(points[self], self, radius, offsets.data(), offsets.size(), b.data());
-    kdtree->nearest(points[self], self, radius, offsets.data(), offsets.size(), c.data());
-    delaunay->nearest(points[self], self, radius, offsets.data(), offsets.size(), d.data());
+    std::vector<Vec3f> at[4];
+    for (auto& p : at) p.resize(offsets.size());
+    brute->nearest(points[self], self, radius, offsets.data(), offsets.size(), a.data(), at[0].data());
+    embree->nearest(points[self], self, radius, offsets.data(), offsets.size(), b.data(), at[1].data());
+    kdtree->nearest(points[self], self, radius, offsets.data(), offsets.size(), c.data(), at[2].data());
+    delaunay->nearest(points[self], self, radius, offsets.data(), offsets.size(), d.data(), at[3].data());
     for (std::size_t i = 0; i < offsets.size(); ++i) {
       const Vec3f q = points[self] + offsets[i];
+      // Each backend hands back the position of the point it names, bit for bit.
+      EXPECT_EQ(at[0][i], points[a[i]]);
+      EXPECT_EQ(at[1][i], points[b[i]]);
+      EXPECT_EQ(at[2][i], points[c[i]]);
+      EXPECT_EQ(at[3][i], points[d[i]]);
       ASSERT_LE(squaredDistance(points[a[i]], points[self]), radius * radius);
       EXPECT_EQ(a[i], b[i]) << "query " << i;
       EXPECT_EQ(squaredDistance(points[a[i]], q), squaredDistance(points[d[i]], q)) << "query " << i;
@@ -137,7 +144,8 @@ TEST(TestVectorSearch, EmbreeTiesGoToTheLowestIndex) {
   const auto embree = makeTestVectorSearch(SearchBackend::Embree, points);
   const std::vector<Vec3f> offsets = {{0, 0, 2}, {0, 0, 2.5f}, {0, 0, 3}};
   std::vector<std::uint32_t> out(3);
-  embree->nearest(points[4], 4, 10.f, offsets.data(), 3, out.data());
+  std::vector<Vec3f> at(3);
+  embree->nearest(points[4], 4, 10.f, offsets.data(), 3, out.data(), at.data());
   EXPECT_EQ(out, (std::vector<std::uint32_t>{0, 0, 0}));
 }
 
@@ -328,7 +336,9 @@ TEST(Predictor, CentroidsLargerThanAScoringBlockScoreAsADirectSum) {
   std::vector<float> scores(m.slots);
   scoreTestPoint(m, *search, points[self], self, scratch, scores.data());
   std::vector<std::uint32_t> nearest(m.centroids.size());
-  search->nearest(points[self], self, m.searchRadius, m.centroids.data(), m.centroids.size(), nearest.data());
+  std::vector<Vec3f> at(m.centroids.size());
+  search->nearest(points[self], self, m.searchRadius, m.centroids.data(), m.centroids.size(), nearest.data(),
+                  at.data());
   std::vector<double> sums(m.slots, 0.0);
   for (std::size_t j = 0; j < m.centroids.size(); ++j) {
     const Vec3d v = (points[nearest[j]] - points[self] - m.centroids[j]).cast<double>();
