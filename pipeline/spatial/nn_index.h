@@ -18,7 +18,7 @@ namespace aff {
 class NearestNeighbourIndex {
  public:
   /// Builds the BVH over `points` (copied), `leafSize` points per Embree primitive (1 answers plain
-  /// queries fastest; 8 suits ball-constrained queries far outside the ball). Throws aff::Error if
+  /// queries fastest; 16 suits ball-constrained queries far outside the ball). Throws aff::Error if
   /// Embree fails.
   explicit NearestNeighbourIndex(std::vector<Vec3f> points, std::uint32_t leafSize = 1);
   ~NearestNeighbourIndex();

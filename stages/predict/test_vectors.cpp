@@ -54,10 +54,12 @@ class EmbreeSearch final : public TestVectorSearch {
 };
 
 // The walk answers the nearest point of the whole scene; when that lies outside the search region
-// (queries far from the test point), Embree's ball-constrained query answers instead.
+// (queries far from the test point), Embree's ball-constrained query answers instead. Those queries
+// lie about at the ball's surface, and their answers some 40 cm away inside it (bench room), so the
+// query sphere holds many leaves outside the ball: leaves of 16 points take a fifth less time than 8.
 class DelaunaySearch final : public TestVectorSearch {
  public:
-  explicit DelaunaySearch(const std::vector<Vec3f>& points) : walk_(points), ball_(points, 8) {}
+  explicit DelaunaySearch(const std::vector<Vec3f>& points) : walk_(points), ball_(points, 16) {}
 
   void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
                std::uint32_t* out, Vec3f* positions) const override {
