@@ -109,9 +109,9 @@ Lanes load(const float* p) {
 }
 }  // namespace
 
-std::uint32_t DelaunayWalkIndex::nearest(const Vec3f& query, std::uint32_t start, Vec3f* position) const {
+std::uint32_t DelaunayWalkIndex::nearest(const Vec3f& query, Cursor& at, Vec3f* position) const {
   const Quad* quads = quads_.data();
-  std::uint32_t best = blockOf_[start];
+  std::uint32_t best = at.block;
   const float qx = query.x(), qy = query.y(), qz = query.z();
   const Lanes vx = {qx, qx, qx, qx}, vy = {qy, qy, qy, qy}, vz = {qz, qz, qz, qz};
   // The same expression as squaredDistance() (core/types.h), lane by lane, so the distances equal
@@ -126,6 +126,7 @@ std::uint32_t DelaunayWalkIndex::nearest(const Vec3f& query, std::uint32_t start
   };
   auto answer = [&](std::uint32_t block) {
     if (position) *position = Vec3f(quads[block].x[0], quads[block].y[0], quads[block].z[0]);
+    at.block = block;
     return quads[block].link[1];
   };
   float bestDistance = distance(quads[best], 0);

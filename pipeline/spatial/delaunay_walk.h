@@ -19,6 +19,12 @@ class DelaunayWalkIndex {
   /// lowest index. Throws aff::Error if there are more points than 32-bit indices can hold.
   explicit DelaunayWalkIndex(std::vector<Vec3f> points);
 
+  /// Where a walk stands: the vertex it ended on, so that the next walk starts there without looking
+  /// its point up (a dependent load per walk, on prediction's chains of walks).
+  struct Cursor {
+    std::uint32_t block = 0;
+  };
+
   /// The index of a point nearest to `query`, starting the walk at point `start`. Distances are
   /// compared as (p - query).squaredNorm() in float, the expression of the brute-force reference and
   /// the Embree index, so the answer's distance equals theirs; among points at exactly that distance
@@ -26,7 +32,15 @@ class DelaunayWalkIndex {
   /// not Delaunay neighbours can pick another one). Thread-safe.
   /// `position`, when given, receives the answer's position, read from the block the walk ends on
   /// (the point array is another cache miss).
-  std::uint32_t nearest(const Vec3f& query, std::uint32_t start, Vec3f* position = nullptr) const;
+  std::uint32_t nearest(const Vec3f& query, std::uint32_t start, Vec3f* position = nullptr) const {
+    Cursor at = cursor(start);
+    return nearest(query, at, position);
+  }
+
+  /// A cursor on point `i`'s vertex.
+  Cursor cursor(std::uint32_t i) const { return Cursor{blockOf_[i]}; }
+  /// As nearest() above, starting at `at` and leaving it on the answer's vertex.
+  std::uint32_t nearest(const Vec3f& query, Cursor& at, Vec3f* position = nullptr) const;
 
   std::size_t size() const { return points_.size(); }
   const Vec3f& position(std::size_t i) const { return points_[i]; }

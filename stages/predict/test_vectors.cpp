@@ -66,14 +66,16 @@ class DelaunaySearch final : public TestVectorSearch {
     const float r2 = radius * radius;
     std::uint32_t hint = start;
     Vec3f hintAt = walk_.position(start);
+    DelaunayWalkIndex::Cursor cursor = walk_.cursor(start);
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3f q = t + offsets[i];
       Vec3f at;
-      std::uint32_t found = walk_.nearest(q, hint, &at);
+      std::uint32_t found = walk_.nearest(q, cursor, &at);
       if (!inBall(at, t, r2)) {
         const auto hit = ball_.nearestInBall(q, t, radius, warmBound(hintAt, q));
         found = hit.found ? hit.index : hint;
         at = walk_.position(found);
+        cursor = walk_.cursor(found);
       }
       out[i] = hint = found;
       positions[i] = hintAt = at;

@@ -23,12 +23,17 @@ void expectBruteForce(const std::vector<Vec3f>& points, const std::vector<Vec3f>
   const DelaunayWalkIndex index(points);
   std::mt19937 rng(3);
   std::uint32_t start = 0;
+  DelaunayWalkIndex::Cursor cursor = index.cursor(0);
   for (std::size_t i = 0; i < queries.size(); ++i) {
-    // Alternate warm starts (the previous answer) with random ones, far from the answer.
-    if (i % 3 == 0) start = std::uint32_t(rng() % points.size());
+    // Alternate warm starts (the previous answer) with random ones, far from the answer; every
+    // other query walks from the cursor the previous walk left on its answer.
+    if (i % 3 == 0) start = std::uint32_t(rng() % points.size()), cursor = index.cursor(start);
     Vec3f at;
-    const std::uint32_t got = index.nearest(queries[i], start, &at), want = bruteForce(points, queries[i]);
-    ASSERT_EQ(at, points[got]) << "query " << i;  // the position handed back is the answer's
+    const std::uint32_t got = i % 2 ? index.nearest(queries[i], cursor, &at) : index.nearest(queries[i], start, &at),
+                        want = bruteForce(points, queries[i]);
+    if (i % 2 == 0) cursor = index.cursor(got);
+    ASSERT_EQ(cursor.block, index.cursor(got).block) << "query " << i;  // the walk left it on its answer
+    ASSERT_EQ(at, points[got]) << "query " << i;                        // the position handed back is the answer's
     // The distance always; the index too, but for float coincidences of two points that are not
     // Delaunay neighbours (lattice ties are real ties, and are neighbours).
     ASSERT_EQ(squaredDistance(points[got], queries[i]), squaredDistance(points[want], queries[i])) << "query " << i;
