@@ -2,7 +2,8 @@
 // agglomerated descriptor at several cell sizes, the one-pair-at-a-time baseline, each test-vector
 // backend, 1 to 85 pairs (the paper's Fig. 8) and 10K to 1M scene points; with the predict stage's
 // default threshold (slots abandoned early) and, for some rows, every score. "searched" is the
-// percentage of centroid queries made. Each row is timed --repeat times (default 3) and reports the
+// percentage of centroid queries made; the share of the time spent in the searches is printed for
+// the default and the KD-tree variant. Each row is timed --repeat times (default 3) and reports the
 // median and the best: this machine's timings drift by up to 25 % from one run to the next. Reads
 // the descriptors of a finished training run (configs/train.yaml); run it with
 // scripts/bench-predict.sh.
@@ -18,6 +19,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <string>
 
 #include "pipeline/core/error.h"
@@ -131,6 +133,48 @@ std::pair<Timing, Timing> measureOrders(const PredictorModel& m, const TestVecto
   return {spatial, index};
 }
 
+// Passes every call on and sums the time spent inside the searches, over all threads.
+class TimedSearch final : public TestVectorSearch {
+ public:
+  explicit TimedSearch(const TestVectorSearch& inner) : inner_(inner) {}
+  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
+               std::uint32_t* out, Vec3f* positions) const override {
+    const auto t0 = std::chrono::steady_clock::now();
+    inner_.nearest(t, start, radius, offsets, n, out, positions);
+    nanoseconds_ += std::uint64_t(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::size_t size() const override { return inner_.size(); }
+  const Vec3f& position(std::size_t i) const override { return inner_.position(i); }
+  double seconds() const { return 1e-9 * double(nanoseconds_.load()); }
+
+ private:
+  const TestVectorSearch& inner_;
+  mutable std::atomic<std::uint64_t> nanoseconds_{0};
+};
+
+// Where a test point's time goes, summed over threads: ms per test point in all, and in the searches.
+std::pair<double, double> searchShare(const PredictorModel& m, const TestVectorSearch& search, std::size_t tests) {
+  const std::vector<std::uint32_t> chosen = selectTestPoints(search.size(), std::min(tests, search.size()), 2);
+  const TimedSearch timed(search);
+  tbb::enumerable_thread_specific<ScoreScratch> scratch;
+  tbb::enumerable_thread_specific<std::vector<float>> scores{std::vector<float>(m.slots)};
+  tbb::enumerable_thread_specific<double> busy{0.0};
+  std::vector<Vec3f> points(search.size());
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = search.position(i);
+  const std::vector<std::uint32_t> order = spatialOrder(points, chosen);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chosen.size(), 1), [&](const auto& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const std::uint32_t i = chosen[order[k]];
+      const auto t0 = std::chrono::steady_clock::now();
+      scoreTestPoint(m, timed, points[i], i, scratch.local(), scores.local().data(), 0.7f);
+      busy.local() += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+  });
+  const double total = busy.combine(std::plus<double>());
+  return {1e3 * total / double(chosen.size()), 1e3 * timed.seconds() / double(chosen.size())};
+}
+
 std::size_t peakRssMb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -217,6 +261,19 @@ int main(int argc, char** argv) {
   }
   const auto embree = makeTestVectorSearch(SearchBackend::Embree, scene);
   const auto delaunay = makeTestVectorSearch(SearchBackend::Delaunay, scene);
+  {
+    // The KD-tree variant runs the same scoring; only its searches differ. Its time over the
+    // default's time outside the searches bounds what any search could make the ratio.
+    const PredictorModel m = agglomerated(all, 0.01);
+    const auto kdtree = makeTestVectorSearch(SearchBackend::KdTree, scene);
+    const auto [dTotal, dSearch] = searchShare(m, *delaunay, tests);
+    const auto [kTotal, kSearch] = searchShare(m, *kdtree, tests);
+    std::printf(
+        "1 cm, 0.7, per test point summed over threads: delaunay %.3f ms, %.0f %% of it in the searches; kdtree "
+        "%.3f ms, %.0f %%; even a search that took no time would make the default at most %.1fx the kdtree "
+        "variant\n",
+        dTotal, 100 * dSearch / dTotal, kTotal, 100 * kSearch / kTotal, kTotal / std::max(dTotal - dSearch, 1e-9));
+  }
   for (const auto* search : {embree.get(), delaunay.get()}) {
     const auto models = single(all);
     std::size_t keypoints = 0;
