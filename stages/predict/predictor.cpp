@@ -120,6 +120,37 @@ void orderForScoring(PredictorModel& m, float cell) {
   m.normaliser = std::move(ordered.normaliser);
 }
 
+// Scoring's part of a search: each answer's exponents -b_k D_k^2, computed as the search hands the
+// answer over, so that they overlap the search for the next one (a chain of dependent loads that
+// leaves the processor room). Only the keypoints of live slots are kept (an abandoned slot's sum is
+// never read: a quarter of the keypoints of the centroids searched, on the benchmark room); every
+// keypoint is written and the count moves past the live ones, so no branch waits on a slot's state.
+struct Exponents final : NearestSink {
+  const PredictorModel& m;
+  const std::uint32_t* active;  // the batch's centroids
+  Vec3f t;
+  const std::uint8_t* dead;  // per slot, or null: every keypoint counts
+  std::uint32_t* kept;       // out: the keypoints scored, in order
+  float* terms;              // out: their exponents
+  std::uint32_t scored = 0;  // how many
+  std::uint32_t last = 0;    // the last answer, where the next batch starts
+
+  Exponents(const PredictorModel& model, const std::uint32_t* a, const Vec3f& testPoint, const std::uint8_t* d,
+            std::uint32_t* k, float* e)
+      : m(model), active(a), t(testPoint), dead(d), kept(k), terms(e) {}
+
+  void take(std::size_t i, std::uint32_t index, const Vec3f& position) override {
+    const std::uint32_t c = active[i];
+    const Vec3f v = position - (t + m.centroids[c]);
+    for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k) {
+      kept[scored] = k;
+      terms[scored] = -m.kept[k].rate * squaredDistance(v, m.kept[k].provenance);
+      scored += dead ? std::uint32_t(dead[m.slot[k]] ^ 1) : 1u;
+    }
+    last = index;
+  }
+};
+
 }  // namespace
 
 PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreOptions& options) {
@@ -195,7 +226,7 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
     return false;
   };
   // In batches of up to kBatch centroids (or one larger centroid): the live ones are searched
-  // together, their exponents written to one buffer, one vectorised exp (Eigen's) taken over it,
+  // together, their exponents written to one buffer (Exponents), one vectorised exp (Eigen's) taken over it,
   // and the sums added in keypoint order, so any thread count adds the same terms in the same order.
   // The buffer is aligned and padded to whole vectors so that every term takes Eigen's vector path:
   // a term's bits then do not depend on where in a batch it falls.
@@ -214,30 +245,15 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
       }
     const std::size_t batch = scratch.active.size();
     if (batch == 0) continue;
-    scratch.nearest.resize(batch);
-    scratch.found.resize(batch);
-    search.nearest(t, start, m.searchRadius, scratch.offsets.data(), batch, scratch.nearest.data(),
-                   scratch.found.data());
-    start = scratch.nearest[batch - 1];
-    const std::uint32_t padded = (count + kPad - 1) / kPad * kPad;
-    scratch.terms.resize(std::max<std::size_t>(scratch.terms.size(), padded));
+    scratch.terms.resize(std::max<std::size_t>(scratch.terms.size(), (count + kPad - 1) / kPad * kPad));
     scratch.kept.resize(std::max<std::size_t>(scratch.kept.size(), count));
+    Exponents exponents(m, scratch.active.data(), t, prune ? dead : nullptr, scratch.kept.data(), scratch.terms.data());
+    search.search(t, start, m.searchRadius, scratch.offsets.data(), batch, exponents);
+    start = exponents.last;
+    const std::uint32_t scored = exponents.scored, padded = (scored + kPad - 1) / kPad * kPad;
     float* terms = scratch.terms.data();
-    float* out = terms;
-    // Only the keypoints of live slots: an abandoned slot's sum is never read (a quarter of the
-    // keypoints of the centroids searched, on the benchmark room).
-    std::uint32_t* kept = scratch.kept.data();
-    std::uint32_t scored = 0;
-    for (std::size_t a = 0; a < batch; ++a) {
-      const std::uint32_t c = scratch.active[a];
-      const Vec3f v = scratch.found[a] - (t + m.centroids[c]);
-      for (std::uint32_t k = m.begin[c]; k < m.begin[c + 1]; ++k) {
-        if (prune && dead[m.slot[k]]) continue;
-        kept[scored++] = k;
-        *out++ = -m.kept[k].rate * squaredDistance(v, m.kept[k].provenance);
-      }
-    }
-    std::fill(out, terms + padded, 0.f);
+    const std::uint32_t* kept = scratch.kept.data();
+    std::fill(terms + scored, terms + padded, 0.f);
     Eigen::Map<Eigen::ArrayXf, Eigen::AlignedMax> block(terms, Eigen::Index(padded));
     block = block.exp();
     for (std::uint32_t i = 0; i < scored; ++i) {

@@ -70,10 +70,8 @@ PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, f
 
 /// Reusable per-thread buffers for scoreTestPoint.
 struct ScoreScratch {
-  std::vector<std::uint32_t> active;  // one batch's centroids still worth searching
-  std::vector<Vec3f> offsets;         // and their positions
-  std::vector<std::uint32_t> nearest;
-  std::vector<Vec3f> found;                                   // their positions
+  std::vector<std::uint32_t> active;                          // one batch's centroids still worth searching
+  std::vector<Vec3f> offsets;                                 // and their positions
   std::vector<std::uint32_t> kept;                            // one batch's keypoints of live slots
   std::vector<double> sums, seen, allowed;                    // per slot
   std::vector<std::uint8_t> dead;                             // per slot: known to be abandoned

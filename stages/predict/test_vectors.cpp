@@ -21,6 +21,20 @@ SearchBackend searchBackendFromName(const std::string& name) {
   throw Error("unknown test-vector search backend '" + name + "' (expected embree, delaunay, brute_force or kdtree)");
 }
 
+void TestVectorSearch::nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
+                               std::uint32_t* out, Vec3f* positions) const {
+  struct Arrays final : NearestSink {
+    std::uint32_t* out;
+    Vec3f* positions;
+    Arrays(std::uint32_t* o, Vec3f* p) : out(o), positions(p) {}
+    void take(std::size_t i, std::uint32_t index, const Vec3f& position) override {
+      out[i] = index;
+      positions[i] = position;
+    }
+  } arrays(out, positions);
+  search(t, start, radius, offsets, n, arrays);
+}
+
 namespace {
 
 // The points strictly as the ball test is written everywhere: |p - t|^2 <= r^2 in float.
@@ -34,16 +48,16 @@ class EmbreeSearch final : public TestVectorSearch {
  public:
   explicit EmbreeSearch(const std::vector<Vec3f>& points) : index_(points) {}
 
-  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
-               std::uint32_t* out, Vec3f* positions) const override {
+  void search(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
+              NearestSink& sink) const override {
     // Consecutive centroids are neighbours on the agglomeration grid, so the previous answer, which
     // is in the ball, bounds this one's distance tightly: the BVH walk stays local.
     std::uint32_t hint = start;
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3f q = t + offsets[i];
       const auto hit = index_.nearestInBall(q, t, radius, warmBound(index_.position(hint), q));
-      out[i] = hint = hit.found ? hit.index : hint;
-      positions[i] = index_.position(hint);
+      hint = hit.found ? hit.index : hint;
+      sink.take(i, hint, index_.position(hint));
     }
   }
   std::size_t size() const override { return index_.size(); }
@@ -61,8 +75,8 @@ class DelaunaySearch final : public TestVectorSearch {
  public:
   explicit DelaunaySearch(const std::vector<Vec3f>& points) : walk_(points), ball_(points, 16) {}
 
-  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
-               std::uint32_t* out, Vec3f* positions) const override {
+  void search(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
+              NearestSink& sink) const override {
     const float r2 = radius * radius;
     std::uint32_t hint = start;
     Vec3f hintAt = walk_.position(start);
@@ -77,8 +91,9 @@ class DelaunaySearch final : public TestVectorSearch {
         at = walk_.position(found);
         cursor = walk_.cursor(found);
       }
-      out[i] = hint = found;
-      positions[i] = hintAt = at;
+      hint = found;
+      hintAt = at;
+      sink.take(i, found, at);
     }
   }
   std::size_t size() const override { return walk_.size(); }
@@ -93,8 +108,8 @@ class BruteForceSearch final : public TestVectorSearch {
  public:
   explicit BruteForceSearch(const std::vector<Vec3f>& points) : points_(points) {}
 
-  void nearest(const Vec3f& t, std::uint32_t, float radius, const Vec3f* offsets, std::size_t n, std::uint32_t* out,
-               Vec3f* positions) const override {
+  void search(const Vec3f& t, std::uint32_t, float radius, const Vec3f* offsets, std::size_t n,
+              NearestSink& sink) const override {
     const float r2 = radius * radius;
     std::vector<std::uint32_t> ball;
     for (std::size_t j = 0; j < points_.size(); ++j)
@@ -107,8 +122,7 @@ class BruteForceSearch final : public TestVectorSearch {
         const float d = squaredDistance(points_[j], q);
         if (d < best) best = d, arg = j;
       }
-      out[i] = arg;
-      positions[i] = points_[arg];
+      sink.take(i, arg, points_[arg]);
     }
   }
   std::size_t size() const override { return points_.size(); }
@@ -141,16 +155,15 @@ class KdTreeSearch final : public TestVectorSearch {
         tree_(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(16)),
         id_(++instances_) {}
 
-  void nearest(const Vec3f& t, std::uint32_t, float radius, const Vec3f* offsets, std::size_t n, std::uint32_t* out,
-               Vec3f* positions) const override {
+  void search(const Vec3f& t, std::uint32_t, float radius, const Vec3f* offsets, std::size_t n,
+              NearestSink& sink) const override {
     const Region& region = regionOf(t, radius);
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3f q = t + offsets[i];
       std::uint32_t index = 0;
       float d2 = 0;
       region.tree->knnSearch(q.data(), 1, &index, &d2);
-      out[i] = region.ball[index];
-      positions[i] = points_[out[i]];
+      sink.take(i, region.ball[index], points_[region.ball[index]]);
     }
   }
   std::size_t size() const override { return points_.size(); }

@@ -21,18 +21,32 @@ enum class SearchBackend { Embree, Delaunay, BruteForce, KdTree };
 /// "embree", "delaunay", "brute_force" or "kdtree".
 SearchBackend searchBackendFromName(const std::string& name);
 
+/// Takes a batch's answers one at a time, as the search finds them: the searches are chains of
+/// dependent loads that leave the processor idle, so the caller's work on one answer is best done
+/// while the next is being searched for.
+class NearestSink {
+ public:
+  virtual ~NearestSink() = default;
+  /// The answer for offsets[i]: the scene point `index`, at `position`. Called for i = 0, 1, ...
+  virtual void take(std::size_t i, std::uint32_t index, const Vec3f& position) = 0;
+};
+
 class TestVectorSearch {
  public:
   virtual ~TestVectorSearch() = default;
 
-  /// For i < n: out[i] = the index of the scene point nearest to t + offsets[i] (summed in float)
-  /// among the points p with |p - t|^2 <= radius^2, and positions[i] = its position (the searches
-  /// have just read it; the caller's own lookup would be another cache miss). `start` is a scene
-  /// point inside that region where the searches begin: t's own index, or an answer of an earlier
-  /// batch near the first offset. Ties go to the lowest index (Embree, brute force; the KD-tree
-  /// keeps nanoflann's choice). Thread-safe.
-  virtual void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
-                       std::uint32_t* out, Vec3f* positions) const = 0;
+  /// For i < n, in order: sink.take(i, index, position) with the index of the scene point nearest
+  /// to t + offsets[i] (summed in float) among the points p with |p - t|^2 <= radius^2, and its
+  /// position (the search has just read it; the caller's own lookup would be another cache miss).
+  /// `start` is a scene point inside that region where the searches begin: t's own index, or an
+  /// answer of an earlier batch near the first offset. Ties go to the lowest index (Embree, brute
+  /// force; the KD-tree keeps nanoflann's choice). Thread-safe.
+  virtual void search(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
+                      NearestSink& sink) const = 0;
+
+  /// The same answers into arrays: out[i] the index, positions[i] the position.
+  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
+               std::uint32_t* out, Vec3f* positions) const;
 
   virtual std::size_t size() const = 0;
   virtual const Vec3f& position(std::size_t i) const = 0;
@@ -43,10 +57,10 @@ class TestVectorSearch {
 class CountingSearch final : public TestVectorSearch {
  public:
   explicit CountingSearch(const TestVectorSearch& inner) : inner_(inner) {}
-  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
-               std::uint32_t* out, Vec3f* positions) const override {
+  void search(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
+              NearestSink& sink) const override {
     queries_ += n;
-    inner_.nearest(t, start, radius, offsets, n, out, positions);
+    inner_.search(t, start, radius, offsets, n, sink);
   }
   std::size_t size() const override { return inner_.size(); }
   const Vec3f& position(std::size_t i) const override { return inner_.position(i); }

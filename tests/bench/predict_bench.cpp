@@ -133,14 +133,15 @@ std::pair<Timing, Timing> measureOrders(const PredictorModel& m, const TestVecto
   return {spatial, index};
 }
 
-// Passes every call on and sums the time spent inside the searches, over all threads.
+// Passes every call on and sums the time spent inside the searches, over all threads (with the
+// scoring work the search hands its answers to, as that overlaps the searches).
 class TimedSearch final : public TestVectorSearch {
  public:
   explicit TimedSearch(const TestVectorSearch& inner) : inner_(inner) {}
-  void nearest(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
-               std::uint32_t* out, Vec3f* positions) const override {
+  void search(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
+              NearestSink& sink) const override {
     const auto t0 = std::chrono::steady_clock::now();
-    inner_.nearest(t, start, radius, offsets, n, out, positions);
+    inner_.search(t, start, radius, offsets, n, sink);
     nanoseconds_ += std::uint64_t(
         std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
   }
