@@ -2,8 +2,8 @@
 // agglomerated descriptor at several cell sizes, the one-pair-at-a-time baseline, each test-vector
 // backend, 1 to 85 pairs (the paper's Fig. 8) and 10K to 1M scene points; with the predict stage's
 // default threshold (slots abandoned early) and, for some rows, every score. "searched" is the
-// percentage of centroid queries made; the share of the time spent in the searches is printed for
-// the default and the KD-tree variant. Each row is timed --repeat times (default 3) and reports the
+// percentage of centroid queries made; the time the scoring alone takes (fed recorded answers) is
+// printed for the default and the KD-tree variant. Each row is timed --repeat times (default 3) and reports the
 // median and the best: this machine's timings drift by up to 25 % from one run to the next. Reads
 // the descriptors of a finished training run (configs/train.yaml); run it with
 // scripts/bench-predict.sh.
@@ -133,47 +133,69 @@ std::pair<Timing, Timing> measureOrders(const PredictorModel& m, const TestVecto
   return {spatial, index};
 }
 
-// Passes every call on and sums the time spent inside the searches, over all threads (with the
-// scoring work the search hands its answers to, as that overlaps the searches).
-class TimedSearch final : public TestVectorSearch {
+// The answers of one test point's searches, in the order scoring asked for them: recorded while
+// passing every call on, or replayed without searching, so that the scoring can be timed alone.
+class RecordedSearch final : public TestVectorSearch {
  public:
-  explicit TimedSearch(const TestVectorSearch& inner) : inner_(inner) {}
+  explicit RecordedSearch(const TestVectorSearch& inner) : inner_(inner) {}
   void search(const Vec3f& t, std::uint32_t start, float radius, const Vec3f* offsets, std::size_t n,
               NearestSink& sink) const override {
-    const auto t0 = std::chrono::steady_clock::now();
-    inner_.search(t, start, radius, offsets, n, sink);
-    nanoseconds_ += std::uint64_t(
-        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
+    if (replaying_) {
+      for (std::size_t i = 0; i < n; ++i, ++next_) sink.take(i, answers_[next_].first, answers_[next_].second);
+      return;
+    }
+    struct Tee final : NearestSink {
+      NearestSink& sink;
+      std::vector<std::pair<std::uint32_t, Vec3f>>& answers;
+      Tee(NearestSink& s, std::vector<std::pair<std::uint32_t, Vec3f>>& a) : sink(s), answers(a) {}
+      void take(std::size_t i, std::uint32_t index, const Vec3f& position) override {
+        answers.emplace_back(index, position);
+        sink.take(i, index, position);
+      }
+    } tee(sink, answers_);
+    inner_.search(t, start, radius, offsets, n, tee);
   }
   std::size_t size() const override { return inner_.size(); }
   const Vec3f& position(std::size_t i) const override { return inner_.position(i); }
-  double seconds() const { return 1e-9 * double(nanoseconds_.load()); }
+  void record() { answers_.clear(), replaying_ = false; }
+  void replay() { next_ = 0, replaying_ = true; }
 
  private:
   const TestVectorSearch& inner_;
-  mutable std::atomic<std::uint64_t> nanoseconds_{0};
+  mutable std::vector<std::pair<std::uint32_t, Vec3f>> answers_;
+  mutable std::size_t next_ = 0;
+  bool replaying_ = false;
 };
 
-// Where a test point's time goes, summed over threads: ms per test point in all, and in the searches.
-std::pair<double, double> searchShare(const PredictorModel& m, const TestVectorSearch& search, std::size_t tests) {
+// Where a test point's time goes at 1 cm and 0.7, summed over threads: ms per test point in all,
+// and for the scoring alone, fed the recorded answers of its searches (right after they were
+// recorded, so with warm caches: if anything, too little).
+std::pair<double, double> scoringShare(const PredictorModel& m, const TestVectorSearch& search, std::size_t tests) {
   const std::vector<std::uint32_t> chosen = selectTestPoints(search.size(), std::min(tests, search.size()), 2);
-  const TimedSearch timed(search);
   tbb::enumerable_thread_specific<ScoreScratch> scratch;
   tbb::enumerable_thread_specific<std::vector<float>> scores{std::vector<float>(m.slots)};
-  tbb::enumerable_thread_specific<double> busy{0.0};
+  tbb::enumerable_thread_specific<std::pair<double, double>> busy{std::pair<double, double>(0, 0)};
   std::vector<Vec3f> points(search.size());
   for (std::size_t i = 0; i < points.size(); ++i) points[i] = search.position(i);
   const std::vector<std::uint32_t> order = spatialOrder(points, chosen);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chosen.size(), 1), [&](const auto& r) {
+    RecordedSearch recorded(search);
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       const std::uint32_t i = chosen[order[k]];
-      const auto t0 = std::chrono::steady_clock::now();
-      scoreTestPoint(m, timed, points[i], i, scratch.local(), scores.local().data(), 0.7f);
-      busy.local() += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      auto timed = [&](const TestVectorSearch& s) {
+        const auto t0 = std::chrono::steady_clock::now();
+        scoreTestPoint(m, s, points[i], i, scratch.local(), scores.local().data(), 0.7f);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      };
+      busy.local().first += timed(search);
+      recorded.record();
+      timed(recorded);
+      recorded.replay();
+      busy.local().second += timed(recorded);
     }
   });
-  const double total = busy.combine(std::plus<double>());
-  return {1e3 * total / double(chosen.size()), 1e3 * timed.seconds() / double(chosen.size())};
+  const auto sum = busy.combine([](auto a, auto b) { return std::make_pair(a.first + b.first, a.second + b.second); });
+  return {1e3 * sum.first / double(chosen.size()), 1e3 * sum.second / double(chosen.size())};
 }
 
 std::size_t peakRssMb() {
@@ -267,13 +289,13 @@ int main(int argc, char** argv) {
     // default's time outside the searches bounds what any search could make the ratio.
     const PredictorModel m = agglomerated(all, 0.01);
     const auto kdtree = makeTestVectorSearch(SearchBackend::KdTree, scene);
-    const auto [dTotal, dSearch] = searchShare(m, *delaunay, tests);
-    const auto [kTotal, kSearch] = searchShare(m, *kdtree, tests);
+    const auto [dTotal, dScoring] = scoringShare(m, *delaunay, tests);
+    const auto [kTotal, kScoring] = scoringShare(m, *kdtree, tests);
     std::printf(
-        "1 cm, 0.7, per test point summed over threads: delaunay %.3f ms, %.0f %% of it in the searches; kdtree "
-        "%.3f ms, %.0f %%; even a search that took no time would make the default at most %.1fx the kdtree "
-        "variant\n",
-        dTotal, 100 * dSearch / dTotal, kTotal, 100 * kSearch / kTotal, kTotal / std::max(dTotal - dSearch, 1e-9));
+        "1 cm, 0.7, ms per test point summed over threads: delaunay %.3f, of which the scoring alone (fed recorded "
+        "answers) %.3f; kdtree %.3f (%.3f); even a search that took no time would make the default at most %.1fx "
+        "the kdtree variant\n",
+        dTotal, dScoring, kTotal, kScoring, kTotal / std::max(dScoring, 1e-9));
   }
   for (const auto* search : {embree.get(), delaunay.get()}) {
     const auto models = single(all);
