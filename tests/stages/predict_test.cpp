@@ -138,6 +138,40 @@ TEST(TestVectorSearch, EveryBackendAnswersTheBruteForceNearestInTheBall) {
   // are not neighbours, as it does once here; its distances always equal brute force's.)
 }
 
+TEST(TestVectorSearch, EveryBackendHandsEachAnswerToTheSinkOnceAndInOrder) {
+  const std::vector<Vec3f> points = clutteredScene(6, 2000);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-0.4f, 0.4f);
+  std::vector<Vec3f> offsets(500);
+  for (auto& o : offsets) o = Vec3f(u(rng), u(rng), u(rng));
+  struct Calls final : NearestSink {
+    std::vector<std::size_t> order;
+    std::vector<std::uint32_t> index;
+    std::vector<Vec3f> position;
+    void take(std::size_t i, std::uint32_t n, const Vec3f& p) override {
+      order.push_back(i);
+      index.push_back(n);
+      position.push_back(p);
+    }
+  };
+  for (const auto backend :
+       {SearchBackend::BruteForce, SearchBackend::Embree, SearchBackend::Delaunay, SearchBackend::KdTree}) {
+    const auto search = makeTestVectorSearch(backend, points);
+    const std::uint32_t self = 777;
+    Calls calls;
+    search->search(points[self], self, 0.3f, offsets.data(), offsets.size(), calls);
+    std::vector<std::uint32_t> out(offsets.size());
+    std::vector<Vec3f> at(offsets.size());
+    search->nearest(points[self], self, 0.3f, offsets.data(), offsets.size(), out.data(), at.data());
+    ASSERT_EQ(calls.order.size(), offsets.size());
+    for (std::size_t i = 0; i < offsets.size(); ++i) {
+      EXPECT_EQ(calls.order[i], i);
+      EXPECT_EQ(calls.index[i], out[i]);  // the array form is the same answers
+      EXPECT_EQ(calls.position[i], points[out[i]]);
+    }
+  }
+}
+
 TEST(TestVectorSearch, EmbreeTiesGoToTheLowestIndex) {
   // Four points at the same distance from every query on the z axis; the test point is the last.
   const std::vector<Vec3f> points = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, -2}};
