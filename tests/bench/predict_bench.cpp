@@ -3,9 +3,9 @@
 // backend, 1 to 85 pairs (the paper's Fig. 8) and 10K to 1M scene points; with the predict stage's
 // default threshold (slots abandoned early) and, for some rows, every score. "searched" is the
 // percentage of centroid queries made; the time the scoring alone takes (fed recorded answers) is
-// printed for the default and the KD-tree variant. Each row is timed --repeat times (default 3) and reports the
-// median and the best: this machine's timings drift by up to 25 % from one run to the next. Reads
-// the descriptors of a finished training run (configs/train.yaml); run it with
+// printed for the default and the KD-tree variant. Each row is timed --repeat times (default 3)
+// and reports the median and the best: this machine's timings drift by up to 25 % from one run to
+// the next. Reads the descriptors of a finished training run (configs/train.yaml); run it with
 // scripts/bench-predict.sh.
 #include <sys/resource.h>
 #include <tbb/blocked_range.h>
@@ -15,11 +15,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <functional>
 #include <string>
 
 #include "pipeline/core/error.h"
@@ -286,7 +284,7 @@ int main(int argc, char** argv) {
   const auto delaunay = makeTestVectorSearch(SearchBackend::Delaunay, scene);
   {
     // The KD-tree variant runs the same scoring; only its searches differ. Its time over the
-    // default's time outside the searches bounds what any search could make the ratio.
+    // default's scoring alone bounds what any search could make the ratio.
     const PredictorModel m = agglomerated(all, 0.01);
     const auto kdtree = makeTestVectorSearch(SearchBackend::KdTree, scene);
     const auto [dTotal, dScoring] = scoringShare(m, *delaunay, tests);
