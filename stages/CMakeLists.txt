@@ -1,24 +1,39 @@
-# Every stage type; stages reach each other only through core types and files.
-add_library(aff_stages
+# One library per stage family, each linking only pipeline layers: stage families reach each other
+# only through pipeline/ formats and core types (cmake/CheckLayering.cmake fails the build on an
+# include across families). aff_stages is the one list of stage types (builtin.cpp) over them all.
+set(aff_stage_deps PUBLIC aff_engine aff_spatial PRIVATE nlohmann_json::nlohmann_json TBB::tbb)
+
+add_library(aff_stage_assets
   assets/contact.cpp
   assets/csg.cpp
   assets/csg_mesh.cpp
   assets/object_library.cpp
   assets/objects_stage.cpp
   assets/pair_spec.cpp
-  assets/pairs_stage.cpp
-  builtin.cpp
-  readers/scannet_reader.cpp
-  synthesize/rgbd_scan.cpp
-  synthesize/scenes.cpp
-  agglomerate/agglomerate_stage.cpp
-  agglomerate/agglomeration.cpp
-  predict/predict_stage.cpp
-  predict/predictor.cpp
-  predict/test_vectors.cpp
-  train/ibs.cpp
-  train/interaction_tensor.cpp
-  train/train_stage.cpp)
-target_link_libraries(aff_stages
-  PUBLIC aff_engine aff_spatial
-  PRIVATE nlohmann_json::nlohmann_json TBB::tbb OpenVDB::openvdb CGAL::CGAL)
+  assets/pairs_stage.cpp)
+target_link_libraries(aff_stage_assets ${aff_stage_deps} OpenVDB::openvdb)
+
+add_library(aff_stage_readers readers/scannet_reader.cpp)
+target_link_libraries(aff_stage_readers ${aff_stage_deps})
+
+add_library(aff_stage_synthesize synthesize/rgbd_scan.cpp synthesize/scenes.cpp)
+target_link_libraries(aff_stage_synthesize ${aff_stage_deps})
+
+add_library(aff_stage_train train/ibs.cpp train/interaction_tensor.cpp train/train_stage.cpp)
+target_link_libraries(aff_stage_train ${aff_stage_deps} CGAL::CGAL)
+
+add_library(aff_stage_agglomerate agglomerate/agglomerate_stage.cpp agglomerate/agglomeration.cpp)
+target_link_libraries(aff_stage_agglomerate ${aff_stage_deps})
+
+add_library(aff_stage_predict predict/predict_stage.cpp predict/predictor.cpp predict/test_vectors.cpp)
+target_link_libraries(aff_stage_predict ${aff_stage_deps})
+
+add_library(aff_stages builtin.cpp)
+target_link_libraries(aff_stages PUBLIC aff_engine aff_stage_assets aff_stage_readers aff_stage_synthesize
+                                        aff_stage_train aff_stage_agglomerate aff_stage_predict)
+
+# The include rules, checked at every build (cheap: it greps the sources).
+add_custom_target(aff_layering ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/CheckLayering.cmake
+  COMMENT "Checking includes across layers and stage families")
+add_dependencies(aff_stages aff_layering)

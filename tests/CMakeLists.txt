@@ -5,6 +5,9 @@ include(GoogleTest)
 add_executable(unit_tests
   core/hash_test.cpp
   io/atomic_file_test.cpp
+  io/descriptor_io_test.cpp
+  io/groundtruth_json_test.cpp
+  io/predictions_csv_test.cpp
   io/ply_test.cpp
   io/scannet_test.cpp
   io/vdb_store_test.cpp
@@ -21,7 +24,9 @@ add_executable(unit_tests
   stages/ibs_test.cpp
   stages/interaction_tensor_test.cpp
   stages/pairs_test.cpp
-  stages/predict_test.cpp
+  stages/predict_stage_test.cpp
+  stages/predictor_test.cpp
+  stages/test_vectors_test.cpp
   stages/scannet_reader_test.cpp
   stages/synthesize_test.cpp)
 target_link_libraries(unit_tests PRIVATE aff_stages GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -31,6 +36,11 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 # The command line as users call it: flags, config errors, exit statuses, the demo.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:run_pipeline>
                           ${CMAKE_SOURCE_DIR})
+
+# No layer includes one above it and no stage family includes another (the same check runs at every
+# build; this reports it as a test too).
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                               -P ${CMAKE_SOURCE_DIR}/cmake/CheckLayering.cmake)
 
 # Benchmarks: programs that print numbers (scripts/bench.sh), never timed tests.
 if(AFF_BUILD_BENCHMARKS)

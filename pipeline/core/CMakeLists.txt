@@ -1,4 +1,5 @@
 add_library(aff_core
+  descriptor.cpp
   error.cpp
   hash.cpp
   mesh_measures.cpp

@@ -1,7 +1,12 @@
+# Every file format, including each one that crosses a stage boundary (descriptors, predictions,
+# ground truth): one reader/writer pair each.
 add_library(aff_io
   atomic_file.cpp
+  descriptor_io.cpp
+  groundtruth_json.cpp
   obj.cpp
   ply.cpp
+  predictions_csv.cpp
   scannet.cpp
   vdb_store.cpp)
-target_link_libraries(aff_io PUBLIC aff_core PRIVATE OpenVDB::openvdb CGAL::CGAL)
+target_link_libraries(aff_io PUBLIC aff_core PRIVATE OpenVDB::openvdb CGAL::CGAL nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 #include "pipeline/core/error.h"
 #include "pipeline/core/names.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/descriptor_io.h"
 #include "pipeline/io/ply.h"
 #include "stages/agglomerate/agglomeration.h"
 
@@ -45,8 +46,7 @@ void AgglomerateStage::process(StageContext& ctx) {
       key_ == "affordance" ? AgglomerationKey::Affordance : AgglomerationKey::AffordanceOrientation;
   std::vector<Descriptor> descriptors;  // loaded once, for the cell sizes that need redoing
   for (double e : cellSizes_) {
-    char name[32];
-    std::snprintf(name, sizeof name, "agglomerated_%.4f", e);
+    const std::string name = agglomeratedName(e);
     Hasher h = ctx.keyFor(name);
     h.u64(std::uint64_t(e * 1e9));
     for (const auto* item : items) h.text(item->name).text(item->file("descriptor")->hash);
@@ -56,8 +56,8 @@ void AgglomerateStage::process(StageContext& ctx) {
       if (descriptors.empty())
         for (const auto* item : items) descriptors.push_back(readDescriptor(ctx.resolve(*item->file("descriptor"))));
       const AgglomeratedDescriptor d = makeAgglomeratedDescriptor(descriptors, agglomerate(descriptors, e, key), key);
-      const fs::path bin = ctx.dir() / (std::string(name) + ".bin"), ply = ctx.dir() / (std::string(name) + ".ply"),
-                     json = ctx.dir() / (std::string(name) + ".json");
+      const fs::path bin = ctx.dir() / (name + ".bin"), ply = ctx.dir() / (name + ".ply"),
+                     json = ctx.dir() / (name + ".json");
       writeAgglomerated(bin, d);
       std::vector<Vec3f> positions;
       PlyScalar count{"keypoints", {}};

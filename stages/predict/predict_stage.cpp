@@ -13,7 +13,9 @@
 #include "pipeline/core/names.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/descriptor_io.h"
 #include "pipeline/io/ply.h"
+#include "pipeline/io/predictions_csv.h"
 #include "pipeline/io/vdb_store.h"
 #include "stages/predict/predictor.h"
 
@@ -35,12 +37,6 @@ Rgba8 categoryColour(const std::string& category) {
                                                        {"Ride", {150, 60, 200, 255}}};
   const auto it = colours.find(category);
   return it == colours.end() ? Rgba8{255, 255, 0, 255} : it->second;
-}
-
-std::string cellName(double e) {
-  char name[32];
-  std::snprintf(name, sizeof name, "agglomerated_%.4f", e);
-  return name;
 }
 
 }  // namespace
@@ -143,12 +139,13 @@ void PredictStage::process(StageContext& ctx) {
   Hasher descriptors = ctx.keyFor("descriptors");
   for (const auto& in : ctx.inputs()) {
     if (mode_ == "agglomerated" && in.type == kAgglomerateStage) {
-      const std::string name = cellName(cellSize_);
+      const std::string name = agglomeratedName(cellSize_);
       const ItemRecord* item = in.item(name);
       if (!item || !item->ok() || !item->file("agglomerated")) {
         std::vector<std::string> have;
         for (const auto& i : in.items)
-          if (i.ok()) have.push_back(i.name.substr(i.name.find('_') + 1));
+          if (const auto e = cellSizeOfAgglomeratedName(i.name); i.ok() && e)
+            have.push_back(std::to_string(*e).substr(0, 6));
         throw Error("cell_size " + std::to_string(cellSize_).substr(0, 6) + ": stage '" + in.tag +
                     "' has no agglomerated descriptor of that cell size (it has: " +
                     (have.empty() ? std::string("none") : joinList(have)) + ")");
@@ -264,9 +261,9 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
   const auto t2 = Clock::now();
 
   // Outputs: the CSV rows in (test point, pair, orientation) order.
-  std::string csv =
-      "scene,test_point,point_index,x,y,z,pair,category,orientation,angle,score,"
-      "m00,m01,m02,m03,m10,m11,m12,m13,m20,m21,m22,m23,m30,m31,m32,m33\n";
+  std::string csv = predictionsCsvHeader();
+  Prediction row;
+  row.scene = scene;
   std::size_t matches = 0, pointsWithMatch = 0;
   std::map<std::string, std::size_t> perCategory, perPair;
   Mesh ply;
@@ -287,16 +284,16 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
           if (s > best) best = s, bestCategory = pair.category;
         }
         if (!match && !writeAllScores_) continue;
-        const Mat4d pose = predictedPose(pair, o, t);
-        int n = std::snprintf(buffer, sizeof buffer, "%s,%zu,%u,%.6f,%.6f,%.6f,%s,%s,%d,%.3f,%.6f", scene.c_str(), i,
-                              tests[i], t.x(), t.y(), t.z(), pair.name.c_str(), pair.category.c_str(), o,
-                              360.0 * o / pair.orientations, s);
-        csv.append(buffer, std::size_t(std::min<int>(n, int(sizeof buffer) - 1)));
-        for (int k = 0; k < 16; ++k) {
-          n = std::snprintf(buffer, sizeof buffer, ",%.6f", pose(k / 4, k % 4));
-          csv.append(buffer, std::size_t(n));
-        }
-        csv += '\n';
+        row.testPoint = i;
+        row.pointIndex = tests[i];
+        row.position = t.cast<double>();
+        row.pair = pair.name;
+        row.category = pair.category;
+        row.orientation = o;
+        row.angle = 360.0 * o / pair.orientations;
+        row.score = s;
+        row.pose = predictedPose(pair, o, t);
+        appendPredictionRow(csv, row);
       }
     }
     ply.positions.push_back(t);

@@ -24,8 +24,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "pipeline/core/descriptor.h"
 #include "pipeline/core/types.h"
-#include "stages/agglomerate/agglomeration.h"
 #include "stages/predict/test_vectors.h"
 
 namespace aff {

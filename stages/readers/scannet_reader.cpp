@@ -9,6 +9,7 @@
 #include "pipeline/core/names.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/groundtruth_json.h"
 #include "pipeline/io/ply.h"
 #include "pipeline/io/scannet.h"
 #include "pipeline/io/vdb_store.h"
@@ -25,7 +26,8 @@ const std::vector<std::string> kSceneSources = {"synthesize.scenes"};
 struct ScanNetReader::Source {
   std::string scene;
   fs::path mesh;
-  std::optional<fs::path> meta;  // <scene>.txt, when present
+  std::optional<fs::path> meta;   // <scene>.txt, when present
+  std::optional<fs::path> truth;  // <scene>_groundtruth.json, when present
   std::string key;
 };
 
@@ -74,6 +76,7 @@ void ScanNetReader::process(StageContext& ctx) {
       const fs::path folder = fs::path(root_) / scene;
       s.mesh = scanNetMeshPath(folder, scene, which);
       if (fs::exists(folder / (scene + ".txt"))) s.meta = folder / (scene + ".txt");
+      if (fs::exists(folder / groundTruthFileName(scene))) s.truth = folder / groundTruthFileName(scene);
       sources.push_back(std::move(s));
     }
   } else {
@@ -96,6 +99,10 @@ void ScanNetReader::process(StageContext& ctx) {
           s.meta = ctx.resolve(*meta);
           h.text(meta->hash);
         }
+        if (const FileRecord* truth = item.file("groundtruth")) {
+          s.truth = ctx.resolve(*truth);
+          h.text("groundtruth").text(truth->hash);
+        }
         s.key = h.hex();
         sources.push_back(std::move(s));
       }
@@ -115,6 +122,26 @@ void ScanNetReader::process(StageContext& ctx) {
   });
 }
 
+std::string ScanNetReader::passOnGroundTruth(const Source& source, const SceneGroundTruth* read, bool inAlignedFrame,
+                                             const fs::path& dir,
+                                             std::vector<std::pair<std::string, fs::path>>& files) const {
+  if (!read) return "none";
+  const SceneGroundTruth& truth = *read;
+  if (truth.scene != source.scene)
+    warn(source.scene + ": " + source.truth->string() + " describes scene '" + truth.scene + "'");
+  if (!inAlignedFrame) {
+    warn(source.scene +
+         ": the ground truth is in the aligned frame but the points are not (align: false); it is "
+         "not passed on");
+    return "not passed on (align: false)";
+  }
+  const fs::path copy = dir / groundTruthFileName(source.scene);
+  writeFileAtomic(copy, readFile(*source.truth));
+  files.emplace_back("groundtruth", copy);
+  return std::to_string(truth.surfaces.size()) + " afforded surfaces, " + std::to_string(truth.libraryObjects.size()) +
+         " library objects";
+}
+
 void ScanNetReader::readScene(StageContext& ctx, const Source& source) {
   std::string key = source.key;
   if (key.empty()) {
@@ -122,10 +149,15 @@ void ScanNetReader::readScene(StageContext& ctx, const Source& source) {
     Hasher h = ctx.keyFor(source.scene);
     h.file(source.mesh);
     if (source.meta) h.file(*source.meta);
+    if (source.truth) h.text("groundtruth").file(*source.truth);
     key = h.hex();
   }
   if (ctx.reuse(source.scene, key)) return;
 
+  // The ground truth is read in full before any work, so that a malformed one fails the scene at once
+  // and a later stage never meets it; it is passed on as it is.
+  std::optional<SceneGroundTruth> truth;
+  if (source.truth) truth = readGroundTruth(*source.truth);
   Mesh mesh = readPly(source.mesh);
   if (mesh.positions.empty()) throw Error(source.mesh.string() + ": the mesh has no vertices");
   SceneMeta meta;
@@ -161,9 +193,14 @@ void ScanNetReader::readScene(StageContext& ctx, const Source& source) {
     summary["axis_alignment"] = m;
   }
   writeFileAtomic(summaryPath, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  ctx.done(source.scene, key, {{"points", vdbPath}, {"mesh", meshPath}, {"summary", summaryPath}});
+  std::vector<std::pair<std::string, fs::path>> files = {
+      {"points", vdbPath}, {"mesh", meshPath}, {"summary", summaryPath}};
+  const std::string truthNote =
+      passOnGroundTruth(source, truth ? &*truth : nullptr, aligned || !meta.axisAlignment, ctx.dir(), files);
+  ctx.done(source.scene, key, files);
   info(source.scene + ": " + std::to_string(mesh.positions.size()) + " vertices, " + std::to_string(mesh.faces.size()) +
-       " faces, " + std::to_string(points.size()) + " stored points, bbox " + formatBox(box));
+       " faces, " + std::to_string(points.size()) + " stored points, bbox " + formatBox(box) +
+       ", ground truth: " + truthNote);
 }
 
 }  // namespace aff

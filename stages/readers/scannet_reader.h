@@ -1,13 +1,16 @@
 // readers.scannet: reads ScanNet v2 scene folders (`<scene>_vh_clean_2.ply` or `_vh_clean.ply`, and
 // `<scene>.txt` for axisAlignment) and stores each scene for later stages: its points merged to one per
 // voxel as an OpenVDB points grid (`<scene>.vdb`), the (aligned) mesh for renders
-// (`<scene>_mesh.ply`) and a summary (`<scene>.json`). One bad scene is reported and skipped.
+// (`<scene>_mesh.ply`), a summary (`<scene>.json`) and, when the folder has one, the scene's ground truth
+// (`<scene>_groundtruth.json`, checked and passed on). One bad scene is reported and skipped.
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "pipeline/core/groundtruth.h"
 #include "pipeline/engine/stage.h"
 
 namespace aff {
@@ -23,6 +26,11 @@ class ScanNetReader : public Stage {
 
   struct Source;  // one scene's input files
   void readScene(StageContext& ctx, const Source& source);
+  /// Checks the scene's ground truth and copies it beside the points (role "groundtruth") when they
+  /// are in its frame; returns what the log says of it ("none" when the scene has none).
+  std::string passOnGroundTruth(const Source& source, const SceneGroundTruth* truth, bool inAlignedFrame,
+                                const std::filesystem::path& dir,
+                                std::vector<std::pair<std::string, std::filesystem::path>>& files) const;
 
   std::string root_;                 // folder holding the scene folders
   std::vector<std::string> scenes_;  // names or globs; empty = every scene folder

@@ -6,13 +6,13 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
 
 #include "pipeline/core/error.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/groundtruth_json.h"
 #include "pipeline/io/ply.h"
 #include "pipeline/io/scannet.h"
 #include "stages/synthesize/rgbd_scan.h"
@@ -264,8 +264,19 @@ void tessellateBox(Mesh& mesh, const Box& box, double step, std::mt19937_64& rng
   }
 }
 
-nlohmann::json boxJson(const Box& b) {
-  return {{"name", b.name}, {"min", {b.min.x(), b.min.y(), b.min.z()}}, {"max", {b.max.x(), b.max.y(), b.max.z()}}};
+// What the scene holds and affords, in the aligned frame, for the evaluation.
+SceneGroundTruth groundTruthOf(const std::string& scene, const Room& room) {
+  SceneGroundTruth t;
+  t.scene = scene;
+  t.sceneType = room.kind;
+  t.width = room.width;
+  t.depth = room.depth;
+  t.height = room.height;
+  for (const auto& b : room.boxes) t.objects.push_back({b.name, b.min, b.max});
+  for (const auto& p : room.placed) t.libraryObjects.push_back({p.object, p.on, p.affordance, p.pose, p.min, p.max});
+  for (const auto& s : room.surfaces)
+    t.surfaces.push_back({s.object, s.affordance, s.height, s.min.head<2>(), s.max.head<2>()});
+  return t;
 }
 
 }  // namespace
@@ -401,38 +412,10 @@ void SyntheticScenes::process(StageContext& ctx) {
               const fs::path folder = ctx.dir() / scene;
               const fs::path meshPath = scanNetMeshPath(folder, scene, ScanNetMesh::Clean2);
               const fs::path metaPath = folder / (scene + ".txt");
-              const fs::path truthPath = folder / (scene + "_groundtruth.json");
+              const fs::path truthPath = folder / groundTruthFileName(scene);
               writePly(meshPath, mesh);
               writeFileAtomic(metaPath, formatSceneMeta(meta));
-              nlohmann::json objects = nlohmann::json::array(), surfaces = nlohmann::json::array();
-              for (const auto& b : room.boxes) objects.push_back(boxJson(b));
-              nlohmann::json placed = nlohmann::json::array();
-              for (const auto& p : room.placed) {
-                std::vector<double> pose;
-                for (int r = 0; r < 4; ++r)
-                  for (int c = 0; c < 4; ++c) pose.push_back(p.pose(r, c));
-                placed.push_back({{"object", p.object},
-                                  {"on", p.on},
-                                  {"affordance", p.affordance},
-                                  {"pose", pose},
-                                  {"min", {p.min.x(), p.min.y(), p.min.z()}},
-                                  {"max", {p.max.x(), p.max.y(), p.max.z()}}});
-              }
-              for (const auto& s : room.surfaces)
-                surfaces.push_back({{"object", s.object},
-                                    {"affordance", s.affordance},
-                                    {"height", s.height},
-                                    {"min", {s.min.x(), s.min.y()}},
-                                    {"max", {s.max.x(), s.max.y()}}});
-              const nlohmann::json truth = {
-                  {"scene", scene},
-                  {"scene_type", room.kind},
-                  {"frame", "aligned (after axisAlignment)"},
-                  {"room", {{"width", room.width}, {"depth", room.depth}, {"height", room.height}}},
-                  {"objects", objects},
-                  {"library_objects", placed},
-                  {"surfaces", surfaces}};
-              writeFileAtomic(truthPath, truth.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+              writeGroundTruth(truthPath, groundTruthOf(scene, room));
               ctx.done(scene, key, {{"mesh", meshPath}, {"meta", metaPath}, {"groundtruth", truthPath}});
             }
           });

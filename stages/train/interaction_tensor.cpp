@@ -3,14 +3,11 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <numeric>
 #include <random>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/hash.h"
-#include "pipeline/io/atomic_file.h"
-#include "pipeline/io/binary.h"
 #include "pipeline/spatial/nn_index.h"
 #include "pipeline/spatial/surface_sampling.h"
 #include "stages/train/ibs.h"
@@ -136,65 +133,6 @@ Descriptor descriptorOf(const InteractionTensor& it, const std::string& pair, co
   d.orientations = it.orientations;
   d.perOrientation = std::uint32_t(it.selected.size());
   d.keypoints = it.keypoints;
-  return d;
-}
-
-namespace {
-constexpr char kMagic[8] = {'A', 'F', 'F', 'D', 'E', 'S', 'C', '\n'};
-}  // namespace
-
-void writeDescriptor(const std::filesystem::path& path, const Descriptor& d) {
-  BinaryWriter out;
-  out.raw(kMagic, sizeof kMagic);
-  out.put(Descriptor::kVersion);
-  out.text(d.pair);
-  out.text(d.category);
-  out.text(d.query);
-  for (int k = 0; k < 16; ++k) out.put(d.trainingPose(k / 4, k % 4));
-  out.put(d.queryDiagonal);
-  for (int k = 0; k < 3; ++k) out.put(d.reference[k]);
-  out.put(std::uint32_t(d.orientations));
-  out.put(d.perOrientation);
-  for (const auto& kp : d.keypoints) {
-    for (int k = 0; k < 3; ++k) out.put(kp.position[k]);
-    for (int k = 0; k < 3; ++k) out.put(kp.provenance[k]);
-    out.put(kp.weight);
-  }
-  writeFileAtomic(path, out.bytes());
-}
-
-Descriptor readDescriptor(const std::filesystem::path& path) {
-  const std::string bytes = readFile(path);
-  BinaryReader in(bytes, path.string(), "descriptor");
-  if (!in.magic(kMagic, sizeof kMagic)) throw Error(path.string() + ": not an affordance descriptor (wrong magic)");
-  std::uint32_t version = 0;
-  in.get(version);
-  if (version != Descriptor::kVersion)
-    throw Error(path.string() + ": descriptor version " + std::to_string(version) +
-                " is not supported (this build reads " + std::to_string(Descriptor::kVersion) + "); retrain it");
-  Descriptor d;
-  d.pair = in.text();
-  d.category = in.text();
-  d.query = in.text();
-  for (int k = 0; k < 16; ++k) in.get(d.trainingPose(k / 4, k % 4));
-  in.get(d.queryDiagonal);
-  if (!std::isfinite(d.queryDiagonal) || d.queryDiagonal < 0 || !d.trainingPose.allFinite())
-    throw Error(path.string() + ": descriptor has a non-finite training pose or a negative query diagonal");
-  for (int k = 0; k < 3; ++k) in.get(d.reference[k]);
-  std::uint32_t orientations = 0;
-  in.get(orientations);
-  in.get(d.perOrientation);
-  d.orientations = int(orientations);
-  const std::uint64_t count = std::uint64_t(orientations) * d.perOrientation;
-  if (count * 28 != in.remaining())
-    throw Error(path.string() + ": descriptor holds " + std::to_string(in.remaining()) +
-                " bytes of keypoints, expected " + std::to_string(count * 28));
-  d.keypoints.resize(count);
-  for (auto& kp : d.keypoints) {
-    for (int k = 0; k < 3; ++k) in.get(kp.position[k]);
-    for (int k = 0; k < 3; ++k) in.get(kp.provenance[k]);
-    in.get(kp.weight);
-  }
   return d;
 }
 

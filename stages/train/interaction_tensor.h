@@ -1,14 +1,14 @@
 // The Interaction Tensor of one affordance-object pair (paper III-A): IBS points, their provenance
 // vectors to the scene object, weights, the reference point and the keypoints sampled from them in
-// every orientation. computeInteractionTensor() is the whole training step on posed meshes; the
-// descriptor's binary form is what agglomeration and prediction load.
+// every orientation. computeInteractionTensor() is the whole training step on posed meshes;
+// descriptorOf() turns it into the Descriptor that agglomeration and prediction load.
 #pragma once
 
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "pipeline/core/descriptor.h"
 #include "pipeline/core/types.h"
 
 namespace aff {
@@ -21,13 +21,6 @@ struct TrainOptions {
   bool weightedSampling = true;       // keypoints drawn with probability proportional to weight
   double radiusScale = 1.0;           // RAD = radiusScale * the query's bounding-box diagonal
   std::uint64_t seed = 0;
-};
-
-/// One keypoint in one orientation, relative to the reference point.
-struct Keypoint {
-  Vec3f position;    // IBS point - r, rotated
-  Vec3f provenance;  // IBS point -> nearest scene sample, rotated
-  float weight;      // 1 - |p| / |p|max
 };
 
 struct InteractionTensor {
@@ -50,24 +43,8 @@ struct InteractionTensor {
 InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene, const TrainOptions& options,
                                            const Vec3f* reference = nullptr);
 
-/// The versioned binary descriptor: header, what prediction needs to turn a match into the query
-/// object's pose (reference point, training pose, query size), then the keypoints.
-struct Descriptor {
-  static constexpr std::uint32_t kVersion = 2;
-  std::string pair, category;
-  std::string query;                       // the query object's name in the object library
-  Mat4d trainingPose = Mat4d::Identity();  // query object frame -> scene object frame, as trained
-  double queryDiagonal = 0;                // the query's bounding-box diagonal (sets the search region)
-  Vec3f reference = Vec3f::Zero();
-  int orientations = 0;
-  std::uint32_t perOrientation = 0;
-  std::vector<Keypoint> keypoints;  // orientations x perOrientation
-};
-
+/// The descriptor of a trained pair (pipeline/core/descriptor.h; its file: pipeline/io/descriptor_io.h).
 Descriptor descriptorOf(const InteractionTensor& it, const std::string& pair, const std::string& category,
                         const std::string& query = "", const Mat4d& trainingPose = Mat4d::Identity());
-void writeDescriptor(const std::filesystem::path& path, const Descriptor& d);
-/// Throws aff::Error naming the file for a wrong magic, another version or a truncated file.
-Descriptor readDescriptor(const std::filesystem::path& path);
 
 }  // namespace aff

@@ -9,6 +9,7 @@
 #include "pipeline/core/names.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/descriptor_io.h"
 #include "pipeline/io/ply.h"
 #include "stages/train/interaction_tensor.h"
 

@@ -29,7 +29,13 @@ check() {  # check NAME EXPECTED_STATUS EXPECTED_TEXT -- command...
 check version 0 "openvdb 10.0.1" -- "$bin" --version
 check list-stages 0 "readers.scannet  Reads ScanNet scene folders" -- "$bin" --list-stages
 check help-stage 0 "  voxel_size (number, default 0.01)" -- "$bin" --help-stage readers.scannet
-check help-stage-unknown 1 "error: --help-stage: 'readers.scannet2' is not a stage type (allowed: agglomerate.descriptors, assets.objects, assets.pairs, predict.affordances, readers.scannet, synthesize.scenes, train.interaction)" -- "$bin" --help-stage readers.scannet2
+# The stage types as --list-stages gives them, so that adding a stage type changes no test here.
+types=$("$bin" --list-stages | awk '{print $1}' | sort | paste -sd, - | sed 's/,/, /g')
+[ -n "$types" ] || { echo "FAIL --list-stages listed no stage type"; failures=$((failures + 1)); }
+for t in $("$bin" --list-stages | awk '{print $1}'); do
+  check "help-stage-$t" 0 "$t: " -- "$bin" --help-stage "$t"
+done
+check help-stage-unknown 1 "error: --help-stage: 'readers.scannet2' is not a stage type (allowed: $types)" -- "$bin" --help-stage readers.scannet2
 check no-config 1 "error: no config given" -- "$bin"
 check missing-config 1 "nope.yaml: error: cannot read the config file" -- "$bin" nope.yaml
 check bad-flag 109 "--frobnicate" -- "$bin" --frobnicate x.yaml

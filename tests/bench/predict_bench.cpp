@@ -22,6 +22,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/descriptor_io.h"
 #include "pipeline/spatial/surface_sampling.h"
 #include "stages/agglomerate/agglomeration.h"
 #include "stages/predict/predictor.h"

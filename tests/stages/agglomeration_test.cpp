@@ -12,6 +12,7 @@
 #include <set>
 
 #include "pipeline/core/error.h"
+#include "pipeline/io/descriptor_io.h"
 
 namespace aff {
 namespace {
@@ -23,6 +24,7 @@ Descriptor randomDescriptor(const std::string& name, unsigned seed, int orientat
   d.pair = name;
   d.orientations = orientations;
   d.perOrientation = n;
+  d.queryDiagonal = 0.3;
   for (std::uint32_t i = 0; i < std::uint32_t(orientations) * n; ++i)
     d.keypoints.push_back({Vec3f(u(rng), u(rng), u(rng)), Vec3f(0, 0, -u(rng)), 0.5f});
   return d;
@@ -90,7 +92,7 @@ TEST(Agglomeration, IndependentOfKeypointOrderAndChecksItsInput) {
 namespace aff {
 namespace {
 
-TEST(Agglomeration, BinaryRoundTripAndErrors) {
+TEST(Agglomeration, NormalisersAndFileRoundTrip) {
   const std::vector<Descriptor> ds = {randomDescriptor("Place-a", 6, 8, 32), randomDescriptor("Hang-b", 7, 8, 32)};
   const auto d =
       makeAgglomeratedDescriptor(ds, agglomerate(ds, 0.01, AgglomerationKey::Affordance), AgglomerationKey::Affordance);
@@ -122,20 +124,7 @@ TEST(Agglomeration, BinaryRoundTripAndErrors) {
     EXPECT_EQ(back.grid.kept[i].pair, d.grid.kept[i].pair);
     EXPECT_EQ(back.grid.kept[i].orientation, d.grid.kept[i].orientation);
   }
-  std::string bytes;
-  {
-    std::ifstream in(dir / "a.bin", std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  std::ofstream(dir / "short.bin", std::ios::binary) << bytes.substr(0, bytes.size() - 3);
-  std::ofstream(dir / "magic.bin", std::ios::binary) << "AFFDESC\n" << bytes.substr(8);
-  EXPECT_THROW(readAgglomerated(dir / "short.bin"), Error);
-  try {
-    readAgglomerated(dir / "magic.bin");
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "magic.bin").string() + ": not an agglomerated descriptor (wrong magic)");
-  }
+  // Damaged files: tests/io/descriptor_io_test.cpp.
   std::filesystem::remove_all(dir);
 }
 

@@ -3,6 +3,8 @@
 // rotations of the first, determinism, and the descriptor's binary round trip and errors.
 #include "stages/train/interaction_tensor.h"
 
+#include "pipeline/io/descriptor_io.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -125,24 +127,7 @@ TEST(InteractionTensor, DeterministicAndDescriptorRoundTrip) {
     EXPECT_EQ(back.keypoints[i].provenance, d.keypoints[i].provenance);
     EXPECT_EQ(back.keypoints[i].weight, d.keypoints[i].weight);
   }
-  // Wrong magic, another version, a truncated file: clear errors naming the file.
-  const std::string bytes = readFile(dir / "d.desc");
-  test::writeText(dir / "magic.desc", "NOTADESC" + bytes.substr(8));
-  std::string other = bytes;
-  other[8] = 9;
-  test::writeText(dir / "version.desc", other);
-  test::writeText(dir / "short.desc", bytes.substr(0, bytes.size() - 5));
-  auto error = [&](const std::string& name) {
-    try {
-      readDescriptor(dir / name);
-    } catch (const Error& e) {
-      return std::string(e.what()).substr((dir / name).string().size());
-    }
-    return std::string("(no error)");
-  };
-  EXPECT_EQ(error("magic.desc"), ": not an affordance descriptor (wrong magic)");
-  EXPECT_EQ(error("version.desc"), ": descriptor version 9 is not supported (this build reads 2); retrain it");
-  EXPECT_EQ(error("short.desc").substr(0, 18), ": descriptor holds");
+  // Damaged files: tests/io/descriptor_io_test.cpp.
 }
 
 TEST(InteractionTensor, DegenerateInputIsAClearError) {

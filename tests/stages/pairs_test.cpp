@@ -10,6 +10,7 @@
 #include "pipeline/engine/log.h"
 #include "pipeline/engine/runner.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/descriptor_io.h"
 #include "pipeline/io/ply.h"
 #include "stages/assets/contact.h"
 #include "stages/assets/csg.h"
@@ -97,16 +98,17 @@ TEST(PairPoses, SameBytesAtAnyThreadCount) {
   StageRegistry registry;
   registerBuiltinStages(registry);
   auto run = [&](const std::string& out, int threads) {
-    const std::string config = "version: 1\nrun: {output: '" + (dir / out).string() +
-                               "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
-                               AFF_SOURCE_DIR
-                               "/configs/objects', objects: [mug, coat-hanger, wood-table, hanging-rack], source: procedural}\n"
-                               "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" AFF_SOURCE_DIR
-                               "/configs/affordances', pairs: [Place-mug, Hang-coat-hanger]}\n"
-                               "  - tag: train\n    type: train.interaction\n    inputs: [objects, pairs]\n"
-                               "    options: {query_samples: 3000, scene_samples: 6000, keypoints: 64}\n"
-                               "  - tag: agglomerate\n    type: agglomerate.descriptors\n"
-                               "    options: {cell_sizes: [0.005, 0.01]}\n";
+    const std::string config =
+        "version: 1\nrun: {output: '" + (dir / out).string() +
+        "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
+        AFF_SOURCE_DIR
+        "/configs/objects', objects: [mug, coat-hanger, wood-table, hanging-rack], source: procedural}\n"
+        "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" AFF_SOURCE_DIR
+        "/configs/affordances', pairs: [Place-mug, Hang-coat-hanger]}\n"
+        "  - tag: train\n    type: train.interaction\n    inputs: [objects, pairs]\n"
+        "    options: {query_samples: 3000, scene_samples: 6000, keypoints: 64}\n"
+        "  - tag: agglomerate\n    type: agglomerate.descriptors\n"
+        "    options: {cell_sizes: [0.005, 0.01]}\n";
     Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
     RunOptions options;
     options.threads = threads;
@@ -176,8 +178,8 @@ TEST(PairPoses, EveryShippedPairPosesWithTheRealModels) {
   const std::string config = "version: 1\nrun: {output: '" + (dir / "out").string() +
                              "'}\nstages:\n  - tag: objects\n    type: assets.objects\n    options: {library: '" +
                              AFF_SOURCE_DIR "/configs/objects', source: auto, models: '" AFF_SOURCE_DIR
-                             "/.cache/models'}\n  - tag: pairs\n    type: assets.pairs\n"
-                             "    options: {folder: '" AFF_SOURCE_DIR "/configs/affordances'}\n";
+                                            "/.cache/models'}\n  - tag: pairs\n    type: assets.pairs\n"
+                                            "    options: {folder: '" AFF_SOURCE_DIR "/configs/affordances'}\n";
   Plan plan = makePlan(parseConfig(config, "t.yaml"), registry);
   ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
   int real = 0;

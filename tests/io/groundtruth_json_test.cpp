@@ -1,0 +1,108 @@
+// A scene's ground truth: every field round-trips through its JSON, the text is stable, and a missing
+// key or a value of the wrong kind names the file and the key path.
+#include "pipeline/io/groundtruth_json.h"
+
+#include <gtest/gtest.h>
+
+#include "pipeline/core/error.h"
+#include "pipeline/io/atomic_file.h"
+#include "tests/test_util.h"
+
+namespace aff {
+namespace {
+
+SceneGroundTruth sample() {
+  SceneGroundTruth t;
+  t.scene = "scene9001_00";
+  t.sceneType = "kitchen";
+  t.width = 4.25;
+  t.depth = 3.5;
+  t.height = 2.75;
+  t.objects = {{"table", Vec3d(1, 1, 0.71), Vec3d(2.2, 1.8, 0.75)},
+               {"table-leg", Vec3d(1, 1, 0), Vec3d(1.05, 1.05, 0.71)}};
+  SceneGroundTruth::PlacedObject sink;
+  sink.object = "sink-with-tap";
+  sink.on = "floor";
+  sink.affordance = "Fill";
+  sink.pose(0, 3) = 3.0;
+  sink.pose(1, 3) = 0.5;
+  sink.pose(0, 1) = -1e-7;
+  sink.min = Vec3d(2.7, 0.2, 0);
+  sink.max = Vec3d(3.3, 0.8, 1.1);
+  SceneGroundTruth::PlacedObject mug = sink;
+  mug.object = "mug";
+  mug.on = "table";
+  mug.affordance = "";
+  t.libraryObjects = {sink, mug};
+  t.surfaces = {{"table", "Place", 0.75, Eigen::Vector2d(1, 1), Eigen::Vector2d(2.2, 1.8)}};
+  return t;
+}
+
+std::string errorOf(const std::string& text) {
+  try {
+    parseGroundTruth(text, "gt.json");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(GroundTruthJson, EveryFieldRoundTrips) {
+  test::TempDir dir;
+  const SceneGroundTruth t = sample();
+  EXPECT_EQ(groundTruthFileName(t.scene), "scene9001_00_groundtruth.json");
+  writeGroundTruth(dir / "gt.json", t);
+  const SceneGroundTruth back = readGroundTruth(dir / "gt.json");
+  EXPECT_EQ(back.scene, t.scene);
+  EXPECT_EQ(back.sceneType, t.sceneType);
+  EXPECT_EQ(back.frame, t.frame);
+  EXPECT_EQ(back.width, t.width);
+  EXPECT_EQ(back.depth, t.depth);
+  EXPECT_EQ(back.height, t.height);
+  ASSERT_EQ(back.objects.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(back.objects[i].name, t.objects[i].name);
+    EXPECT_EQ(back.objects[i].min, t.objects[i].min);
+    EXPECT_EQ(back.objects[i].max, t.objects[i].max);
+  }
+  ASSERT_EQ(back.libraryObjects.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(back.libraryObjects[i].object, t.libraryObjects[i].object);
+    EXPECT_EQ(back.libraryObjects[i].on, t.libraryObjects[i].on);
+    EXPECT_EQ(back.libraryObjects[i].affordance, t.libraryObjects[i].affordance);
+    EXPECT_EQ(back.libraryObjects[i].pose, t.libraryObjects[i].pose);  // doubles print exactly
+    EXPECT_EQ(back.libraryObjects[i].min, t.libraryObjects[i].min);
+    EXPECT_EQ(back.libraryObjects[i].max, t.libraryObjects[i].max);
+  }
+  ASSERT_EQ(back.surfaces.size(), 1u);
+  EXPECT_EQ(back.surfaces[0].object, "table");
+  EXPECT_EQ(back.surfaces[0].affordance, "Place");
+  EXPECT_EQ(back.surfaces[0].height, 0.75);
+  EXPECT_EQ(back.surfaces[0].min, Eigen::Vector2d(1, 1));
+  EXPECT_EQ(back.surfaces[0].max, Eigen::Vector2d(2.2, 1.8));
+  EXPECT_EQ(formatGroundTruth(back), readFile(dir / "gt.json"));
+}
+
+TEST(GroundTruthJson, BadFilesNameTheKey) {
+  const std::string good = formatGroundTruth(sample());
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return s.replace(at, from.size(), to);
+  };
+  EXPECT_EQ(errorOf("{").substr(0, 56), "gt.json: not valid JSON ([json.exception.parse_error.101");
+  EXPECT_EQ(errorOf("[]"), "gt.json: the top level: expected an object, got a list");
+  EXPECT_EQ(errorOf(with("\"scene_type\"", "\"kind\"")), "gt.json: scene_type: missing");
+  EXPECT_EQ(errorOf(with("\"height\": 0.75", "\"height\": \"high\"")),
+            "gt.json: surfaces[0].height: expected a number, got a string");
+  EXPECT_EQ(errorOf(with("\"width\": 4.25", "\"width\": null")), "gt.json: room.width: expected a number, got null");
+  std::string pose = good;
+  pose.replace(pose.find("\"pose\": ["), 9, "\"pose\": [7, ");
+  EXPECT_EQ(errorOf(pose), "gt.json: library_objects[0].pose: expected 16 numbers (a 4x4 matrix, row-major), got 17");
+  EXPECT_EQ(errorOf(with("\"objects\": [", "\"objects\": {\"a\": 1}, \"x\": [")),
+            "gt.json: objects: expected a list, got an object");
+}
+
+}  // namespace
+}  // namespace aff
