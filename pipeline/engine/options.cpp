@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <type_traits>
+
+#include "pipeline/core/error.h"
 
 namespace aff {
 namespace {
@@ -73,7 +77,10 @@ std::optional<std::string> parseList(const ConfigNode& n, std::vector<T>& out, P
   return std::nullopt;
 }
 
+// Whole numbers in full (2000000, not 2e+06: limits and counts read as typed), others as printed by
+// a stream (0.0001, 1e-09).
 std::string formatNumber(double v) {
+  if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(std::int64_t(v));
   std::ostringstream s;
   s << v;
   return s.str();
@@ -90,40 +97,73 @@ OptionSpec& OptionSpec::atMost(double v) { return max_ = v, maxExclusive_ = fals
 OptionSpec& OptionSpec::lessThan(double v) { return max_ = v, maxExclusive_ = true, *this; }
 OptionSpec& OptionSpec::oneOf(std::vector<std::string> choices) { return choices_ = std::move(choices), *this; }
 OptionSpec& OptionSpec::required() { return required_ = true, *this; }
+OptionSpec& OptionSpec::sizeBetween(std::size_t min, std::size_t max) { return size_ = {min, max}, *this; }
+OptionSpec& OptionSpec::wholeNumbers() { return whole_ = true, *this; }
+OptionSpec& OptionSpec::describedAs(std::string allowed) { return describedAs_ = std::move(allowed), *this; }
+
+const char* optionTypeName(OptionType type) {
+  static const char* names[] = {"boolean",         "integer",         "number",    "string",
+                                "list of strings", "list of numbers", "YAML value"};
+  return names[int(type)];
+}
 OptionSpec& OptionSpec::nonEmpty() { return nonEmpty_ = true, *this; }
 OptionSpec& OptionSpec::selectsItems() { return selectsItems_ = true, *this; }
 
-OptionType OptionSpec::type() const { return static_cast<OptionType>(target_.index()); }
+OptionType OptionSpec::type() const {
+  return std::visit(
+      Overloaded{[](bool*) { return OptionType::Bool; }, [](std::int64_t*) { return OptionType::Int; },
+                 [](int*) { return OptionType::Int; }, [](std::size_t*) { return OptionType::Int; },
+                 [](double*) { return OptionType::Double; }, [](std::string*) { return OptionType::String; },
+                 [](std::vector<std::string>*) { return OptionType::StringList; },
+                 [](std::vector<double>*) { return OptionType::DoubleList; },
+                 [](ConfigNode*) { return OptionType::Node; }},
+      target_);
+}
 
 std::string OptionSpec::allowed() const {
   std::string bounds;
   if (min_) bounds += (minExclusive_ ? " > " : " >= ") + formatNumber(*min_);
   if (max_) bounds += std::string(min_ ? " and" : "") + (maxExclusive_ ? " < " : " <= ") + formatNumber(*max_);
   const std::string choices = choices_.empty() ? "" : joinList(choices_);
+  if (!describedAs_.empty()) return describedAs_;
+  const std::string count = !size_ ? ""
+                            : size_->first == size_->second
+                                ? std::to_string(size_->first) + " "
+                                : std::to_string(size_->first) + " to " + std::to_string(size_->second) + " ";
+  const std::string kind = whole_ ? "whole number" : "number";
   switch (type()) {
     case OptionType::Bool:
       return "true or false";
     case OptionType::Int:
       return "an integer" + bounds;
     case OptionType::Double:
-      return "a number" + bounds;
+      return "a " + kind + bounds;
     case OptionType::String:
       return choices.empty() ? (nonEmpty_ ? "a non-empty string" : "a string") : "one of: " + choices;
     case OptionType::StringList:
-      return std::string(nonEmpty_ ? "a non-empty " : "a ") +
-             (choices.empty() ? "list of strings" : "list of: " + choices);
+      return std::string(nonEmpty_ ? "a non-empty " : "a ") + (choices.empty() ? "list of " + count + "strings"
+                                                               : count.empty() ? "list of: " + choices
+                                                                               : "list of " + count + "of: " + choices);
     case OptionType::DoubleList:
-      return std::string(nonEmpty_ ? "a non-empty " : "a ") + "list of numbers" +
+      return std::string(nonEmpty_ ? "a non-empty " : "a ") + "list of " + count + kind + "s" +
              (bounds.empty() ? "" : ", each" + bounds);
+    case OptionType::Node:
+      return "a YAML value";
   }
   return {};
 }
 
 std::optional<std::string> OptionSpec::checkNumber(double v) const {
+  if (whole_ && v != std::floor(v)) return formatNumber(v) + " is not a whole number";
   const bool low = min_ && (minExclusive_ ? !(v > *min_) : !(v >= *min_));
   const bool high = max_ && (maxExclusive_ ? !(v < *max_) : !(v <= *max_));
   if (low || high) return formatNumber(v) + " is out of range";
   return std::nullopt;
+}
+
+std::optional<std::string> OptionSpec::checkSize(const ConfigNode& node, std::size_t n) const {
+  if (!size_ || (n >= size_->first && n <= size_->second)) return std::nullopt;
+  return node.describe() + " has " + std::to_string(n) + (n == 1 ? " value" : " values");
 }
 
 std::optional<std::string> OptionSpec::checkChoice(const std::string& v) const {
@@ -141,10 +181,28 @@ std::string OptionSpec::hint(const ConfigNode& node) const {
 }
 
 std::optional<std::string> OptionSpec::assign(const ConfigNode& node) const {
+  // Narrower integers parse as 64 bits, then must fit their type.
+  auto narrow = [&](auto* t) -> std::optional<std::string> {
+    using T = std::decay_t<decltype(*t)>;
+    std::int64_t v = 0;
+    if (auto e = parseInt(node, v)) return e;
+    if (auto e = checkNumber(double(v))) return e;
+    if ((std::is_unsigned_v<T> && v < 0) ||
+        (!std::is_unsigned_v<T> && v < std::int64_t(std::numeric_limits<T>::min())) ||
+        (sizeof(T) < sizeof(v) && v > std::int64_t(std::numeric_limits<T>::max())))
+      return quote(node) + " is out of range";
+    *t = T(v);
+    return std::nullopt;
+  };
   return std::visit(Overloaded{[&](bool* t) { return parseBool(node, *t); },
                                [&](std::int64_t* t) -> std::optional<std::string> {
                                  if (auto e = parseInt(node, *t)) return e;
                                  return checkNumber(double(*t));
+                               },
+                               [&](int* t) { return narrow(t); }, [&](std::size_t* t) { return narrow(t); },
+                               [&](ConfigNode* t) -> std::optional<std::string> {
+                                 *t = node;
+                                 return std::nullopt;
                                },
                                [&](double* t) -> std::optional<std::string> {
                                  if (auto e = parseDouble(node, *t)) return e;
@@ -158,6 +216,7 @@ std::optional<std::string> OptionSpec::assign(const ConfigNode& node) const {
                                [&](std::vector<std::string>* t) -> std::optional<std::string> {
                                  if (auto e = parseList(node, *t, parseString)) return e;
                                  if (nonEmpty_ && t->empty()) return std::string("an empty list is not allowed");
+                                 if (auto e = checkSize(node, t->size())) return e;
                                  for (const auto& v : *t)
                                    if (auto e = checkChoice(v)) return e;
                                  return std::nullopt;
@@ -165,6 +224,7 @@ std::optional<std::string> OptionSpec::assign(const ConfigNode& node) const {
                                [&](std::vector<double>* t) -> std::optional<std::string> {
                                  if (auto e = parseList(node, *t, parseDouble)) return e;
                                  if (nonEmpty_ && t->empty()) return std::string("an empty list is not allowed");
+                                 if (auto e = checkSize(node, t->size())) return e;
                                  for (double v : *t)
                                    if (auto e = checkNumber(v)) return e;
                                  return std::nullopt;
@@ -180,9 +240,40 @@ void OptionSpec::resetToDefault() const {
   std::visit([&](auto* t) { *t = std::get<std::decay_t<decltype(*t)>>(default_); }, target_);
 }
 
+std::optional<std::string> OptionSpec::validate() const {
+  return std::visit(Overloaded{[&](bool*) -> std::optional<std::string> { return std::nullopt; },
+                               [&](ConfigNode*) -> std::optional<std::string> { return std::nullopt; },
+                               [&](std::int64_t* t) { return checkNumber(double(*t)); },
+                               [&](int* t) { return checkNumber(double(*t)); },
+                               [&](std::size_t* t) { return checkNumber(double(*t)); },
+                               [&](double* t) -> std::optional<std::string> {
+                                 if (!std::isfinite(*t)) return formatNumber(*t) + " is not a finite number";
+                                 return checkNumber(*t);
+                               },
+                               [&](std::string* t) -> std::optional<std::string> {
+                                 if (nonEmpty_ && t->empty()) return std::string("an empty string is not allowed");
+                                 return checkChoice(*t);
+                               },
+                               [&](std::vector<std::string>* t) -> std::optional<std::string> {
+                                 if (nonEmpty_ && t->empty()) return std::string("an empty list is not allowed");
+                                 for (const auto& v : *t)
+                                   if (auto e = checkChoice(v)) return e;
+                                 return std::nullopt;
+                               },
+                               [&](std::vector<double>* t) -> std::optional<std::string> {
+                                 if (nonEmpty_ && t->empty()) return std::string("an empty list is not allowed");
+                                 for (double v : *t)
+                                   if (auto e = checkNumber(v)) return e;
+                                 return std::nullopt;
+                               }},
+                    target_);
+}
+
 std::string OptionSpec::valueJson() const {
   return std::visit(
-      [](auto* t) { return nlohmann::json(*t).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); },
+      Overloaded{
+          [](ConfigNode* t) { return nlohmann::json(t->describe()).dump(); },
+          [](auto* t) { return nlohmann::json(*t).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }},
       target_);
 }
 
@@ -224,16 +315,38 @@ OptionSpec& OptionTable::add(const std::string& name, std::vector<double>* targe
   return push(OptionSpec(name, target, help), "[" + joinList(parts) + "]");
 }
 
+OptionSpec& OptionTable::add(const std::string& name, ConfigNode* target, const std::string& help) {
+  *target = ConfigNode{};
+  return push(OptionSpec(name, target, help), "null");
+}
+OptionSpec& OptionTable::add(const std::string& name, int* target, int def, const std::string& help) {
+  *target = def;
+  return push(OptionSpec(name, target, help), std::to_string(def));
+}
+OptionSpec& OptionTable::add(const std::string& name, std::size_t* target, std::size_t def, const std::string& help) {
+  *target = def;
+  return push(OptionSpec(name, target, help), std::to_string(def)).atLeast(0);
+}
+
+void OptionTable::checkValues(const std::string& context) const {
+  for (const auto& s : specs_)
+    if (auto problem = s.validate())
+      throw Error(context + ": " + s.name() + ": " + *problem + " (allowed: " + s.allowed() + ")");
+}
+
 void OptionTable::apply(const ConfigNode& options, const SourceLoc& mapLoc, const std::string& context,
-                        Diagnostics& diag) {
+                        Diagnostics& diag, const std::string& path, const std::string& noun) {
+  auto at = [&](const std::string& key) { return context + ": " + (path.empty() ? key : path + "." + key) + ": "; };
   origins_.clear();
   for (const auto& spec : specs_) {
     spec.resetToDefault();
     origins_.push_back({spec.name(), mapLoc, false});
   }
   if (!options.isNull() && !options.isMap()) {
-    diag.error(options.loc, context + ": options: " + options.describe() + " is " + options.kindName() +
-                                ", not a map (allowed: a map of option names to values)");
+    diag.error(options.loc, context + ": " + (path.empty() ? std::string("the file") : path) + ": " +
+                                options.describe() + " is " + options.kindName() + ", not a map (allowed: a map of " +
+                                noun + " names to values)");
+    for (const auto& commit : choiceCommits_) commit();
     return;
   }
   std::vector<std::string> names;
@@ -242,7 +355,7 @@ void OptionTable::apply(const ConfigNode& options, const SourceLoc& mapLoc, cons
     auto it = std::find_if(specs_.begin(), specs_.end(), [&](const OptionSpec& s) { return s.name() == entry.key; });
     if (it == specs_.end()) {
       const std::string near = closestMatch(entry.key, names);
-      diag.error(entry.keyLoc, context + ": options." + entry.key + ": unknown option '" + entry.key +
+      diag.error(entry.keyLoc, at(entry.key) + "unknown " + noun + " '" + entry.key +
                                    "' (allowed: " + (names.empty() ? "none" : joinList(names)) + ")" +
                                    (near.empty() ? "" : "; did you mean '" + near + "'?"));
       continue;
@@ -250,15 +363,18 @@ void OptionTable::apply(const ConfigNode& options, const SourceLoc& mapLoc, cons
     auto& origin = origins_[std::size_t(it - specs_.begin())];
     origin = {entry.key, entry.node.loc.line > 0 ? entry.node.loc : entry.keyLoc, true};
     if (auto problem = it->assign(entry.node)) {
+      it->resetToDefault();  // never half a list
+      origin.valid = false;
       const std::string near = it->hint(entry.node);
-      diag.error(origin.loc, context + ": options." + entry.key + ": " + *problem + " (allowed: " + it->allowed() +
-                                 ")" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
+      diag.error(origin.loc, at(entry.key) + *problem + " (allowed: " + it->allowed() + ")" +
+                                 (near.empty() ? "" : "; did you mean '" + near + "'?"));
     }
   }
   for (std::size_t i = 0; i < specs_.size(); ++i)
     if (specs_[i].isRequired() && !origins_[i].given)
-      diag.error(mapLoc, context + ": options." + specs_[i].name() +
-                             ": required option is missing (allowed: " + specs_[i].allowed() + ")");
+      diag.error(mapLoc,
+                 at(specs_[i].name()) + "required " + noun + " is missing (allowed: " + specs_[i].allowed() + ")");
+  for (const auto& commit : choiceCommits_) commit();
 }
 
 const OptionSpec* OptionTable::find(const std::string& name) const {
@@ -271,6 +387,12 @@ SourceLoc OptionTable::locationOf(const std::string& name) const {
   for (const auto& o : origins_)
     if (o.name == name) return o.loc;
   return {};
+}
+
+bool OptionTable::valid(const std::string& name) const {
+  for (const auto& o : origins_)
+    if (o.name == name) return o.valid;
+  return true;
 }
 
 bool OptionTable::given(const std::string& name) const {
@@ -292,10 +414,9 @@ std::string OptionTable::resolvedJson() const { return tableJson(specs_, true); 
 std::string OptionTable::keyJson() const { return tableJson(specs_, false); }
 
 std::string OptionTable::helpText() const {
-  static const char* typeNames[] = {"boolean", "integer", "number", "string", "list of strings", "list of numbers"};
   std::ostringstream out;
   for (const auto& s : specs_) {
-    out << "  " << s.name() << " (" << typeNames[int(s.type())] << ", "
+    out << "  " << s.name() << " (" << optionTypeName(s.type()) << ", "
         << (s.isRequired() ? std::string("required") : "default " + s.defaultText()) << ")\n"
         << "      " << s.help() << "\n"
         << "      allowed: " << s.allowed() << "\n";

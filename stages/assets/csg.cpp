@@ -6,6 +6,8 @@
 #include <map>
 #include <optional>
 
+#include "pipeline/engine/options.h"
+
 namespace aff {
 namespace {
 
@@ -22,20 +24,6 @@ const std::map<std::string, Kind> kKinds = {{"box", Kind::Box},
                                             {"difference", Kind::Difference},
                                             {"intersection", Kind::Intersection},
                                             {"shell", Kind::Shell}};
-
-// Keys each primitive takes besides center and rotate; the first ones listed are required.
-struct Params {
-  std::vector<std::string> required, optional;
-};
-const std::map<Kind, Params> kParams = {
-    {Kind::Box, {{"size"}, {"round"}}},
-    {Kind::Cylinder, {{"radius", "height"}, {}}},
-    {Kind::Cone, {{"radius_bottom", "radius_top", "height"}, {}}},
-    {Kind::Sphere, {{"radius"}, {}}},
-    {Kind::Ellipsoid, {{"radii"}, {}}},
-    {Kind::Torus, {{"major", "minor"}, {}}},
-    {Kind::Capsule, {{"a", "b", "radius"}, {}}},
-};
 
 class Parser {
  public:
@@ -71,57 +59,66 @@ class Parser {
       error(e.node.loc, here, e.node.describe() + " is not allowed (allowed: a map of parameters)");
       return out;
     }
-    if (out.kind == Kind::Shell) {
-      checkKeys(e.node, here, {"thickness", "of"});
-      out.thickness = positive(e.node, "thickness", here);
-      if (const ConfigEntry* of = e.node.find("of"))
-        out.children.push_back(node(of->node, here + ".of"));
-      else
-        error(e.node.loc, here + ".of", "required key is missing (allowed: a CSG node)");
-      return out;
-    }
-    const Params& params = kParams.at(out.kind);
-    std::vector<std::string> allowed = params.required;
-    allowed.insert(allowed.end(), params.optional.begin(), params.optional.end());
-    allowed.push_back("center");
-    allowed.push_back("rotate");
-    checkKeys(e.node, here, allowed);
+    // A primitive's parameters (or a shell's), read by an option table of its own.
+    OptionTable t;
+    std::vector<double> size, a, b, center = {0, 0, 0}, rotate = {0, 0, 0};
+    ConfigNode of;
+    auto vector = [&](const char* key, std::vector<double>* v, const char* help) -> OptionSpec& {
+      return t.add(key, v, *v, help).sizeBetween(3, 3);
+    };
+    auto length = [&](const char* key, double* v, const char* help) -> OptionSpec& {
+      return t.add(key, v, 0.0, help).required().greaterThan(0);
+    };
     switch (out.kind) {
       case Kind::Box:
-        out.size = vec3(e.node, "size", here, true);
-        out.radius = e.node.find("round") ? nonNegative(e.node, "round", here) : 0.0;
-        if (e.node.find("round") && out.size.minCoeff() > 0 && out.radius * 2 > out.size.minCoeff())
-          error(e.node.find("round")->node.loc, here + ".round", "rounding is larger than half the smallest side");
+        vector("size", &size, "Full edge lengths [x, y, z].").required().greaterThan(0);
+        t.add("round", &out.radius, 0.0, "Corner rounding radius.").atLeast(0);
         break;
       case Kind::Cylinder:
-        out.radius = positive(e.node, "radius", here);
-        out.height = positive(e.node, "height", here);
+        length("radius", &out.radius, "Radius.");
+        length("height", &out.height, "Height along local +Z, centred.");
         break;
       case Kind::Cone:
-        out.radius = nonNegative(e.node, "radius_bottom", here);
-        out.radius2 = nonNegative(e.node, "radius_top", here);
-        out.height = positive(e.node, "height", here);
+        t.add("radius_bottom", &out.radius, 0.0, "Radius at the bottom.").required().atLeast(0);
+        t.add("radius_top", &out.radius2, 0.0, "Radius at the top.").required().atLeast(0);
+        length("height", &out.height, "Height along local +Z, centred.");
         break;
       case Kind::Sphere:
-        out.radius = positive(e.node, "radius", here);
+        length("radius", &out.radius, "Radius.");
         break;
       case Kind::Ellipsoid:
-        out.size = vec3(e.node, "radii", here, true);
+        vector("radii", &size, "Radii [x, y, z].").required().greaterThan(0);
         break;
       case Kind::Torus:
-        out.major = positive(e.node, "major", here);
-        out.radius2 = positive(e.node, "minor", here);
+        length("major", &out.major, "Major radius, in the local XY plane.");
+        length("minor", &out.radius2, "Minor radius.");
         break;
       case Kind::Capsule:
-        out.a = vec3(e.node, "a", here, false);
-        out.b = vec3(e.node, "b", here, false);
-        out.radius = positive(e.node, "radius", here);
+        vector("a", &a, "One end point [x, y, z].").required();
+        vector("b", &b, "The other end point [x, y, z].").required();
+        length("radius", &out.radius, "Radius.");
+        break;
+      case Kind::Shell:
+        length("thickness", &out.thickness, "Wall thickness inside the child's surface.");
+        t.add("of", &of, "The solid hollowed out.").required().describedAs("a CSG node");
         break;
       default:
         break;
     }
-    if (e.node.find("center")) out.center = vec3(e.node, "center", here, false);
-    if (e.node.find("rotate")) out.rotation = rotationFromDegrees(vec3(e.node, "rotate", here, false));
+    if (out.kind != Kind::Shell) {
+      vector("center", &center, "Where the primitive's centre is in its parent's frame.");
+      vector("rotate", &rotate, "Rotation about X, then Y, then Z, degrees.");
+    }
+    t.apply(e.node, e.node.loc, context_, diag_, here, "key");
+    auto xyz = [](const std::vector<double>& v) { return v.size() == 3 ? Vec3d(v[0], v[1], v[2]) : Vec3d::Zero(); };
+    out.size = xyz(size);
+    out.a = xyz(a);
+    out.b = xyz(b);
+    out.center = xyz(center);
+    out.rotation = rotationFromDegrees(xyz(rotate));
+    if (out.kind == Kind::Box && t.given("round") && out.size.minCoeff() > 0 && out.radius * 2 > out.size.minCoeff())
+      error(t.locationOf("round"), here + ".round", "rounding is larger than half the smallest side");
+    if (out.kind == Kind::Shell && t.given("of")) out.children.push_back(node(of, here + ".of"));
     return out;
   }
 
@@ -135,62 +132,6 @@ class Parser {
     return names;
   }
   static std::string kindList() { return joinList(kindNames()); }
-
-  void checkKeys(const ConfigNode& map, const std::string& path, const std::vector<std::string>& allowed) {
-    for (const auto& e : map.entries)
-      if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end())
-        error(e.keyLoc, path + "." + e.key, "unknown key '" + e.key + "' (allowed: " + joinList(allowed) + ")");
-  }
-
-  std::optional<double> number(const ConfigNode& n, const std::string& path) {
-    const auto v = n.number();
-    if (!v) error(n.loc, path, n.describe() + " is not a number");
-    return v;
-  }
-
-  double scalarKey(const ConfigNode& map, const std::string& key, const std::string& path, double min, bool strict) {
-    const ConfigEntry* e = map.find(key);
-    if (!e) {
-      error(map.loc, path + "." + key, "required key is missing");
-      return 0;
-    }
-    const auto v = number(e->node, path + "." + key);
-    if (!v) return 0;
-    if (strict ? !(*v > min) : !(*v >= min)) {
-      error(e->node.loc, path + "." + key,
-            e->node.describe() + " is out of range (allowed: a number " + (strict ? "> " : ">= ") +
-                std::to_string(int(min)) + ")");
-      return 0;
-    }
-    return *v;
-  }
-  double positive(const ConfigNode& map, const std::string& key, const std::string& path) {
-    return scalarKey(map, key, path, 0, true);
-  }
-  double nonNegative(const ConfigNode& map, const std::string& key, const std::string& path) {
-    return scalarKey(map, key, path, 0, false);
-  }
-
-  Vec3d vec3(const ConfigNode& map, const std::string& key, const std::string& path, bool positiveOnly) {
-    const ConfigEntry* e = map.find(key);
-    if (!e) {
-      error(map.loc, path + "." + key, "required key is missing (allowed: [x, y, z])");
-      return Vec3d::Zero();
-    }
-    if (!e->node.isSequence() || e->node.items.size() != 3) {
-      error(e->node.loc, path + "." + key, e->node.describe() + " is not allowed (allowed: [x, y, z])");
-      return Vec3d::Zero();
-    }
-    Vec3d v;
-    for (int k = 0; k < 3; ++k) {
-      const auto x = number(e->node.items[std::size_t(k)], path + "." + key);
-      v[k] = x.value_or(0);
-      if (x && positiveOnly && !(*x > 0))
-        error(e->node.items[std::size_t(k)].loc, path + "." + key,
-              e->node.describe() + " has a value <= 0 (allowed: three numbers > 0)");
-    }
-    return v;
-  }
 
   const std::string& context_;
   Diagnostics& diag_;

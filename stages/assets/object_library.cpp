@@ -6,12 +6,60 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/engine/config.h"
+#include "pipeline/engine/options.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/obj.h"
 #include "pipeline/spatial/watertight.h"
 
 namespace aff {
 namespace fs = std::filesystem;
+
+namespace {
+
+// The `procedural` map: meshing voxel, colour and the CSG tree.
+void readProcedural(const ConfigNode& node, const std::string& context, Diagnostics& diag, ObjectSpec& spec) {
+  std::vector<double> color = {200, 200, 200};
+  ConfigNode shape;
+  OptionTable t;
+  t.add("voxel", &spec.voxel, 0.0,
+        "Meshing resolution, metres; 0: about 150 voxels across the largest side, at most 1 cm.")
+      .atLeast(0.0001)
+      .atMost(0.05);
+  t.add("color", &color, color, "[r, g, b]").sizeBetween(3, 3).wholeNumbers().atLeast(0).atMost(255);
+  t.add("shape", &shape, "The model, a CSG tree.").required().describedAs("a CSG node");
+  t.apply(node, node.loc, context, diag, "procedural", "key");
+  spec.color = {std::uint8_t(color[0]), std::uint8_t(color[1]), std::uint8_t(color[2]), 255};
+  if (t.given("shape")) spec.shape = parseCsg(shape, context + ": procedural", diag);
+}
+
+// The `real` map: where the CAD model is and how it is turned and scaled.
+void readReal(const ConfigNode& node, const std::string& context, Diagnostics& diag, ObjectSpec& spec) {
+  RealModel m;
+  std::vector<double> size, rotation = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  OptionTable t;
+  t.add("package", &m.package, "", "The Debian package that ships the model.");
+  t.add("archive", &m.archive, "", "The .sh3f archive holding the OBJ, or empty for a plain file.");
+  t.add("path", &m.path, "", "The OBJ inside the archive, or its absolute path.").required().nonEmpty();
+  t.add("up", &m.up, "y", "The model's up axis.").oneOf({"y", "z"});
+  t.add("rotation", &rotation, rotation, "The catalogue's modelRotation, a row-major 3x3 rotation.").sizeBetween(9, 9);
+  t.add("size", &size, {}, "The catalogue's real size [x, y, z], metres.")
+      .sizeBetween(3, 3)
+      .greaterThan(0)
+      .lessThan(20);
+  t.add("licence", &m.licence, "", "The model's licence.").required().nonEmpty();
+  t.add("creator", &m.creator, "", "Who made the model.");
+  t.add("materials", &m.materials, {}, "Only the faces of these OBJ materials (one object of a set).");
+  t.apply(node, node.loc, context, diag, "real", "key");
+  for (std::size_t k = 0; k < 9; ++k) m.rotation(int(k / 3), int(k % 3)) = rotation[k];
+  if (size.size() == 3) m.size = Vec3d(size[0], size[1], size[2]);
+  if (std::any_of(m.materials.begin(), m.materials.end(), [](const std::string& x) { return x.empty(); }))
+    diag.error(t.locationOf("materials"), context +
+                                              ": real.materials: an empty name is not allowed (allowed: a "
+                                              "list of the OBJ's material names)");
+  spec.real = m;
+}
+
+}  // namespace
 
 ObjectSpec loadObjectSpec(const fs::path& file) {
   const ConfigNode root = loadYamlMap(file, "object");
@@ -20,163 +68,38 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
   spec.file = file.string();
   const std::string stem = file.stem().string();
   const std::string context = "object '" + stem + "'";
-  const std::vector<std::string> allowed = {"real",       "name",    "roles",       "description",
-                                            "dimensions", "licence", "attribution", "procedural"};
-  for (const auto& e : root.entries)
-    if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end()) {
-      const std::string near = closestMatch(e.key, allowed);
-      diag.error(e.keyLoc, context + ": " + e.key + ": unknown key '" + e.key + "' (allowed: " + joinList(allowed) +
-                               ")" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
-    }
-  auto text_ = [&](const std::string& key, bool required) -> std::string {
-    const ConfigEntry* e = root.find(key);
-    if (!e) {
-      if (required) diag.error(root.loc, context + ": " + key + ": required key is missing");
-      return {};
-    }
-    if (!e->node.isScalar())
-      diag.error(e->node.loc, context + ": " + key + ": " + e->node.describe() + " is not a string");
-    return e->node.scalar;
-  };
-  spec.name = text_("name", true);
+  std::vector<double> dimensions;
+  ConfigNode procedural, real;
+  OptionTable t;
+  t.add("name", &spec.name, "", "The object's name, as in affordances.csv: the file's name.").required().nonEmpty();
+  t.add("roles", &spec.roles, {}, "query (placed against a scene object), scene (a training scene object).")
+      .required()
+      .nonEmpty()
+      .oneOf({"query", "scene"});
+  t.add("description", &spec.description, "", "What the object is.");
+  t.add("dimensions", &dimensions, {}, "The real bounding box [x, y, z], metres.")
+      .required()
+      .sizeBetween(3, 3)
+      .greaterThan(0);
+  t.add("licence", &spec.licence, "", "The procedural model's licence.").required().nonEmpty();
+  t.add("attribution", &spec.attribution, "", "Who made the procedural model.");
+  t.add("procedural", &procedural, "The procedural model.").required().describedAs("a map of voxel, color, shape");
+  t.add("real", &real, "A real CAD model from a Debian package.")
+      .describedAs("a map of package, archive, path, up, rotation, size, licence, creator, materials");
+  t.apply(root, root.loc, context, diag, "", "key");
   if (!spec.name.empty() && spec.name != stem)
-    diag.error(root.find("name")->node.loc,
+    diag.error(t.locationOf("name"),
                context + ": name: '" + spec.name + "' does not match the file name (allowed: '" + stem + "')");
-  if (const ConfigEntry* r = root.find("roles")) {
-    const auto items = r->node.isSequence() ? r->node.items : std::vector<ConfigNode>{r->node};
-    for (const auto& item : items) {
-      if (item.isScalar() && (item.scalar == "query" || item.scalar == "scene"))
-        spec.roles.push_back(item.scalar);
-      else
-        diag.error(item.loc, context + ": roles: " + item.describe() + " is not allowed (allowed: query, scene)");
-    }
-  } else {
-    diag.error(root.loc, context + ": roles: required key is missing (allowed: a list of query, scene)");
-  }
-  spec.description = text_("description", false);
-  spec.licence = text_("licence", true);
-  spec.attribution = text_("attribution", false);
-  if (const ConfigEntry* d = root.find("dimensions")) {
-    bool ok = d->node.isSequence() && d->node.items.size() == 3;
-    for (std::size_t k = 0; ok && k < 3; ++k) {
-      const auto v = d->node.items[k].number();
-      ok = v && *v > 0;
-      if (ok) spec.dimensions[int(k)] = *v;
-    }
-    if (!ok)
-      diag.error(d->node.loc, context + ": dimensions: " + d->node.describe() +
-                                  " is not allowed (allowed: [x, y, z] in metres, each > 0)");
-  } else {
-    diag.error(root.loc, context + ": dimensions: required key is missing (allowed: [x, y, z] in metres)");
-  }
-  const ConfigEntry* proc = root.find("procedural");
-  if (!proc || !proc->node.isMap()) {
-    diag.error(proc ? proc->node.loc : root.loc,
-               context + ": procedural: required map is missing (allowed: {voxel, color, shape})");
-  } else {
-    const ConfigNode& p = proc->node;
-    for (const auto& e : p.entries)
-      if (e.key != "voxel" && e.key != "color" && e.key != "shape")
-        diag.error(e.keyLoc,
-                   context + ": procedural." + e.key + ": unknown key '" + e.key + "' (allowed: voxel, color, shape)");
-    if (const ConfigEntry* v = p.find("voxel")) {
-      const auto x = v->node.number();
-      if (!x || *x < 0.0001 || *x > 0.05)
-        diag.error(v->node.loc, context + ": procedural.voxel: " + v->node.describe() +
-                                    " is not allowed (allowed: a number >= 0.0001 and <= 0.05, metres)");
-      else
-        spec.voxel = *x;
-    }
-    if (const ConfigEntry* c = p.find("color")) {
-      bool ok = c->node.isSequence() && c->node.items.size() == 3;
-      std::array<int, 3> rgb{};
-      for (std::size_t k = 0; ok && k < 3; ++k) {
-        const auto v = c->node.items[k].number();
-        ok = v && *v >= 0 && *v <= 255 && *v == std::floor(*v);
-        if (ok) rgb[k] = int(*v);
-      }
-      if (!ok)
-        diag.error(c->node.loc, context + ": procedural.color: " + c->node.describe() +
-                                    " is not allowed (allowed: [r, g, b], integers 0 to 255)");
-      else
-        spec.color = {std::uint8_t(rgb[0]), std::uint8_t(rgb[1]), std::uint8_t(rgb[2]), 255};
-    }
-    if (const ConfigEntry* s = p.find("shape"))
-      spec.shape = parseCsg(s->node, context + ": procedural", diag);
-    else
-      diag.error(p.loc, context + ": procedural.shape: required key is missing (allowed: a CSG node)");
-  }
-  if (const ConfigEntry* real = root.find("real")) {
-    const ConfigNode& r = real->node;
-    const std::vector<std::string> keys = {"package", "archive", "path",    "up",       "rotation",
-                                           "size",    "licence", "creator", "materials"};
-    if (!r.isMap()) {
-      diag.error(r.loc, context + ": real: " + r.describe() + " is not a map (allowed: {" + joinList(keys) + "})");
-    } else {
-      RealModel m;
-      for (const auto& e : r.entries) {
-        if (std::find(keys.begin(), keys.end(), e.key) == keys.end()) {
-          diag.error(e.keyLoc,
-                     context + ": real." + e.key + ": unknown key '" + e.key + "' (allowed: " + joinList(keys) + ")");
-          continue;
-        }
-        if (e.key == "size") {
-          bool ok = e.node.isSequence() && e.node.items.size() == 3;
-          Vec3d size = Vec3d::Zero();
-          for (std::size_t k = 0; ok && k < 3; ++k) {
-            const auto v = e.node.items[k].number();
-            ok = v && *v > 0 && *v < 20;
-            if (ok) size[int(k)] = *v;
-          }
-          if (ok)
-            m.size = size;
-          else
-            diag.error(e.node.loc, context + ": real.size: " + e.node.describe() +
-                                       " is not allowed (allowed: [x, y, z] in metres, each > 0)");
-          continue;
-        }
-        if (e.key == "rotation") {
-          bool ok = e.node.isSequence() && e.node.items.size() == 9;
-          for (std::size_t k = 0; ok && k < 9; ++k) {
-            const auto v = e.node.items[k].number();
-            ok = v.has_value();
-            if (ok) m.rotation(int(k / 3), int(k % 3)) = *v;
-          }
-          if (!ok)
-            diag.error(e.node.loc, context + ": real.rotation: " + e.node.describe() +
-                                       " is not allowed (allowed: 9 numbers, a row-major 3x3 rotation)");
-          continue;
-        }
-        if (e.key == "materials") {
-          const auto items = e.node.isSequence() ? e.node.items : std::vector<ConfigNode>{e.node};
-          for (const auto& item : items) {
-            if (item.isScalar() && !item.scalar.empty())
-              m.materials.push_back(item.scalar);
-            else
-              diag.error(item.loc, context + ": real.materials: " + item.describe() +
-                                       " is not allowed (allowed: a list of the OBJ's material names)");
-          }
-          continue;
-        }
-        if (!e.node.isScalar()) {
-          diag.error(e.node.loc, context + ": real." + e.key + ": " + e.node.describe() + " is not a string");
-          continue;
-        }
-        std::string* field = e.key == "package"   ? &m.package
-                             : e.key == "archive" ? &m.archive
-                             : e.key == "path"    ? &m.path
-                             : e.key == "up"      ? &m.up
-                             : e.key == "licence" ? &m.licence
-                                                  : &m.creator;
-        *field = e.node.scalar;
-      }
-      if (m.path.empty()) diag.error(r.loc, context + ": real.path: required key is missing");
-      if (m.licence.empty()) diag.error(r.loc, context + ": real.licence: required key is missing");
-      if (m.up != "y" && m.up != "z")
-        diag.error(r.find("up")->node.loc, context + ": real.up: '" + m.up + "' is not allowed (allowed: y, z)");
-      spec.real = m;
-    }
-  }
+  if (dimensions.size() == 3) spec.dimensions = Vec3d(dimensions[0], dimensions[1], dimensions[2]);
+  auto section = [&](const char* key, const ConfigNode& node, auto read) {
+    if (node.isMap())
+      read(node, context, diag, spec);
+    else if (t.given(key))
+      diag.error(t.locationOf(key), context + ": " + key + ": " + node.describe() + " is " + node.kindName() +
+                                        ", not a map (allowed: " + t.find(key)->allowed() + ")");
+  };
+  section("procedural", procedural, readProcedural);
+  section("real", real, readReal);
   // Default resolution: about 150 voxels across the largest side, at most 1 cm.
   if (spec.voxel == 0 && spec.dimensions.maxCoeff() > 0)
     spec.voxel = std::min(0.01, spec.dimensions.maxCoeff() / 150.0);

@@ -5,6 +5,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/engine/config.h"
+#include "pipeline/engine/options.h"
 #include "pipeline/io/atomic_file.h"
 
 namespace aff {
@@ -14,55 +15,38 @@ namespace {
 
 const std::vector<std::string> kCategories = {"Fill", "Hang", "Place", "Ride", "Sit"};
 
-class Reader {
- public:
-  Reader(const std::string& context, Diagnostics& diag) : context_(context), diag_(diag) {}
+Vec3d vec(const std::vector<double>& v) { return Vec3d(v[0], v[1], v.size() > 2 ? v[2] : 0.0); }
 
-  void keys(const ConfigNode& map, const std::string& path, const std::vector<std::string>& allowed) {
-    for (const auto& e : map.entries)
-      if (std::find(allowed.begin(), allowed.end(), e.key) == allowed.end()) {
-        const std::string near = closestMatch(e.key, allowed);
-        error(e.keyLoc, path + e.key,
-              "unknown key '" + e.key + "' (allowed: " + joinList(allowed) + ")" +
-                  (near.empty() ? "" : "; did you mean '" + near + "'?"));
-      }
-  }
-  std::string text(const ConfigNode& map, const std::string& key, const std::string& path) {
-    const ConfigEntry* e = map.find(key);
-    if (!e) return error(map.loc, path + key, "required key is missing"), std::string();
-    if (!e->node.isScalar() || e->node.scalar.empty())
-      return error(e->node.loc, path + key, e->node.describe() + " is not a name"), std::string();
-    return e->node.scalar;
-  }
-  std::optional<double> number(const ConfigNode& n, const std::string& path) {
-    const auto v = n.number();
-    if (!v) error(n.loc, path, n.describe() + " is not a number");
-    return v;
-  }
-  /// [x, y] or [x, y, z]; returns the number of values read (0 on error).
-  int point(const ConfigNode& n, const std::string& path, Vec3d& out, double limit = 10.0) {
-    if (!n.isSequence() || n.items.size() < 2 || n.items.size() > 3) {
-      error(n.loc, path, n.describe() + " is not allowed (allowed: [x, y] or [x, y, z] in metres)");
-      return 0;
-    }
-    for (std::size_t k = 0; k < n.items.size(); ++k) {
-      out[int(k)] = number(n.items[k], path).value_or(0);
-      if (std::abs(out[int(k)]) > limit)
-        error(n.items[k].loc, path,
-              n.items[k].describe() + (limit == 10.0
-                                           ? " is out of range (allowed: coordinates within 10 m; metres, not mm)"
-                                           : " is out of range (allowed: angles within 360 degrees)"));
-    }
-    return int(n.items.size());
-  }
-  void error(const SourceLoc& loc, const std::string& path, const std::string& message) {
-    diag_.error(loc, context_ + ": " + path + ": " + message);
-  }
-
- private:
-  const std::string& context_;
-  Diagnostics& diag_;
-};
+// The pose recipe's map, read by the same option tables as stage options.
+void readPose(const ConfigNode& node, const std::string& context, Diagnostics& diag, PoseRecipe& recipe) {
+  std::vector<double> rotate, anchor, target;
+  OptionTable t;
+  t.add("rotate", &rotate, {0, 0, 0}, "Rotation about X, then Y, then Z, degrees.")
+      .sizeBetween(3, 3)
+      .atLeast(-360)
+      .atMost(360);
+  t.add("anchor", &anchor, {0, 0}, "The query's point placed over the target: [x, y] or [x, y, z], metres.")
+      .sizeBetween(2, 3)
+      .atLeast(-10)
+      .atMost(10);
+  t.add("target", &target, {0, 0}, "Where on the scene object: [x, y] or [x, y, z], metres.")
+      .sizeBetween(2, 3)
+      .atLeast(-10)
+      .atMost(10);
+  t.add("drop", &recipe.drop, true, "Lower the query along -Z until it comes within gap of the scene object.");
+  t.add("gap", &recipe.gap, 0.001, "Clearance left by the drop, metres.").atLeast(0).atMost(0.01);
+  t.apply(node, node.loc, context, diag, "pose", "key");
+  recipe.rotateDegrees = vec(rotate);
+  recipe.anchor = vec(anchor);
+  recipe.target = vec(target);
+  recipe.heightGiven = anchor.size() == 3 && target.size() == 3;
+  if (t.valid("anchor") && t.valid("target") && (anchor.size() == 3) != (target.size() == 3))
+    diag.error(node.loc, context + ": pose: anchor and target must both give a height or neither (got " +
+                             std::to_string(anchor.size()) + " and " + std::to_string(target.size()) + " coordinates)");
+  if (t.valid("anchor") && t.valid("target") && t.valid("drop") && !recipe.drop && !recipe.heightGiven)
+    diag.error(node.loc,
+               context + ": pose: without drop, anchor and target must give heights (allowed: [x, y, z] for both)");
+}
 
 }  // namespace
 
@@ -73,81 +57,41 @@ PairSpec loadPairSpec(const fs::path& file) {
   spec.file = file.string();
   const std::string stem = file.stem().string();
   const std::string context = "pair '" + stem + "'";
-  Reader r(context, diag);
-  r.keys(root, "", {"pair", "category", "query", "scene", "pose", "tolerance", "max_penetration", "reference"});
-  spec.pair = r.text(root, "pair", "");
+  ConfigNode pose;
+  std::vector<double> reference;
+  OptionTable t;
+  t.add("pair", &spec.pair, "", "The pair's name: <category>-<query>, the file's name.").required().nonEmpty();
+  t.add("category", &spec.category, "", "The affordance.").required().oneOf(kCategories);
+  t.add("query", &spec.query, "", "The query object's name in the library.").required().nonEmpty();
+  t.add("scene", &spec.scene, "", "The training scene object's name in the library.").required().nonEmpty();
+  t.add("pose", &pose, "How the query is posed against the scene object.")
+      .required()
+      .describedAs("a map of rotate, anchor, target, drop, gap");
+  t.add("tolerance", &spec.tolerance, 0.005, "The posed objects must come within this distance, metres.")
+      .greaterThan(0)
+      .atMost(0.02);
+  t.add("max_penetration", &spec.maxPenetration, 0.002, "How deep the posed objects may interpenetrate, metres.")
+      .greaterThan(0)
+      .atMost(0.01);
+  t.add("reference", &reference, {}, "The reference point [x, y, z] in the scene object frame, metres.")
+      .sizeBetween(3, 3)
+      .atLeast(-10)
+      .atMost(10);
+  t.apply(root, root.loc, context, diag, "", "key");
+  auto locOf = [&](const char* key) { return t.locationOf(key); };
   if (!spec.pair.empty() && spec.pair != stem)
-    r.error(root.find("pair")->node.loc, "pair",
-            "'" + spec.pair + "' does not match the file name (allowed: '" + stem + "')");
-  spec.category = r.text(root, "category", "");
-  if (!spec.category.empty() && std::find(kCategories.begin(), kCategories.end(), spec.category) == kCategories.end())
-    r.error(root.find("category")->node.loc, "category",
-            "'" + spec.category + "' is not allowed (allowed: " + joinList(kCategories) + ")");
-  spec.query = r.text(root, "query", "");
-  spec.scene = r.text(root, "scene", "");
+    diag.error(locOf("pair"),
+               context + ": pair: '" + spec.pair + "' does not match the file name (allowed: '" + stem + "')");
   if (!spec.category.empty() && !spec.query.empty() && spec.pair != spec.category + "-" + spec.query)
-    r.error(root.find("pair")->node.loc, "pair",
-            "'" + spec.pair + "' is not named after its category and query object (allowed: '" + spec.category + "-" +
-                spec.query + "')");
-  auto positive = [&](const char* key, double& target, double max) {
-    if (const ConfigEntry* e = root.find(key)) {
-      const auto v = r.number(e->node, key);
-      if (v && (*v <= 0 || *v > max))
-        r.error(e->node.loc, key,
-                e->node.describe() +
-                    " is out of range (allowed: a number > 0 and <= " + std::to_string(max).substr(0, 4) + ", metres)");
-      else if (v)
-        target = *v;
-    }
-  };
-  positive("tolerance", spec.tolerance, 0.02);
-  positive("max_penetration", spec.maxPenetration, 0.01);
-  if (const ConfigEntry* e = root.find("reference")) {
-    Vec3d p = Vec3d::Zero();
-    if (r.point(e->node, "reference", p) == 3)
-      spec.reference = p;
-    else if (e->node.isSequence() && e->node.items.size() == 2)
-      r.error(e->node.loc, "reference", "needs three coordinates (allowed: [x, y, z] in the scene object frame)");
-  }
-  const ConfigEntry* pose = root.find("pose");
-  if (!pose || !pose->node.isMap()) {
-    diag.error(pose ? pose->node.loc : root.loc, context +
-                                                     ": pose: required map is missing (allowed: {rotate, anchor, "
-                                                     "target, drop, gap})");
-  } else {
-    const ConfigNode& p = pose->node;
-    r.keys(p, "pose.", {"rotate", "anchor", "target", "drop", "gap"});
-    PoseRecipe& recipe = spec.pose;
-    if (const ConfigEntry* e = p.find("rotate")) {
-      if (r.point(e->node, "pose.rotate", recipe.rotateDegrees, 360.0) != 3 && e->node.isSequence() &&
-          e->node.items.size() == 2)
-        r.error(e->node.loc, "pose.rotate", "needs three angles (allowed: [about X, about Y, about Z] in degrees)");
-    }
-    int anchorDims = 2, targetDims = 2;
-    if (const ConfigEntry* e = p.find("anchor")) anchorDims = r.point(e->node, "pose.anchor", recipe.anchor);
-    if (const ConfigEntry* e = p.find("target")) targetDims = r.point(e->node, "pose.target", recipe.target);
-    recipe.heightGiven = anchorDims == 3 && targetDims == 3;
-    if ((anchorDims == 3) != (targetDims == 3))
-      r.error(p.loc, "pose",
-              "anchor and target must both give a height or neither (got " + std::to_string(anchorDims) + " and " +
-                  std::to_string(targetDims) + " coordinates)");
-    if (const ConfigEntry* e = p.find("drop")) {
-      if (e->node.isScalar() && (e->node.scalar == "true" || e->node.scalar == "false"))
-        recipe.drop = e->node.scalar == "true";
-      else
-        r.error(e->node.loc, "pose.drop", e->node.describe() + " is not a boolean (allowed: true or false)");
-    }
-    if (!recipe.drop && !recipe.heightGiven)
-      r.error(p.loc, "pose", "without drop, anchor and target must give heights (allowed: [x, y, z] for both)");
-    if (const ConfigEntry* e = p.find("gap")) {
-      const auto v = r.number(e->node, "pose.gap");
-      if (v && (*v < 0 || *v > 0.01))
-        r.error(e->node.loc, "pose.gap",
-                e->node.describe() + " is out of range (allowed: a number >= 0 and <= 0.01, metres)");
-      else if (v)
-        recipe.gap = *v;
-    }
-  }
+    diag.error(locOf("pair"), context + ": pair: '" + spec.pair +
+                                  "' is not named after its category and query object (allowed: '" + spec.category +
+                                  "-" + spec.query + "')");
+  if (reference.size() == 3) spec.reference = vec(reference);
+  if (pose.isMap())
+    readPose(pose, context, diag, spec.pose);
+  else if (t.given("pose"))
+    diag.error(locOf("pose"), context + ": pose: " + pose.describe() + " is " + pose.kindName() +
+                                  ", not a map (allowed: a map of rotate, anchor, target, drop, gap)");
   diag.throwIfAny();
   return spec;
 }

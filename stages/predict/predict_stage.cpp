@@ -80,18 +80,7 @@ void PredictStage::declareOptions(OptionTable& o) {
         "code ships 0.5).")
       .atLeast(0)
       .atMost(1);
-  o.add("kernel", &kernel_, "authors",
-        "authors: sigma = 0.4 (1 + w), bounded in [0, 1]; paper: Eq. 3 with sigma = w clamped at paper_min_sigma, "
-        "normalised by its largest value.")
-      .oneOf({"authors", "paper"});
-  o.add("paper_min_sigma", &paperMinSigma_, 0.05, "The paper kernel's lower clamp on sigma = w.")
-      .greaterThan(0)
-      .atMost(10);
-  o.add("search_radius_scale", &radiusScale_, 0.5,
-        "Search region: a ball around the test point of this times the largest query bounding-box diagonal (the "
-        "authors' code: 0.5).")
-      .greaterThan(0)
-      .atMost(10);
+  score_.declare(o);
   o.add("backend", &backend_, "delaunay",
         "Nearest-neighbour search for the test vectors, all exact: delaunay (a walk on the scene's Delaunay graph "
         "from the previous answer, Embree point queries where the answer lies outside the search region; the "
@@ -131,10 +120,7 @@ void PredictStage::checkOptions(StageCheck& check) {
 }
 
 void PredictStage::process(StageContext& ctx) {
-  ScoreOptions score;
-  score.kernel = kernel_ == "paper" ? ScoreKernel::Paper : ScoreKernel::Authors;
-  score.paperMinSigma = paperMinSigma_;
-  score.radiusScale = radiusScale_;
+  const ScoreOptions& score = score_;
   Model model;
   Hasher descriptors = ctx.keyFor("descriptors");
   for (const auto& in : ctx.inputs()) {
@@ -170,10 +156,10 @@ void PredictStage::process(StageContext& ctx) {
       double diagonal = 0;
       for (const auto& d : ds) diagonal = std::max(diagonal, d.queryDiagonal);
       for (const auto& d : ds) {
-        model.models.push_back(compileSingle(d, score, float(radiusScale_ * diagonal)));
+        model.models.push_back(compileSingle(d, score, float(score.radiusScale * diagonal)));
         model.pairs.push_back(model.models.back().pairs.at(0));
       }
-      model.searchRadius = float(radiusScale_ * diagonal);
+      model.searchRadius = float(score.radiusScale * diagonal);
     }
   }
   for (const auto& p : model.pairs) {
@@ -308,7 +294,7 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
                                   {"mode", mode_},
                                   {"cell_size", mode_ == "agglomerated" ? nlohmann::json(cellSize_) : nlohmann::json()},
                                   {"backend", backend_},
-                                  {"kernel", kernel_},
+                                  {"kernel", score_.kernel == ScoreKernel::Paper ? "paper" : "authors"},
                                   {"threshold", threshold_},
                                   {"scene_points", points.size()},
                                   {"test_points", tests.size()},

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "pipeline/engine/stage.h"
+#include "stages/predict/predictor.h"
 
 namespace aff {
 
@@ -33,9 +34,7 @@ class PredictStage : public Stage {
   double testFraction_ = 0.01;      // of the scene points
   std::int64_t testPoints_ = 0;     // > 0: this many instead
   double threshold_ = 0.7;
-  std::string kernel_;  // authors | paper
-  double paperMinSigma_ = 0.05;
-  double radiusScale_ = 0.5;
+  ScoreOptions score_;   // kernel, paper_min_sigma, search_radius_scale
   std::string backend_;  // delaunay | embree | brute_force | kdtree
   bool writeAllScores_ = false;
   std::vector<std::string> scenes_;  // names or globs

@@ -153,7 +153,31 @@ struct Exponents final : NearestSink {
 
 }  // namespace
 
+void ScoreOptions::declare(OptionTable& o) {
+  o.bindChoice("kernel", &kernel, {{"authors", ScoreKernel::Authors}, {"paper", ScoreKernel::Paper}},
+               "authors: sigma = 0.4 (1 + w), bounded in [0, 1]; paper: Eq. 3 with sigma = w clamped at "
+               "paper_min_sigma, normalised by its largest value.");
+  o.bind("paper_min_sigma", &paperMinSigma, "The paper kernel's lower clamp on sigma = w.").greaterThan(0).atMost(10);
+  o.bind("search_radius_scale", &radiusScale,
+         "Search region: a ball around the test point of this times the largest query bounding-box diagonal (the "
+         "authors' code: 0.5).")
+      .greaterThan(0)
+      .atMost(10);
+}
+
+void ScoreOptions::check() const {
+  ScoreOptions bound;
+  OptionTable table;
+  bound.declare(table);
+  bound = *this;  // the table points at bound's fields, which now hold these values
+  table.checkValues("score options");
+  if (!(singleOrderCell > 0) || !std::isfinite(singleOrderCell))
+    throw Error("score options: singleOrderCell: " + std::to_string(singleOrderCell) +
+                " is out of range (allowed: a finite number > 0)");
+}
+
 PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreOptions& options) {
+  options.check();
   if (d.grid.centroids.empty()) throw Error("the agglomerated descriptor has no centroids");
   PredictorModel m;
   m.pairs = d.pairs;
@@ -173,6 +197,7 @@ PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreO
 }
 
 PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, float searchRadius) {
+  options.check();
   if (d.keypoints.empty()) throw Error("descriptor '" + d.pair + "' has no keypoints");
   PredictorModel m;
   m.pairs = {pairInfoOf(d)};
@@ -186,7 +211,7 @@ PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, f
     addKeypoint(m, options, kp.provenance, kp.weight, std::min<std::uint32_t>(std::uint32_t(k / per), m.slots - 1));
   }
   m.begin.push_back(std::uint32_t(m.kept.size()));
-  orderForScoring(m, 0.01f);
+  orderForScoring(m, float(options.singleOrderCell));
   return m;
 }
 

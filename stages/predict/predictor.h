@@ -26,16 +26,29 @@
 
 #include "pipeline/core/descriptor.h"
 #include "pipeline/core/types.h"
+#include "pipeline/engine/options.h"
 #include "stages/predict/test_vectors.h"
 
 namespace aff {
 
 enum class ScoreKernel { Authors, Paper };
 
+/// How test points are scored. The initialisers are the defaults of predict.affordances' options.
 struct ScoreOptions {
   ScoreKernel kernel = ScoreKernel::Authors;
   double paperMinSigma = 0.05;  // the paper kernel's clamp on sigma = w (undefined at w = 0)
   double radiusScale = 0.5;     // search region radius = radiusScale * the largest query diagonal
+  // Not an option: the single baseline searches a pair's keypoints in Morton order of cells of this
+  // size, metres (the agglomerated descriptor uses its own cell size). It sets the order of the
+  // searches' warm starts, so it changes speed only, and scores in the last bits of their sums.
+  double singleOrderCell = 0.01;
+
+  /// Binds kernel, paper_min_sigma and search_radius_scale to `table`, with the fields' current
+  /// values as defaults.
+  void declare(OptionTable& table);
+  /// Throws aff::Error "score options: <option>: <problem> (allowed: ...)" for a field outside what
+  /// declare() allows.
+  void check() const;
 };
 
 /// What scoring needs of one kept keypoint, side by side: the scoring skips most centroids, so a

@@ -54,8 +54,36 @@ std::vector<std::uint32_t> chooseKeypoints(const std::vector<float>& weights, st
 
 }  // namespace
 
+void TrainOptions::declare(OptionTable& o) {
+  o.bind("query_samples", &querySamples, "Surface samples on the query object (the authors use 100k).")
+      .atLeast(100)
+      .atMost(2000000);
+  o.bind("scene_samples", &sceneSamples,
+         "Surface samples on the scene object within 1.5 RAD of the query (the authors use 300k).")
+      .atLeast(100)
+      .atMost(5000000);
+  o.bind("keypoints", &keypoints, "Keypoints N kept per orientation.").atLeast(1).atMost(100000);
+  o.bind("orientations", &orientations, "Orientations about +Z through the reference point.").atLeast(1).atMost(360);
+  o.bindChoice("sampling", &weightedSampling, {{"weighted", true}, {"uniform", false}},
+               "Keypoint sampling: weighted (probability proportional to weight, favouring short provenance "
+               "vectors, as the authors' code) or uniform.");
+  o.bind("radius_scale", &radiusScale,
+         "RAD, the clip radius around the query's centroid, as a multiple of its bounding-box diagonal.")
+      .greaterThan(0)
+      .atMost(4);
+}
+
+void TrainOptions::check() const {
+  TrainOptions bound;
+  OptionTable table;
+  bound.declare(table);
+  bound = *this;  // the table points at bound's fields, which now hold these values
+  table.checkValues("train options");
+}
+
 InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene, const TrainOptions& o,
                                            const Vec3f* reference) {
+  o.check();
   if (query.faces.empty()) throw Error("the query object's mesh has no faces");
   if (scene.faces.empty()) throw Error("the scene object's mesh has no faces");
   InteractionTensor it;

@@ -10,9 +10,11 @@
 
 #include "pipeline/core/descriptor.h"
 #include "pipeline/core/types.h"
+#include "pipeline/engine/options.h"
 
 namespace aff {
 
+/// How a pair is trained. The initialisers are the defaults of train.interaction's options.
 struct TrainOptions {
   std::size_t querySamples = 100000;  // surface samples on the query object (authors: 100k)
   std::size_t sceneSamples = 300000;  // on the scene object near the query (authors: 300k)
@@ -20,7 +22,14 @@ struct TrainOptions {
   int orientations = 8;               // about +Z through the reference point
   bool weightedSampling = true;       // keypoints drawn with probability proportional to weight
   double radiusScale = 1.0;           // RAD = radiusScale * the query's bounding-box diagonal
-  std::uint64_t seed = 0;
+  std::uint64_t seed = 0;             // not an option: the stage derives it from the run seed and the pair
+
+  /// Binds every field but the seed to `table` as an option (name, help, allowed values), with the
+  /// field's current value as its default.
+  void declare(OptionTable& table);
+  /// Throws aff::Error "train options: keypoints: 0 is out of range (allowed: an integer >= 1 and
+  /// <= 100000)" for the first field outside what declare() allows.
+  void check() const;
 };
 
 struct InteractionTensor {

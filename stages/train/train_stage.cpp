@@ -23,23 +23,7 @@ StageInfo TrainStage::registration() {
 }
 
 void TrainStage::declareOptions(OptionTable& o) {
-  o.add("query_samples", &querySamples_, 100000, "Surface samples on the query object (the authors use 100k).")
-      .atLeast(100)
-      .atMost(2000000);
-  o.add("scene_samples", &sceneSamples_, 300000,
-        "Surface samples on the scene object within 1.5 RAD of the query (the authors use 300k).")
-      .atLeast(100)
-      .atMost(5000000);
-  o.add("keypoints", &keypoints_, 512, "Keypoints N kept per orientation.").atLeast(1).atMost(100000);
-  o.add("orientations", &orientations_, 8, "Orientations about +Z through the reference point.").atLeast(1).atMost(360);
-  o.add("sampling", &sampling_, "weighted",
-        "Keypoint sampling: weighted (probability proportional to weight, favouring short provenance vectors, "
-        "as the authors' code) or uniform.")
-      .oneOf({"weighted", "uniform"});
-  o.add("radius_scale", &radiusScale_, 1.0,
-        "RAD, the clip radius around the query's centroid, as a multiple of its bounding-box diagonal.")
-      .greaterThan(0)
-      .atMost(4);
+  train_.declare(o);
   o.add("pairs", &pairs_, {}, "Pair names or shell globs; empty: every pair of the input.").selectsItems();
 }
 
@@ -85,13 +69,7 @@ void TrainStage::process(StageContext& ctx) {
       Mesh q = readPly(ctx.resolve(queryMesh));
       transform(q, training);
       const Mesh s = readPly(ctx.resolve(sceneMesh));
-      TrainOptions options;
-      options.querySamples = std::size_t(querySamples_);
-      options.sceneSamples = std::size_t(sceneSamples_);
-      options.keypoints = std::size_t(keypoints_);
-      options.orientations = int(orientations_);
-      options.weightedSampling = sampling_ == "weighted";
-      options.radiusScale = radiusScale_;
+      TrainOptions options = train_;
       options.seed = deriveSeed(ctx.seed(), item.name);
       Vec3f reference;
       const bool given = pose.contains("reference");
@@ -139,12 +117,12 @@ void TrainStage::process(StageContext& ctx) {
                                       {"query_bbox_diagonal", it.queryDiagonal},
                                       {"provenance_min", it.minProvenance},
                                       {"provenance_max", it.maxProvenance},
-                                      {"query_samples", querySamples_},
-                                      {"scene_samples", sceneSamples_},
+                                      {"query_samples", train_.querySamples},
+                                      {"scene_samples", train_.sceneSamples},
                                       {"ibs_points", it.ibs.size()},
                                       {"keypoints", n},
                                       {"orientations", it.orientations},
-                                      {"sampling", sampling_}};
+                                      {"sampling", train_.weightedSampling ? "weighted" : "uniform"}};
       writeFileAtomic(meta, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
       ctx.done(item.name, key, {{"descriptor", desc}, {"keypoints", kp}, {"tensor", full}, {"summary", meta}});
       char line[200];

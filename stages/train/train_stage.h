@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pipeline/engine/stage.h"
+#include "stages/train/interaction_tensor.h"
 
 namespace aff {
 
@@ -22,12 +23,7 @@ class TrainStage : public Stage {
   void checkOptions(StageCheck& check) override;
   void process(StageContext& ctx) override;
 
-  std::int64_t querySamples_ = 100000;
-  std::int64_t sceneSamples_ = 300000;
-  std::int64_t keypoints_ = 512;
-  std::int64_t orientations_ = 8;
-  std::string sampling_;  // weighted or uniform
-  double radiusScale_ = 1.0;
+  TrainOptions train_;              // bound to the options of the same names
   std::vector<std::string> pairs_;  // names or globs; empty = every pair of the input
 };
 

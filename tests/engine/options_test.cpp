@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "pipeline/core/error.h"
 #include "pipeline/engine/config.h"
 #include "pipeline/engine/progress.h"
 
@@ -102,6 +105,102 @@ TEST(Progress, DescribesRateAndEta) {
   EXPECT_EQ(Progress::describe(10, 40, 5.0), "10/40 (25%), 2/s, ETA 15 s");
   EXPECT_EQ(Progress::describe(40, 40, 5.0), "40/40 (100%), 8/s");
   EXPECT_EQ(Progress::describe(7, 0, 2.0), "7, 3.5/s");
+}
+
+}  // namespace
+}  // namespace aff
+
+namespace aff {
+namespace {
+
+// An option struct as algorithms have them: the initialisers are the defaults, declare() binds the
+// fields, check() tests hand-set values against the same constraints.
+enum class Mode { Fast, Exact };
+struct Algo {
+  std::size_t samples = 500;  // the default, written once
+  int turns = 8;
+  double scale = 0.5;
+  Mode mode = Mode::Exact;
+  bool weighted = true;
+  void declare(OptionTable& t) {
+    t.bind("samples", &samples, "samples").atLeast(10).atMost(1000);
+    t.bind("turns", &turns, "turns").atLeast(1).atMost(360);
+    t.bind("scale", &scale, "scale").greaterThan(0);
+    t.bindChoice("mode", &mode, {{"fast", Mode::Fast}, {"exact", Mode::Exact}}, "mode");
+    t.bindChoice("sampling", &weighted, {{"weighted", true}, {"uniform", false}}, "sampling");
+  }
+  void check() const {
+    Algo bound;
+    OptionTable table;
+    bound.declare(table);
+    bound = *this;
+    table.checkValues("algo options");
+  }
+};
+
+std::string applied(OptionTable& table, const std::string& yaml) {
+  Diagnostics diag;
+  table.apply(parseYaml(yaml, "o.yaml"), {"o.yaml", 1, 1}, "stage 't' (test)", diag);
+  try {
+    diag.throwIfAny();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Options, BoundStructsTakeTheirInitialisersAsDefaults) {
+  Algo a;
+  OptionTable table;
+  a.declare(table);
+  EXPECT_EQ(table.find("samples")->defaultText(), "500");
+  EXPECT_EQ(table.find("turns")->defaultText(), "8");
+  EXPECT_EQ(table.find("mode")->defaultText(), "exact");
+  EXPECT_EQ(table.find("sampling")->allowed(), "one of: weighted, uniform");
+  EXPECT_EQ(table.find("samples")->type(), OptionType::Int);
+  a.samples = 7, a.mode = Mode::Fast, a.weighted = false;
+  EXPECT_EQ(applied(table, "{}"), "");  // defaults again
+  EXPECT_EQ(a.samples, 500u);
+  EXPECT_EQ(a.mode, Mode::Exact);
+  EXPECT_TRUE(a.weighted);
+  EXPECT_EQ(applied(table, "{samples: 20, turns: 4, mode: fast, sampling: uniform}"), "");
+  EXPECT_EQ(a.samples, 20u);
+  EXPECT_EQ(a.turns, 4);
+  EXPECT_EQ(a.mode, Mode::Fast);
+  EXPECT_FALSE(a.weighted);
+  EXPECT_EQ(table.resolvedJson(), R"({"mode":"fast","samples":20,"sampling":"uniform","scale":0.5,"turns":4})");
+  EXPECT_EQ(applied(table, "{samples: -3}"),
+            "o.yaml:1:11: error: stage 't' (test): options.samples: -3 is out of range (allowed: an integer >= 10 "
+            "and <= 1000)");
+  EXPECT_EQ(applied(table, "{turns: 99999999999}"),
+            "o.yaml:1:9: error: stage 't' (test): options.turns: 99999999999 is out of range (allowed: an integer >= "
+            "1 and <= 360)");
+  EXPECT_EQ(applied(table, "{mode: exactly}"),
+            "o.yaml:1:8: error: stage 't' (test): options.mode: 'exactly' is not allowed (allowed: one of: fast, "
+            "exact); did you mean 'exact'?");
+}
+
+TEST(Options, CheckOfABoundStructNamesTheOptionTheValueAndWhatIsAllowed) {
+  Algo a;
+  EXPECT_NO_THROW(a.check());
+  a.samples = 5;
+  try {
+    a.check();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "algo options: samples: 5 is out of range (allowed: an integer >= 10 and <= 1000)");
+  }
+  a = Algo{};
+  a.scale = 0;
+  try {
+    a.check();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "algo options: scale: 0 is out of range (allowed: a number > 0)");
+  }
+  a.scale = std::nan("");
+  EXPECT_THROW(a.check(), Error);
 }
 
 }  // namespace

@@ -92,7 +92,9 @@ TEST(Csg, MeshesHaveTheAnalyticVolumeAndAreClosed) {
     const MeshMeasures m = measure(mesh);
     EXPECT_TRUE(m.closed()) << c.yaml;
     EXPECT_NEAR(m.volume / c.volume, 1.0, 0.02) << c.yaml;
-    if (c.area > 0) EXPECT_NEAR(m.area / c.area, 1.0, 0.05) << c.yaml;  // a faceted surface is a little larger
+    if (c.area > 0) {
+      EXPECT_NEAR(m.area / c.area, 1.0, 0.05) << c.yaml;  // a faceted surface is a little larger
+    }
   }
 }
 
@@ -103,16 +105,17 @@ TEST(Csg, ParseErrorsNameThePathAndLocation) {
       csgError("{cilinder: {radius: 1, height: 1}}"),
       "s.yaml:1:2: error: object 't': shape: 'cilinder' is not a CSG node (allowed: box, capsule, cone, cylinder, "
       "difference, ellipsoid, intersection, shell, sphere, torus, union); did you mean 'cylinder'?");
-  EXPECT_EQ(csgError("{box: {size: [1, 1]}}"),
-            "s.yaml:1:14: error: object 't': shape.box.size: [1, 1] is not allowed (allowed: [x, y, z])");
+  EXPECT_EQ(
+      csgError("{box: {size: [1, 1]}}"),
+      "s.yaml:1:14: error: object 't': shape.box.size: [1, 1] has 2 values (allowed: a list of 3 numbers, each > 0)");
   EXPECT_EQ(csgError("{union: [{sphere: {radius: 1, centre: [0, 0, 0]}}]}"),
             "s.yaml:1:31: error: object 't': shape.union[0].sphere.centre: unknown key 'centre' (allowed: radius, "
-            "center, rotate)");
+            "center, rotate); did you mean 'center'?");
   EXPECT_EQ(
       csgError("{box: {size: [-0.1, 0.1, 0.1]}}"),
-      "s.yaml:1:15: error: object 't': shape.box.size: [-0.1, 0.1, 0.1] has a value <= 0 (allowed: three numbers > 0)");
+      "s.yaml:1:14: error: object 't': shape.box.size: -0.1 is out of range (allowed: a list of 3 numbers, each > 0)");
   EXPECT_EQ(csgError("{cylinder: {radius: 1}}"),
-            "s.yaml:1:12: error: object 't': shape.cylinder.height: required key is missing");
+            "s.yaml:1:12: error: object 't': shape.cylinder.height: required key is missing (allowed: a number > 0)");
 }
 
 TEST(Csg, SizesInTheWrongUnitsAreAClearError) {
@@ -162,11 +165,14 @@ TEST(ObjectLibrary, SpecErrorsNameTheFileAndKey) {
     const std::string f = (dir / "cup.yaml").string();
     EXPECT_EQ(
         std::string(e.what()),
-        f + ":1:7: error: object 'cup': name: 'mug' does not match the file name (allowed: 'cup')\n" + f +
-            ":2:16: error: object 'cup': roles: table is not allowed (allowed: query, scene)\n" + f +
-            ":3:13: error: object 'cup': dimensions: [0.1, 0.1] is not allowed (allowed: [x, y, z] in metres, each > "
+        f + ":2:8: error: object 'cup': roles: 'table' is not allowed (allowed: a non-empty list of: query, scene)\n" +
+            f +
+            ":3:13: error: object 'cup': dimensions: [0.1, 0.1] has 2 values (allowed: a list of 3 numbers, each > "
             "0)\n" +
-            f + ":5:47: error: object 'cup': procedural.colour: unknown key 'colour' (allowed: voxel, color, shape)");
+            f + ":1:7: error: object 'cup': name: 'mug' does not match the file name (allowed: 'cup')\n" + f +
+            ":5:47: error: object 'cup': procedural.colour: unknown key 'colour' (allowed: voxel, color, shape); did "
+            "you "
+            "mean 'color'?");
   }
 }
 
@@ -202,7 +208,9 @@ TEST(RealModels, ObjIsTurnedZUpAndScaledToItsCatalogueSize) {
   EXPECT_NEAR(box.min.y() + box.max.y(), 0.0, 1e-6);
   // The tall edge of the wedge is at the model's back (z = 0), which faces -Z there and +Y here.
   for (const auto& p : mesh.positions)
-    if (p.z() > 0.05) EXPECT_NEAR(p.y(), 0.2, 1e-6);
+    if (p.z() > 0.05) {
+      EXPECT_NEAR(p.y(), 0.2, 1e-6);
+    }
 }
 
 TEST(RealModels, MaterialsSelectOneObjectOfASetAndItsVerticesOnly) {
@@ -236,8 +244,9 @@ TEST(RealModels, MaterialsSelectOneObjectOfASetAndItsVerticesOnly) {
     loadObjectSpec(dir / "lib/lid.yaml");
     FAIL();
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("lid.yaml:6:71: error: object 'lid': real.materials: {a: 1} is not allowed "
-                                         "(allowed: a list of the OBJ's material names)"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "lid.yaml:6:65: error: object 'lid': real.materials: item 1: {a: 1} is a map, not a string "
+                  "(allowed: a list of strings)"),
               std::string::npos)
         << e.what();
   }

@@ -145,3 +145,26 @@ TEST(InteractionTensor, DegenerateInputIsAClearError) {
 
 }  // namespace
 }  // namespace aff
+
+namespace aff {
+namespace {
+
+TEST(InteractionTensor, OptionsOutsideTheStageRangesAreRefusedByName) {
+  Fixture f;
+  TrainOptions o = f.options;
+  o.keypoints = 0;
+  try {
+    computeInteractionTensor(f.ball, f.slab, o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "train options: keypoints: 0 is out of range (allowed: an integer >= 1 and <= 100000)");
+  }
+  o = f.options;
+  o.radiusScale = -1;
+  EXPECT_THROW(o.check(), Error);
+  EXPECT_NO_THROW(TrainOptions{}.check());
+}
+
+}  // namespace
+}  // namespace aff

@@ -68,9 +68,20 @@ std::string pairError(const std::string& name, const std::string& yaml) {
 TEST(PairSpec, ErrorsNameTheKeyAndWhatIsAllowed) {
   EXPECT_EQ(
       pairError("Place-mug", "pair: Place-mug\ncategory: Put\nquery: mug\nscene: wood-table\npose: {anchor: [0, 0]}\n"),
-      "F:2:11: error: pair 'Place-mug': category: 'Put' is not allowed (allowed: Fill, Hang, Place, Ride, Sit)\n"
-      "F:1:7: error: pair 'Place-mug': pair: 'Place-mug' is not named after its category and query object "
-      "(allowed: 'Put-mug')");
+      "F:2:11: error: pair 'Place-mug': category: 'Put' is not allowed (allowed: one of: Fill, Hang, Place, Ride, "
+      "Sit); did you mean 'Sit'?");
+  EXPECT_EQ(
+      pairError("Place-mug",
+                "pair: Place-cup\ncategory: Place\nquery: mug\nscene: wood-table\npose: [1]\n"
+                "reference: [0, 0]\ntolerance: 0.5\n"),
+      "F:6:12: error: pair 'Place-mug': reference: [0, 0] has 2 values (allowed: a list of 3 numbers, each >= -10 "
+      "and <= 10)\n"
+      "F:7:12: error: pair 'Place-mug': tolerance: 0.5 is out of range (allowed: a number > 0 and <= 0.02)\n"
+      "F:1:7: error: pair 'Place-mug': pair: 'Place-cup' does not match the file name (allowed: 'Place-mug')\n"
+      "F:1:7: error: pair 'Place-mug': pair: 'Place-cup' is not named after its category and query object "
+      "(allowed: 'Place-mug')\n"
+      "F:5:7: error: pair 'Place-mug': pose: [1] is a list, not a map (allowed: a map of rotate, anchor, target, "
+      "drop, gap)");
   EXPECT_EQ(
       pairError("Hang-cap",
                 "pair: Hang-cap\ncategory: Hang\nquery: cap\nscene: hanging-rack\n"

@@ -325,3 +325,25 @@ TEST(Predictor, RejectsEmptyDescriptors) {
 
 }  // namespace
 }  // namespace aff
+
+namespace aff {
+namespace {
+
+TEST(Predictor, ScoreOptionsOutsideTheStageRangesAreRefusedByName) {
+  ScoreOptions o;
+  EXPECT_NO_THROW(o.check());
+  o.radiusScale = 20;
+  try {
+    compileSingle(planeDescriptor("Place-a", 5, 2, 16), o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "score options: search_radius_scale: 20 is out of range (allowed: a number > 0 and <= 10)");
+  }
+  o = ScoreOptions{};
+  o.singleOrderCell = 0;
+  EXPECT_THROW(o.check(), Error);
+}
+
+}  // namespace
+}  // namespace aff
