@@ -10,7 +10,8 @@ add_library(aff_stage_assets
   assets/object_library.cpp
   assets/objects_stage.cpp
   assets/pair_spec.cpp
-  assets/pairs_stage.cpp)
+  assets/pairs_stage.cpp
+  assets/training_pose.cpp)
 target_link_libraries(aff_stage_assets ${aff_stage_deps} OpenVDB::openvdb)
 
 add_library(aff_stage_readers readers/scannet_reader.cpp)

@@ -1,5 +1,5 @@
-// Helpers shared by the tests: a scratch folder removed afterwards, and little-endian byte writers
-// for hand-made binary files.
+// Helpers shared by the tests: a scratch folder removed afterwards, the message of a reader's error,
+// and little-endian byte writers for hand-made binary files.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "pipeline/core/error.h"
 
 namespace aff::test {
 
@@ -40,6 +42,19 @@ class TempDir {
 inline void writeText(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << text;
+}
+
+/// The message of the aff::Error that `read(path)` throws, without the path it starts with (so the
+/// expectation need not know the temp folder); "(no error)" when it throws none.
+template <class Read>
+std::string errorOf(Read read, const std::filesystem::path& path) {
+  try {
+    read(path);
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    return m.compare(0, path.string().size(), path.string()) == 0 ? m.substr(path.string().size()) : "(unnamed) " + m;
+  }
+  return "(no error)";
 }
 
 template <class T>

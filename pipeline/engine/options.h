@@ -188,4 +188,15 @@ class OptionTable {
   std::vector<std::function<void()>> choiceCommits_;  // text -> bound value, after apply()
 };
 
+/// The check() of an option struct with a declare(OptionTable&): its values against the
+/// constraints declare() states. Throws aff::Error "<context>: <option>: <problem> (allowed: ...)".
+template <class Options>
+void checkBoundOptions(const Options& values, const std::string& context) {
+  Options bound;
+  OptionTable table;
+  bound.declare(table);
+  bound = values;  // the table points at bound's fields, which now hold these values
+  table.checkValues(context);
+}
+
 }  // namespace aff

@@ -160,130 +160,111 @@ struct StageOutcome {
   std::string error;
 };
 
-}  // namespace
-
-int runPlan(Plan& plan, const RunOptions& options) {
-  const auto& run = plan.config.run;
-  const int threads = options.threads >= 0 ? options.threads : run.threads;
-  const int workers = threads > 0 ? threads : tbb::info::default_concurrency();
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(workers));
-
-  const fs::path runDir = run.output;
-  std::error_code ec;
-  fs::create_directories(runDir, ec);
-  if (ec) {
-    log::error(runDir.string() + ": cannot create the output folder: " + ec.message());
-    return kExitStageFailed;
-  }
-  const std::string suffix = shardSuffix(options.shard);
-  try {
-    log::openFile((runDir / ("run" + suffix + ".log")).string());
-  } catch (const Error& e) {
-    log::error(e.what());
-    return kExitStageFailed;
-  }
-  Manifest manifest(runDir / ("manifest" + suffix + ".json"));
-
-  // --only: every input outside the selection must already have results.
-  for (const auto& tag : options.only)
-    for (const auto& input : plan.find(tag)->inputs)
-      if (!options.only.count(input) && !manifest.stage(input)) {
-        log::error("--only " + tag + ": its input '" + input + "' has no results in " + manifest.path().string() +
-                   "; run the pipeline without --only first");
-        log::closeFile();
-        return kExitConfigError;
-      }
-
-  const auto started = std::chrono::steady_clock::now();
-  const std::string startedIso = isoNow();
-  std::map<std::string, StageResult> results;
+// What the run carries from stage to stage.
+struct RunState {
+  fs::path runDir;
+  int workers = 1;
+  std::map<std::string, StageResult> results;  // of the stages that did not fail
   std::map<std::string, StageOutcome> outcomes;
   int exitStatus = kExitOk;
+};
 
-  for (auto& p : plan.stages) {
-    Stage& stage = *p.stage;
-    StageOutcome& outcome = outcomes[stage.tag()];
-    if (!options.only.empty() && !options.only.count(stage.tag())) {
-      if (auto old = manifest.stage(stage.tag())) {
-        results[stage.tag()] = *old;
-        outcome.status = "from manifest";
-      }
-      continue;
+// --only: every input outside the selection must already have results. An error message, or empty.
+std::string missingOnlyInputs(const Plan& plan, const RunOptions& options, const Manifest& manifest) {
+  for (const auto& tag : options.only)
+    for (const auto& input : plan.find(tag)->inputs)
+      if (!options.only.count(input) && !manifest.stage(input))
+        return "--only " + tag + ": its input '" + input + "' has no results in " + manifest.path().string() +
+               "; run the pipeline without --only first";
+  return {};
+}
+
+// Runs one planned stage on its inputs' results, or takes its recorded results under --only, or
+// skips it when an input failed; records its outcome and, unless it failed, its result.
+void runStage(const Plan& plan, PlannedStage& p, const RunOptions& options, Manifest& manifest, RunState& state) {
+  Stage& stage = *p.stage;
+  StageOutcome& outcome = state.outcomes[stage.tag()];
+  if (!options.only.empty() && !options.only.count(stage.tag())) {
+    if (auto old = manifest.stage(stage.tag())) {
+      state.results[stage.tag()] = *old;
+      outcome.status = "from manifest";
     }
-    std::vector<StageResult> inputs;
-    std::string blocked;
-    for (const auto& in : p.inputs) {
-      auto it = results.find(in);
-      if (it == results.end())
-        blocked = in;
-      else
-        inputs.push_back(it->second);
-    }
-    if (!blocked.empty()) {
-      outcome.status = "skipped";
-      outcome.error = "input '" + blocked + "' failed";
-      log::warn("[" + stage.tag() + "] skipped: its input '" + blocked + "' failed");
-      continue;
-    }
-    StageContext::Settings settings;
-    settings.tag = stage.tag();
-    settings.type = stage.type();
-    settings.runDir = runDir;
-    settings.seed = run.seed;
-    settings.threads = workers;
-    settings.shard = options.shard;
-    settings.force = options.forceAll || options.force.count(stage.tag());
-    settings.stageKey = p.stageKey;
-    settings.inputs = std::move(inputs);
-    for (const auto& in : p.inputs) settings.inputsSharded |= plan.find(in)->info->iteratesScenes;
-    StageContext ctx(std::move(settings), manifest);
-    fs::create_directories(ctx.dir(), ec);
-    if (const int stale = removeStaleTemporaries(ctx.dir()))
-      log::info("[" + stage.tag() + "] removed " + std::to_string(stale) +
-                " temporary files left by an interrupted run");
-    log::info("[" + stage.tag() + "] " + stage.type() + " starting");
-    const auto t0 = std::chrono::steady_clock::now();
-    bool ok = true;
-    try {
-      stage.execute(ctx);
-    } catch (const Error& e) {
-      ok = false;
-      outcome.error = e.what();
-    } catch (const std::exception& e) {
-      ok = false;
-      outcome.error = std::string("stage '") + stage.tag() + "': internal error: " + e.what();
-    }
-    outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    outcome.done = ctx.countWith(ItemStatus::Done);
-    outcome.reused = ctx.countWith(ItemStatus::Reused);
-    outcome.failed = ctx.countWith(ItemStatus::Failed);
-    char summary[200];
-    std::snprintf(summary, sizeof summary, "%.2f s: %zu done, %zu unchanged, %zu failed", outcome.seconds, outcome.done,
-                  outcome.reused, outcome.failed);
-    if (!ok) {
-      outcome.status = "failed";
-      log::error(outcome.error);
-      log::error("[" + stage.tag() + "] failed after " + summary);
-      exitStatus = kExitStageFailed;
-      continue;
-    }
-    StageResult result;
-    result.tag = stage.tag();
-    result.type = stage.type();
-    result.dir = ctx.dir();
-    result.items = ctx.items();
-    std::vector<std::string> names;
-    for (const auto& i : result.items) names.push_back(i.name);
-    manifest.retainItems(stage.tag(), names);
-    outcome.status = outcome.failed ? "partial" : "ok";
-    if (outcome.failed && exitStatus == kExitOk) exitStatus = kExitItemsFailed;
-    (outcome.failed ? log::warn : log::info)("[" + stage.tag() + "] finished in " + summary);
-    results[stage.tag()] = std::move(result);
+    return;
   }
+  std::vector<StageResult> inputs;
+  for (const auto& in : p.inputs) {
+    auto it = state.results.find(in);
+    if (it == state.results.end()) {
+      outcome.status = "skipped";
+      outcome.error = "input '" + in + "' failed";
+      log::warn("[" + stage.tag() + "] skipped: its input '" + in + "' failed");
+      return;
+    }
+    inputs.push_back(it->second);
+  }
+  StageContext::Settings settings;
+  settings.tag = stage.tag();
+  settings.type = stage.type();
+  settings.runDir = state.runDir;
+  settings.seed = plan.config.run.seed;
+  settings.threads = state.workers;
+  settings.shard = options.shard;
+  settings.force = options.forceAll || options.force.count(stage.tag());
+  settings.stageKey = p.stageKey;
+  settings.inputs = std::move(inputs);
+  for (const auto& in : p.inputs) settings.inputsSharded |= plan.find(in)->info->iteratesScenes;
+  StageContext ctx(std::move(settings), manifest);
+  std::error_code ec;
+  fs::create_directories(ctx.dir(), ec);
+  if (const int stale = removeStaleTemporaries(ctx.dir()))
+    log::info("[" + stage.tag() + "] removed " + std::to_string(stale) + " temporary files left by an interrupted run");
+  log::info("[" + stage.tag() + "] " + stage.type() + " starting");
+  const auto t0 = std::chrono::steady_clock::now();
+  bool ok = true;
+  try {
+    stage.execute(ctx);
+  } catch (const Error& e) {
+    ok = false;
+    outcome.error = e.what();
+  } catch (const std::exception& e) {
+    ok = false;
+    outcome.error = std::string("stage '") + stage.tag() + "': internal error: " + e.what();
+  }
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  outcome.done = ctx.countWith(ItemStatus::Done);
+  outcome.reused = ctx.countWith(ItemStatus::Reused);
+  outcome.failed = ctx.countWith(ItemStatus::Failed);
+  char summary[200];
+  std::snprintf(summary, sizeof summary, "%.2f s: %zu done, %zu unchanged, %zu failed", outcome.seconds, outcome.done,
+                outcome.reused, outcome.failed);
+  if (!ok) {
+    outcome.status = "failed";
+    log::error(outcome.error);
+    log::error("[" + stage.tag() + "] failed after " + summary);
+    state.exitStatus = kExitStageFailed;
+    return;
+  }
+  StageResult result;
+  result.tag = stage.tag();
+  result.type = stage.type();
+  result.dir = ctx.dir();
+  result.items = ctx.items();
+  std::vector<std::string> names;
+  for (const auto& i : result.items) names.push_back(i.name);
+  manifest.retainItems(stage.tag(), names);
+  outcome.status = outcome.failed ? "partial" : "ok";
+  if (outcome.failed && state.exitStatus == kExitOk) state.exitStatus = kExitItemsFailed;
+  (outcome.failed ? log::warn : log::info)("[" + stage.tag() + "] finished in " + summary);
+  state.results[stage.tag()] = std::move(result);
+}
 
+// run.json: the resolved config, the versions, the git revision and every stage's outcome.
+json runRecord(const Plan& plan, const RunOptions& options, const RunState& state, const std::string& startedIso,
+               double seconds) {
   json stages = json::array();
   for (const auto& p : plan.stages) {
-    const auto& o = outcomes[p.stage->tag()];
+    const auto it = state.outcomes.find(p.stage->tag());
+    const StageOutcome o = it == state.outcomes.end() ? StageOutcome{} : it->second;
     json s = {{"tag", p.stage->tag()},
               {"type", p.stage->type()},
               {"status", o.status},
@@ -294,20 +275,56 @@ int runPlan(Plan& plan, const RunOptions& options) {
   }
   json libraries = json::object();
   for (const auto& [name, version] : options.libraries) libraries[name] = version;
-  const json record = {{"config_file", plan.config.file},
-                       {"command", options.commandLine},
-                       {"git_revision", options.gitRevision},
-                       {"started", startedIso},
-                       {"finished", isoNow()},
-                       {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()},
-                       {"threads", workers},
-                       {"shard", options.shard.str()},
-                       {"resolved_config", resolvedConfig(plan)},
-                       {"libraries", libraries},
-                       {"stages", stages},
-                       {"exit_status", exitStatus}};
+  return {{"config_file", plan.config.file},
+          {"command", options.commandLine},
+          {"git_revision", options.gitRevision},
+          {"started", startedIso},
+          {"finished", isoNow()},
+          {"seconds", seconds},
+          {"threads", state.workers},
+          {"shard", options.shard.str()},
+          {"resolved_config", resolvedConfig(plan)},
+          {"libraries", libraries},
+          {"stages", stages},
+          {"exit_status", state.exitStatus}};
+}
+
+}  // namespace
+
+int runPlan(Plan& plan, const RunOptions& options) {
+  const auto& run = plan.config.run;
+  const int threads = options.threads >= 0 ? options.threads : run.threads;
+  RunState state;
+  state.workers = threads > 0 ? threads : tbb::info::default_concurrency();
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(state.workers));
+  state.runDir = run.output;
+  std::error_code ec;
+  fs::create_directories(state.runDir, ec);
+  if (ec) {
+    log::error(state.runDir.string() + ": cannot create the output folder: " + ec.message());
+    return kExitStageFailed;
+  }
+  const std::string suffix = shardSuffix(options.shard);
   try {
-    writeFileAtomic(runDir / ("run" + suffix + ".json"),
+    log::openFile((state.runDir / ("run" + suffix + ".log")).string());
+  } catch (const Error& e) {
+    log::error(e.what());
+    return kExitStageFailed;
+  }
+  Manifest manifest(state.runDir / ("manifest" + suffix + ".json"));
+  if (const std::string problem = missingOnlyInputs(plan, options, manifest); !problem.empty()) {
+    log::error(problem);
+    log::closeFile();
+    return kExitConfigError;
+  }
+  const auto started = std::chrono::steady_clock::now();
+  const std::string startedIso = isoNow();
+  for (auto& p : plan.stages) runStage(plan, p, options, manifest, state);
+  const json record = runRecord(plan, options, state, startedIso,
+                                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  int exitStatus = state.exitStatus;
+  try {
+    writeFileAtomic(state.runDir / ("run" + suffix + ".json"),
                     record.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
   } catch (const Error& e) {
     log::error(e.what());

@@ -9,8 +9,11 @@
 #include <vector>
 
 #include "pipeline/engine/stage.h"
+#include "stages/assets/object_library.h"
 
 namespace aff {
+
+struct AttributionRow;  // a line of ATTRIBUTION.md
 
 class ObjectLibraryStage : public Stage {
  public:
@@ -19,6 +22,14 @@ class ObjectLibraryStage : public Stage {
  private:
   void declareOptions(OptionTable& options) override;
   void process(StageContext& ctx) override;
+
+  struct ModelChoice;
+  /// Real or procedural, and whether the real model needs the watertight repair.
+  ModelChoice chooseModel(const ObjectSpec& spec) const;
+  /// The chosen model's mesh (repaired if needed), checked against its size. Throws aff::Error.
+  Mesh buildModel(const ObjectSpec& spec, ModelChoice& choice) const;
+  /// One object file: its attribution row, and its mesh and summary unless reusable.
+  void buildObject(StageContext& ctx, const std::filesystem::path& file, AttributionRow& row) const;
 
   std::string library_;               // folder of object YAMLs
   std::vector<std::string> objects_;  // names or globs; empty = all

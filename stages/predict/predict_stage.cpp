@@ -119,7 +119,7 @@ void PredictStage::checkOptions(StageCheck& check) {
     check.error("pairs", "applies to mode 'single' only; choose the agglomerated pairs in the agglomerate stage");
 }
 
-void PredictStage::process(StageContext& ctx) {
+PredictStage::Model PredictStage::loadModel(StageContext& ctx) const {
   const ScoreOptions& score = score_;
   Model model;
   Hasher descriptors = ctx.keyFor("descriptors");
@@ -168,6 +168,11 @@ void PredictStage::process(StageContext& ctx) {
   }
   model.descriptorKey = descriptors.hex();
   for (const auto& m : model.models) model.centroids += m.centroids.size(), model.keypoints += m.keypoints();
+  return model;
+}
+
+void PredictStage::process(StageContext& ctx) {
+  const Model model = loadModel(ctx);
   info(std::to_string(model.pairs.size()) + " pairs, " + std::to_string(model.centroids) + " centroids holding " +
        std::to_string(model.keypoints) + " keypoints, search radius " +
        std::to_string(model.searchRadius).substr(0, 5) + " m");
@@ -200,26 +205,39 @@ void PredictStage::process(StageContext& ctx) {
     });
 }
 
-void PredictStage::predictScene(StageContext& ctx, const Model& model, const std::string& scene,
-                                const std::string& pointsPath, const std::string& key) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  const ScenePoints stored = readScenePoints(pointsPath);
-  const std::vector<Vec3f>& points = stored.points.positions;
-  if (points.empty()) throw Error(pointsPath + ": the scene has no points");
-  const auto search = makeTestVectorSearch(searchBackendFromName(backend_), points);
-  const std::size_t count =
-      testPoints_ > 0 ? std::size_t(testPoints_)
-                      : std::max<std::size_t>(1, std::size_t(std::llround(testFraction_ * double(points.size()))));
-  if (testPoints_ > 0 && std::size_t(testPoints_) > points.size())
-    warn(scene + ": test_points " + std::to_string(testPoints_) + " exceeds the scene's " +
-         std::to_string(points.size()) + " points; using every point");
-  const std::vector<std::uint32_t> tests = selectTestPoints(points.size(), count, deriveSeed(ctx.seed(), scene));
-  const auto t1 = Clock::now();
+namespace {
 
-  // scores[test point][slot]; each test point is scored on its own, so any thread count and any
-  // split give the same numbers.
-  std::vector<float> scores(tests.size() * model.slots, 0.f);
+// The TBB body that scores a range of test points (in spatial order) with one compiled model into
+// its slots of the scores table; each test point is scored on its own, so any thread count and any
+// split give the same numbers.
+struct ScoreRange {
+  const PredictorModel& model;
+  const TestVectorSearch& search;
+  const std::vector<Vec3f>& points;
+  const std::vector<std::uint32_t>& tests;
+  const std::vector<std::uint32_t>& order;
+  std::uint32_t slots, offset;  // the table's row width; the model's first slot in it
+  float abandonBelow;
+  float* scores;
+  tbb::enumerable_thread_specific<ScoreScratch>& scratch;
+  Progress& progress;
+
+  void operator()(const tbb::blocked_range<std::size_t>& r) const {
+    ScoreScratch& s = scratch.local();
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const std::size_t i = order[k];
+      scoreTestPoint(model, search, points[tests[i]], tests[i], s, scores + i * slots + offset, abandonBelow);
+    }
+    progress.advance(r.size());
+  }
+};
+
+}  // namespace
+
+std::vector<double> PredictStage::scoreScene(const Model& model, const TestVectorSearch& search,
+                                             const std::vector<Vec3f>& points, const std::vector<std::uint32_t>& tests,
+                                             std::vector<float>& scores, const std::string& scene) const {
+  scores.assign(tests.size() * model.slots, 0.f);
   // Only the scores at or above the threshold are written, unless all are asked for: the others
   // may be abandoned as soon as they cannot reach it.
   const float abandonBelow = writeAllScores_ ? 0.f : float(threshold_);
@@ -228,32 +246,30 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
   std::vector<double> secondsPerModel;
   Progress progress("[" + tag() + "] " + scene + " test points", tests.size() * model.models.size());
   for (std::size_t m = 0; m < model.models.size(); ++m) {
-    const PredictorModel& pm = model.models[m];
     const std::uint32_t offset = model.models.size() == 1 ? 0 : model.slotOffset[m];
-    const auto start = Clock::now();
+    const auto start = std::chrono::steady_clock::now();
+    // Grain 4: a test point costs milliseconds, so small chunks balance the threads at no cost.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tests.size(), 4),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        ScoreScratch& s = scratch.local();
-                        for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                          const std::size_t i = order[k];
-                          scoreTestPoint(pm, *search, points[tests[i]], tests[i], s,
-                                         scores.data() + i * model.slots + offset, abandonBelow);
-                        }
-                        progress.advance(r.size());
-                      });
-    secondsPerModel.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+                      ScoreRange{model.models[m], search, points, tests, order, model.slots, offset, abandonBelow,
+                                 scores.data(), scratch, progress});
+    secondsPerModel.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   progress.finish();
-  const auto t2 = Clock::now();
+  return secondsPerModel;
+}
 
-  // Outputs: the CSV rows in (test point, pair, orientation) order.
+PredictStage::SceneCounts PredictStage::writeSceneOutputs(StageContext& ctx, const Model& model,
+                                                          const std::string& scene, const std::vector<Vec3f>& points,
+                                                          const std::vector<std::uint32_t>& tests,
+                                                          const std::vector<float>& scores,
+                                                          std::vector<std::pair<std::string, fs::path>>& files) const {
+  // The CSV rows in (test point, pair, orientation) order.
   std::string csv = predictionsCsvHeader();
   Prediction row;
   row.scene = scene;
-  std::size_t matches = 0, pointsWithMatch = 0;
+  SceneCounts counts;
   std::map<std::string, std::size_t> perCategory, perPair;
   Mesh ply;
-  char buffer[512];
   for (std::size_t i = 0; i < tests.size(); ++i) {
     const Vec3f& t = points[tests[i]];
     float best = -1;
@@ -264,7 +280,7 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
         const float s = scores[i * model.slots + model.slotOffset[p] + std::uint32_t(o)];
         const bool match = s >= float(threshold_);
         if (match) {
-          ++matches;
+          ++counts.matches;
           ++perCategory[pair.category];
           ++perPair[pair.name];
           if (s > best) best = s, bestCategory = pair.category;
@@ -284,7 +300,7 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
     }
     ply.positions.push_back(t);
     ply.colors.push_back(best >= 0 ? categoryColour(bestCategory) : Rgba8{128, 128, 128, 255});
-    if (best >= 0) ++pointsWithMatch;
+    if (best >= 0) ++counts.pointsWithMatch;
   }
   const fs::path csvPath = ctx.dir() / (scene + ".csv"), plyPath = ctx.dir() / (scene + "_predictions.ply"),
                  jsonPath = ctx.dir() / (scene + ".json");
@@ -302,11 +318,37 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
                                   {"pairs", model.pairs.size()},
                                   {"centroids", model.centroids},
                                   {"keypoints", model.keypoints},
-                                  {"matches", matches},
-                                  {"test_points_with_a_match", pointsWithMatch},
+                                  {"matches", counts.matches},
+                                  {"test_points_with_a_match", counts.pointsWithMatch},
                                   {"matches_per_category", perCategory},
                                   {"matches_per_pair", perPair}};
   writeFileAtomic(jsonPath, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  files = {{"predictions", csvPath}, {"points", plyPath}, {"summary", jsonPath}};
+  return counts;
+}
+
+void PredictStage::predictScene(StageContext& ctx, const Model& model, const std::string& scene,
+                                const std::string& pointsPath, const std::string& key) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const ScenePoints stored = readScenePoints(pointsPath);
+  const std::vector<Vec3f>& points = stored.points.positions;
+  if (points.empty()) throw Error(pointsPath + ": the scene has no points");
+  const auto search = makeTestVectorSearch(searchBackendFromName(backend_), points);
+  const std::size_t count =
+      testPoints_ > 0 ? std::size_t(testPoints_)
+                      : std::max<std::size_t>(1, std::size_t(std::llround(testFraction_ * double(points.size()))));
+  if (testPoints_ > 0 && std::size_t(testPoints_) > points.size())
+    warn(scene + ": test_points " + std::to_string(testPoints_) + " exceeds the scene's " +
+         std::to_string(points.size()) + " points; using every point");
+  const std::vector<std::uint32_t> tests = selectTestPoints(points.size(), count, deriveSeed(ctx.seed(), scene));
+  const auto t1 = Clock::now();
+  std::vector<float> scores;
+  const std::vector<double> secondsPerModel = scoreScene(model, *search, points, tests, scores, scene);
+  const auto t2 = Clock::now();
+
+  std::vector<std::pair<std::string, fs::path>> files;
+  const SceneCounts counts = writeSceneOutputs(ctx, model, scene, points, tests, scores, files);
   const double scoring = std::chrono::duration<double>(t2 - t1).count();
   nlohmann::json timing = {{"scene", scene},
                            {"threads", ctx.threads()},
@@ -320,13 +362,14 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
     timing["seconds_per_pair"] = perPairSeconds;
   }
   writeFileAtomic(ctx.dir() / "timings" / (scene + ".json"), timing.dump(2) + "\n");
-  ctx.done(scene, key, {{"predictions", csvPath}, {"points", plyPath}, {"summary", jsonPath}});
-  if (matches == 0)
+  ctx.done(scene, key, files);
+  if (counts.matches == 0)
     warn(scene + ": no (pair, orientation) scored at or above the threshold " +
          std::to_string(threshold_).substr(0, 4) + " at any of " + std::to_string(tests.size()) + " test points");
+  char buffer[512];
   std::snprintf(buffer, sizeof buffer,
                 "%s: %zu points, %zu test points, %zu matches at %zu of them, %.2f ms per test point", scene.c_str(),
-                points.size(), tests.size(), matches, pointsWithMatch,
+                points.size(), tests.size(), counts.matches, counts.pointsWithMatch,
                 tests.empty() ? 0.0 : 1e3 * scoring / double(tests.size()));
   info(buffer);
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,24 @@ class PredictStage : public Stage {
   void declareOptions(OptionTable& options) override;
   void checkOptions(StageCheck& check) override;
   void process(StageContext& ctx) override;
+  struct SceneCounts {
+    std::size_t matches = 0, pointsWithMatch = 0;
+  };
+  /// The descriptor(s) of the inputs, compiled for scoring.
+  Model loadModel(StageContext& ctx) const;
+  /// Scores one scene and writes its outputs.
   void predictScene(StageContext& ctx, const Model& model, const std::string& scene, const std::string& points,
                     const std::string& key);
+  /// Every test point's score of every slot into `scores` (test point-major); returns the seconds
+  /// each compiled model took.
+  std::vector<double> scoreScene(const Model& model, const TestVectorSearch& search, const std::vector<Vec3f>& points,
+                                 const std::vector<std::uint32_t>& tests, std::vector<float>& scores,
+                                 const std::string& scene) const;
+  /// `<scene>.csv`, `<scene>_predictions.ply` and `<scene>.json`; `files` gets their roles.
+  SceneCounts writeSceneOutputs(StageContext& ctx, const Model& model, const std::string& scene,
+                                const std::vector<Vec3f>& points, const std::vector<std::uint32_t>& tests,
+                                const std::vector<float>& scores,
+                                std::vector<std::pair<std::string, std::filesystem::path>>& files) const;
 
   std::string mode_;                // agglomerated | single
   double cellSize_ = 0.01;          // which agglomerated descriptor

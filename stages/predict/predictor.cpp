@@ -166,11 +166,7 @@ void ScoreOptions::declare(OptionTable& o) {
 }
 
 void ScoreOptions::check() const {
-  ScoreOptions bound;
-  OptionTable table;
-  bound.declare(table);
-  bound = *this;  // the table points at bound's fields, which now hold these values
-  table.checkValues("score options");
+  checkBoundOptions(*this, "score options");
   if (!(singleOrderCell > 0) || !std::isfinite(singleOrderCell))
     throw Error("score options: singleOrderCell: " + std::to_string(singleOrderCell) +
                 " is out of range (allowed: a finite number > 0)");

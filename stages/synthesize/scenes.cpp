@@ -366,62 +366,63 @@ void SyntheticScenes::process(StageContext& ctx) {
   std::iota(all.begin(), all.end(), std::size_t(0));
   const std::vector<std::size_t> mine = ctx.shardOf(std::move(all));
   Progress progress("[" + tag() + "] scenes", mine.size());
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, mine.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t r = range.begin(); r != range.end(); ++r) {
-          const std::size_t i = mine[r];
-          char id[32];
-          std::snprintf(id, sizeof id, "scene%04d_00", int(firstId_ + std::int64_t(i)));
-          const std::string scene = id;
-          ctx.guard(scene, [&] {
-            const std::string key = ctx.keyFor(scene).text(libraryHash).hex();
-            if (!ctx.reuse(scene, key)) {
-              // Each scene has its own generator, seeded from the run seed and the scene id only, so the
-              // bytes do not depend on the thread count or on which scenes run together.
-              std::mt19937_64 rng(deriveSeed(ctx.seed(), scene));
-              const Room room =
-                  makeRoom(rng, kinds_, roomSize_[0], roomSize_[1], library, props_, int(propsPerSurface_));
-              Mesh mesh;
-              const double jitter = scan_ ? 0.0 : noise_;
-              for (const auto& b : room.structure) tessellateBox(mesh, b, resolution_, rng, jitter);
-              for (const auto& b : room.boxes) tessellateBox(mesh, b, resolution_, rng, jitter);
-              for (const auto& p : room.placed) addPlaced(mesh, library.at(p.object), p);
-              if (scan_) {
-                ScanOptions scan;
-                scan.frames = int(frames_);
-                scan.width = int(scanWidth_);
-                scan.height = int(scanWidth_ * 3 / 4);
-                scan.voxel = tsdfVoxel_;
-                scan.truncation = 4 * tsdfVoxel_;
-                scan.noise = depthNoise_;
-                mesh = scanRoom(mesh, Vec3d(room.width, room.depth, room.height), scan,
-                                deriveSeed(ctx.seed(), scene + "/scan"));
-              }
-              // ScanNet's meshes come unaligned; axisAlignment maps them back to the room axes.
-              std::uniform_real_distribution<double> unit(0.0, 1.0);
-              const double yaw = 2 * M_PI * unit(rng);
-              Eigen::Affine3d raw = Eigen::Translation3d(4 * unit(rng) - 2, 4 * unit(rng) - 2, 0) *
-                                    Eigen::AngleAxisd(yaw, Vec3d::UnitZ());
-              transform(mesh, raw.matrix());
-              SceneMeta meta;
-              meta.axisAlignment = raw.inverse().matrix();
-              meta.values["sceneType"] = room.kind;
-              meta.values["numColorFrames"] = "0";
-              meta.values["numDepthFrames"] = scan_ ? std::to_string(frames_) : "0";
+  // Grain 1: a scene takes seconds.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mine.size(), 1),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t r = range.begin(); r != range.end(); ++r) {
+                        char id[32];
+                        std::snprintf(id, sizeof id, "scene%04d_00", int(firstId_ + std::int64_t(mine[r])));
+                        const std::string scene = id;
+                        ctx.guard(scene, [&] {
+                          const std::string key = ctx.keyFor(scene).text(libraryHash).hex();
+                          if (!ctx.reuse(scene, key)) writeScene(ctx, library, scene, key);
+                        });
+                        progress.advance();
+                      }
+                    });
+}
 
-              const fs::path folder = ctx.dir() / scene;
-              const fs::path meshPath = scanNetMeshPath(folder, scene, ScanNetMesh::Clean2);
-              const fs::path metaPath = folder / (scene + ".txt");
-              const fs::path truthPath = folder / groundTruthFileName(scene);
-              writePly(meshPath, mesh);
-              writeFileAtomic(metaPath, formatSceneMeta(meta));
-              writeGroundTruth(truthPath, groundTruthOf(scene, room));
-              ctx.done(scene, key, {{"mesh", meshPath}, {"meta", metaPath}, {"groundtruth", truthPath}});
-            }
-          });
-          progress.advance();
-        }
-      });
+void SyntheticScenes::writeScene(StageContext& ctx, const std::map<std::string, Mesh>& library,
+                                 const std::string& scene, const std::string& key) const {
+  // Each scene has its own generator, seeded from the run seed and the scene id only, so the
+  // bytes do not depend on the thread count or on which scenes run together.
+  std::mt19937_64 rng(deriveSeed(ctx.seed(), scene));
+  const Room room = makeRoom(rng, kinds_, roomSize_[0], roomSize_[1], library, props_, int(propsPerSurface_));
+  Mesh mesh;
+  const double jitter = scan_ ? 0.0 : noise_;
+  for (const auto& b : room.structure) tessellateBox(mesh, b, resolution_, rng, jitter);
+  for (const auto& b : room.boxes) tessellateBox(mesh, b, resolution_, rng, jitter);
+  for (const auto& p : room.placed) addPlaced(mesh, library.at(p.object), p);
+  if (scan_) {
+    ScanOptions scan;
+    scan.frames = int(frames_);
+    scan.width = int(scanWidth_);
+    scan.height = int(scanWidth_ * 3 / 4);
+    scan.voxel = tsdfVoxel_;
+    scan.truncation = 4 * tsdfVoxel_;
+    scan.noise = depthNoise_;
+    mesh = scanRoom(mesh, Vec3d(room.width, room.depth, room.height), scan, deriveSeed(ctx.seed(), scene + "/scan"));
+  }
+  // ScanNet's meshes come unaligned; axisAlignment maps them back to the room axes.
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double yaw = 2 * M_PI * unit(rng);
+  Eigen::Affine3d raw =
+      Eigen::Translation3d(4 * unit(rng) - 2, 4 * unit(rng) - 2, 0) * Eigen::AngleAxisd(yaw, Vec3d::UnitZ());
+  transform(mesh, raw.matrix());
+  SceneMeta meta;
+  meta.axisAlignment = raw.inverse().matrix();
+  meta.values["sceneType"] = room.kind;
+  meta.values["numColorFrames"] = "0";
+  meta.values["numDepthFrames"] = scan_ ? std::to_string(frames_) : "0";
+
+  const fs::path folder = ctx.dir() / scene;
+  const fs::path meshPath = scanNetMeshPath(folder, scene, ScanNetMesh::Clean2);
+  const fs::path metaPath = folder / (scene + ".txt");
+  const fs::path truthPath = folder / groundTruthFileName(scene);
+  writePly(meshPath, mesh);
+  writeFileAtomic(metaPath, formatSceneMeta(meta));
+  writeGroundTruth(truthPath, groundTruthOf(scene, room));
+  ctx.done(scene, key, {{"mesh", meshPath}, {"meta", metaPath}, {"groundtruth", truthPath}});
 }
 
 }  // namespace aff

@@ -10,9 +10,11 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "pipeline/core/types.h"
 #include "pipeline/engine/stage.h"
 
 namespace aff {
@@ -25,6 +27,9 @@ class SyntheticScenes : public Stage {
   void declareOptions(OptionTable& options) override;
   void checkOptions(StageCheck& check) override;
   void process(StageContext& ctx) override;
+  /// Builds, scans and writes one scene folder from the library meshes (by object name).
+  void writeScene(StageContext& ctx, const std::map<std::string, Mesh>& library, const std::string& scene,
+                  const std::string& key) const;
 
   std::int64_t count_ = 2;          // number of scenes
   std::int64_t firstId_ = 9000;     // scene id of the first scene

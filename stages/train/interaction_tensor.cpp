@@ -73,13 +73,7 @@ void TrainOptions::declare(OptionTable& o) {
       .atMost(4);
 }
 
-void TrainOptions::check() const {
-  TrainOptions bound;
-  OptionTable table;
-  bound.declare(table);
-  bound = *this;  // the table points at bound's fields, which now hold these values
-  table.checkValues("train options");
-}
+void TrainOptions::check() const { checkBoundOptions(*this, "train options"); }
 
 InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene, const TrainOptions& o,
                                            const Vec3f* reference) {

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/names.h"
@@ -35,6 +36,122 @@ void TrainStage::checkOptions(StageCheck& check) {
                      (types.empty() ? std::string("none") : joinList(check.inputTypes())) + ")");
 }
 
+namespace {
+
+// What a pair's training reads: its pose record and the two objects' meshes.
+struct PairInputs {
+  std::string query, scene, category;
+  Mat4d pose = Mat4d::Identity();
+  std::optional<Vec3f> reference;
+  const FileRecord* queryMesh = nullptr;
+  const FileRecord* sceneMesh = nullptr;
+};
+
+PairInputs pairInputs(const StageContext& ctx, const StageResult& objects, const ItemRecord& item) {
+  const nlohmann::json pose = nlohmann::json::parse(readFile(ctx.resolve(*item.file("pose"))));
+  PairInputs in;
+  in.query = pose.at("query");
+  in.scene = pose.at("scene");
+  in.category = pose.at("category");
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) in.pose(r, c) = pose.at("pose").at(std::size_t(r * 4 + c)).get<double>();
+  if (pose.contains("reference"))
+    in.reference =
+        Vec3f(pose["reference"][0].get<float>(), pose["reference"][1].get<float>(), pose["reference"][2].get<float>());
+  auto meshOf = [&](const std::string& name) {
+    const ItemRecord* o = objects.item(name);
+    if (!o || !o->ok() || !o->file("mesh"))
+      throw Error("object '" + name + "' is not in the output of stage '" + objects.tag + "'");
+    return o->file("mesh");
+  };
+  in.queryMesh = meshOf(in.query);
+  in.sceneMesh = meshOf(in.scene);
+  return in;
+}
+
+// `<pair>_keypoints.ply`: the keypoints in the scene object frame (reference added back), one block
+// per orientation, with provenance, weight and orientation as scalar fields.
+void writeKeypointsPly(const fs::path& path, const InteractionTensor& it) {
+  std::vector<Vec3f> positions;
+  PlyScalar px{"px", {}}, py{"py", {}}, pz{"pz", {}}, weight{"weight", {}}, orientation{"orientation", {}};
+  const std::size_t n = it.selected.size();
+  for (std::size_t k = 0; k < it.keypoints.size(); ++k) {
+    const Keypoint& p = it.keypoints[k];
+    positions.push_back(p.position + it.reference);
+    px.values.push_back(p.provenance.x());
+    py.values.push_back(p.provenance.y());
+    pz.values.push_back(p.provenance.z());
+    weight.values.push_back(p.weight);
+    orientation.values.push_back(float(k / n));
+  }
+  writePointsPly(path, positions, {px, py, pz, weight, orientation});
+}
+
+// `<pair>_it.ply`: every IBS point with its provenance vector and weight.
+void writeTensorPly(const fs::path& path, const InteractionTensor& it) {
+  PlyScalar fx{"px", {}}, fy{"py", {}}, fz{"pz", {}};
+  for (const auto& p : it.provenance) {
+    fx.values.push_back(p.x());
+    fy.values.push_back(p.y());
+    fz.values.push_back(p.z());
+  }
+  writePointsPly(path, it.ibs, {fx, fy, fz, {"weight", it.weights}});
+}
+
+}  // namespace
+
+double TrainStage::trainPair(StageContext& ctx, const StageResult& objects, const ItemRecord& item) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  const PairInputs in = pairInputs(ctx, objects, item);
+  const std::string key =
+      ctx.keyFor(item.name).text(item.file("pose")->hash).text(in.queryMesh->hash).text(in.sceneMesh->hash).hex();
+  if (ctx.reuse(item.name, key)) return -1;
+
+  Mesh q = readPly(ctx.resolve(*in.queryMesh));
+  transform(q, in.pose);
+  const Mesh s = readPly(ctx.resolve(*in.sceneMesh));
+  TrainOptions options = train_;
+  options.seed = deriveSeed(ctx.seed(), item.name);
+  const InteractionTensor it = computeInteractionTensor(q, s, options, in.reference ? &*in.reference : nullptr);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const fs::path desc = ctx.dir() / (item.name + ".desc"), kp = ctx.dir() / (item.name + "_keypoints.ply"),
+                 full = ctx.dir() / (item.name + "_it.ply"), meta = ctx.dir() / (item.name + ".json");
+  writeDescriptor(desc, descriptorOf(it, item.name, in.category, in.query, in.pose));
+  writeKeypointsPly(kp, it);
+  writeTensorPly(full, it);
+  std::vector<double> pose;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) pose.push_back(in.pose(r, c));
+  const nlohmann::json summary = {{"pair", item.name},
+                                  {"category", in.category},
+                                  {"query", in.query},
+                                  {"scene", in.scene},
+                                  {"query_mesh", in.queryMesh->path},
+                                  {"scene_mesh", in.sceneMesh->path},
+                                  {"training_pose", pose},
+                                  {"reference", {it.reference.x(), it.reference.y(), it.reference.z()}},
+                                  {"reference_given", in.reference.has_value()},
+                                  {"rad", it.radius},
+                                  {"query_bbox_diagonal", it.queryDiagonal},
+                                  {"provenance_min", it.minProvenance},
+                                  {"provenance_max", it.maxProvenance},
+                                  {"query_samples", train_.querySamples},
+                                  {"scene_samples", train_.sceneSamples},
+                                  {"ibs_points", it.ibs.size()},
+                                  {"keypoints", it.selected.size()},
+                                  {"orientations", it.orientations},
+                                  {"sampling", train_.weightedSampling ? "weighted" : "uniform"}};
+  writeFileAtomic(meta, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  ctx.done(item.name, key, {{"descriptor", desc}, {"keypoints", kp}, {"tensor", full}, {"summary", meta}});
+  char line[200];
+  std::snprintf(line, sizeof line, "%s: %zu IBS points, %zu keypoints x %d, |p| %.4f..%.4f m, %.2f s",
+                item.name.c_str(), it.ibs.size(), it.selected.size(), it.orientations, it.minProvenance,
+                it.maxProvenance, seconds);
+  info(line);
+  return seconds;
+}
+
 void TrainStage::process(StageContext& ctx) {
   const StageResult* objects = nullptr;
   const StageResult* pairs = nullptr;
@@ -47,89 +164,7 @@ void TrainStage::process(StageContext& ctx) {
   // Per-pair timings go to timings.json beside the outputs, not into them, which stay byte-identical.
   std::vector<double> timings(todo.size(), -1.0);
   tbb::parallel_for(std::size_t(0), todo.size(), [&](std::size_t i) {
-    const ItemRecord& item = *todo[i];
-    ctx.guard(item.name, [&] {
-      const auto t0 = std::chrono::steady_clock::now();
-      const nlohmann::json pose = nlohmann::json::parse(readFile(ctx.resolve(*item.file("pose"))));
-      const std::string query = pose.at("query"), scene = pose.at("scene"), category = pose.at("category");
-      auto meshOf = [&](const std::string& name) -> const FileRecord& {
-        const ItemRecord* o = objects->item(name);
-        if (!o || !o->ok() || !o->file("mesh"))
-          throw Error("object '" + name + "' is not in the output of stage '" + objects->tag + "'");
-        return *o->file("mesh");
-      };
-      const FileRecord &queryMesh = meshOf(query), &sceneMesh = meshOf(scene);
-      const std::string key =
-          ctx.keyFor(item.name).text(item.file("pose")->hash).text(queryMesh.hash).text(sceneMesh.hash).hex();
-      if (ctx.reuse(item.name, key)) return;
-
-      Mat4d training;
-      for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) training(r, c) = pose.at("pose").at(std::size_t(r * 4 + c)).get<double>();
-      Mesh q = readPly(ctx.resolve(queryMesh));
-      transform(q, training);
-      const Mesh s = readPly(ctx.resolve(sceneMesh));
-      TrainOptions options = train_;
-      options.seed = deriveSeed(ctx.seed(), item.name);
-      Vec3f reference;
-      const bool given = pose.contains("reference");
-      if (given)
-        reference = Vec3f(pose["reference"][0].get<float>(), pose["reference"][1].get<float>(),
-                          pose["reference"][2].get<float>());
-      const InteractionTensor it = computeInteractionTensor(q, s, options, given ? &reference : nullptr);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      timings[i] = seconds;
-
-      const fs::path desc = ctx.dir() / (item.name + ".desc"), kp = ctx.dir() / (item.name + "_keypoints.ply"),
-                     full = ctx.dir() / (item.name + "_it.ply"), meta = ctx.dir() / (item.name + ".json");
-      writeDescriptor(desc, descriptorOf(it, item.name, category, query, training));
-      // Keypoints in the scene object frame (reference added back), one block per orientation.
-      std::vector<Vec3f> positions;
-      PlyScalar px{"px", {}}, py{"py", {}}, pz{"pz", {}}, weight{"weight", {}}, orientation{"orientation", {}};
-      const std::size_t n = it.selected.size();
-      for (std::size_t k = 0; k < it.keypoints.size(); ++k) {
-        const Keypoint& p = it.keypoints[k];
-        positions.push_back(p.position + it.reference);
-        px.values.push_back(p.provenance.x());
-        py.values.push_back(p.provenance.y());
-        pz.values.push_back(p.provenance.z());
-        weight.values.push_back(p.weight);
-        orientation.values.push_back(float(k / n));
-      }
-      writePointsPly(kp, positions, {px, py, pz, weight, orientation});
-      PlyScalar fx{"px", {}}, fy{"py", {}}, fz{"pz", {}};
-      for (const auto& p : it.provenance) {
-        fx.values.push_back(p.x());
-        fy.values.push_back(p.y());
-        fz.values.push_back(p.z());
-      }
-      writePointsPly(full, it.ibs, {fx, fy, fz, {"weight", it.weights}});
-      const nlohmann::json summary = {{"pair", item.name},
-                                      {"category", category},
-                                      {"query", query},
-                                      {"scene", scene},
-                                      {"query_mesh", queryMesh.path},
-                                      {"scene_mesh", sceneMesh.path},
-                                      {"training_pose", pose.at("pose")},
-                                      {"reference", {it.reference.x(), it.reference.y(), it.reference.z()}},
-                                      {"reference_given", given},
-                                      {"rad", it.radius},
-                                      {"query_bbox_diagonal", it.queryDiagonal},
-                                      {"provenance_min", it.minProvenance},
-                                      {"provenance_max", it.maxProvenance},
-                                      {"query_samples", train_.querySamples},
-                                      {"scene_samples", train_.sceneSamples},
-                                      {"ibs_points", it.ibs.size()},
-                                      {"keypoints", n},
-                                      {"orientations", it.orientations},
-                                      {"sampling", train_.weightedSampling ? "weighted" : "uniform"}};
-      writeFileAtomic(meta, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-      ctx.done(item.name, key, {{"descriptor", desc}, {"keypoints", kp}, {"tensor", full}, {"summary", meta}});
-      char line[200];
-      std::snprintf(line, sizeof line, "%s: %zu IBS points, %zu keypoints x %d, |p| %.4f..%.4f m, %.2f s",
-                    item.name.c_str(), it.ibs.size(), n, it.orientations, it.minProvenance, it.maxProvenance, seconds);
-      info(line);
-    });
+    ctx.guard(todo[i]->name, [&] { timings[i] = trainPair(ctx, *objects, *todo[i]); });
     progress.advance();
   });
   nlohmann::json perPair = nlohmann::json::object();

@@ -22,6 +22,9 @@ class TrainStage : public Stage {
   void declareOptions(OptionTable& options) override;
   void checkOptions(StageCheck& check) override;
   void process(StageContext& ctx) override;
+  /// Trains one posed pair and writes its outputs; returns the seconds it took, or -1 when the
+  /// pair's outputs were reused.
+  double trainPair(StageContext& ctx, const StageResult& objects, const ItemRecord& item) const;
 
   TrainOptions train_;              // bound to the options of the same names
   std::vector<std::string> pairs_;  // names or globs; empty = every pair of the input

@@ -28,17 +28,21 @@ struct Target {
     table.add("list", &list, {}, "names");
     table.add("sizes", &sizes, {0.005, 0.01}, "cell sizes").greaterThan(0).nonEmpty();
   }
-  std::string apply(const std::string& yaml) {
-    Diagnostics diag;
-    table.apply(parseYaml(yaml, "o.yaml"), {"o.yaml", 1, 1}, "stage 't' (test)", diag);
-    try {
-      diag.throwIfAny();
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    return "";
-  }
+  std::string apply(const std::string& yaml);
 };
+
+// The error text of applying `yaml` to `table`, or empty.
+std::string applied(OptionTable& table, const std::string& yaml) {
+  Diagnostics diag;
+  table.apply(parseYaml(yaml, "o.yaml"), {"o.yaml", 1, 1}, "stage 't' (test)", diag);
+  try {
+    diag.throwIfAny();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+std::string Target::apply(const std::string& yaml) { return applied(table, yaml); }
 
 TEST(Options, DefaultsApplyWhenAbsent) {
   Target t;
@@ -129,25 +133,8 @@ struct Algo {
     t.bindChoice("mode", &mode, {{"fast", Mode::Fast}, {"exact", Mode::Exact}}, "mode");
     t.bindChoice("sampling", &weighted, {{"weighted", true}, {"uniform", false}}, "sampling");
   }
-  void check() const {
-    Algo bound;
-    OptionTable table;
-    bound.declare(table);
-    bound = *this;
-    table.checkValues("algo options");
-  }
+  void check() const { checkBoundOptions(*this, "algo options"); }
 };
-
-std::string applied(OptionTable& table, const std::string& yaml) {
-  Diagnostics diag;
-  table.apply(parseYaml(yaml, "o.yaml"), {"o.yaml", 1, 1}, "stage 't' (test)", diag);
-  try {
-    diag.throwIfAny();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(Options, BoundStructsTakeTheirInitialisersAsDefaults) {
   Algo a;

@@ -66,18 +66,6 @@ AgglomeratedDescriptor sampleAgglomerated() {
   return d;
 }
 
-// The file's error message after the path.
-template <class Read>
-std::string errorOf(Read read, const std::filesystem::path& path) {
-  try {
-    read(path);
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    return m.compare(0, path.string().size(), path.string()) == 0 ? m.substr(path.string().size()) : "(unnamed) " + m;
-  }
-  return "(no error)";
-}
-
 // `bytes` with the value at `offset` replaced.
 template <class T>
 std::string patched(std::string bytes, std::size_t offset, T value) {
@@ -119,7 +107,7 @@ TEST(DescriptorIo, DamagedDescriptorsAreClearErrors) {
   const std::size_t pose = 12 + names, diagonal = pose + 128, counts = diagonal + 8 + 12, first = counts + 8;
   auto error = [&](const std::string& name, const std::string& content) {
     test::writeText(dir / name, content);
-    return errorOf(readDescriptor, dir / name);
+    return test::errorOf(readDescriptor, dir / name);
   };
   const float nan = std::numeric_limits<float>::quiet_NaN();
   EXPECT_EQ(error("magic.desc", "NOTADESC" + bytes.substr(8)), ": not an affordance descriptor (wrong magic)");
@@ -189,7 +177,7 @@ TEST(DescriptorIo, DamagedAgglomeratedDescriptorsAreClearErrors) {
   const AgglomeratedDescriptor good = sampleAgglomerated();
   auto error = [&](const std::string& name, const AgglomeratedDescriptor& d) {
     writeAgglomerated(dir / name, d);
-    return errorOf(readAgglomerated, dir / name);
+    return test::errorOf(readAgglomerated, dir / name);
   };
   const float nan = std::numeric_limits<float>::quiet_NaN();
   AgglomeratedDescriptor d = good;
@@ -239,18 +227,18 @@ TEST(DescriptorIo, DamagedAgglomeratedDescriptorsAreClearErrors) {
   const std::string bytes = readFile(dir / "a.bin");
   const std::size_t pairsAt = 8 + 4 + 4 + std::string("affordance_orientation").size() + 8 + 12 + 8;
   test::writeText(dir / "pairs.bin", patched(bytes, pairsAt, std::uint32_t(1u << 30)));
-  EXPECT_EQ(errorOf(readAgglomerated, dir / "pairs.bin"),
+  EXPECT_EQ(test::errorOf(readAgglomerated, dir / "pairs.bin"),
             ": agglomerated descriptor says 1073741824 pairs of 172 bytes each but holds only " +
                 std::to_string(bytes.size() - pairsAt - 4) + " more bytes");
   test::writeText(dir / "short.bin", bytes.substr(0, bytes.size() - 3));
-  EXPECT_EQ(errorOf(readAgglomerated, dir / "short.bin"),
+  EXPECT_EQ(test::errorOf(readAgglomerated, dir / "short.bin"),
             ": agglomerated descriptor says 5 kept keypoints of 34 bytes each but holds only 167 more bytes");
   test::writeText(dir / "cut.bin", bytes.substr(0, 20));
-  EXPECT_EQ(errorOf(readAgglomerated, dir / "cut.bin"), ": truncated agglomerated descriptor");
+  EXPECT_EQ(test::errorOf(readAgglomerated, dir / "cut.bin"), ": truncated agglomerated descriptor");
   test::writeText(dir / "magic.bin", "AFFDESC\n" + bytes.substr(8));
-  EXPECT_EQ(errorOf(readAgglomerated, dir / "magic.bin"), ": not an agglomerated descriptor (wrong magic)");
+  EXPECT_EQ(test::errorOf(readAgglomerated, dir / "magic.bin"), ": not an agglomerated descriptor (wrong magic)");
   test::writeText(dir / "trailing.bin", bytes + "xy");
-  EXPECT_EQ(errorOf(readAgglomerated, dir / "trailing.bin"), ": 2 unexpected trailing bytes");
+  EXPECT_EQ(test::errorOf(readAgglomerated, dir / "trailing.bin"), ": 2 unexpected trailing bytes");
 }
 
 TEST(DescriptorIo, AgglomeratedNamesRoundTrip) {

@@ -26,15 +26,7 @@ Prediction sample(int i) {
   return p;
 }
 
-std::string errorOf(const std::filesystem::path& path) {
-  try {
-    readPredictionsCsv(path);
-  } catch (const Error& e) {
-    const std::string m = e.what();
-    return m.compare(0, path.string().size(), path.string()) == 0 ? m.substr(path.string().size()) : "(unnamed) " + m;
-  }
-  return "(no error)";
-}
+std::string errorOf(const std::filesystem::path& path) { return test::errorOf(readPredictionsCsv, path); }
 
 TEST(PredictionsCsv, RowsRoundTripWithEveryField) {
   test::TempDir dir;

@@ -12,7 +12,9 @@
 #include <set>
 
 #include "pipeline/core/error.h"
+#include "pipeline/io/atomic_file.h"
 #include "pipeline/io/descriptor_io.h"
+#include "tests/test_util.h"
 
 namespace aff {
 namespace {
@@ -101,31 +103,15 @@ TEST(Agglomeration, NormalisersAndFileRoundTrip) {
   for (const auto& p : d.pairs)
     for (double x : p.normalisers) sum += x;
   EXPECT_NEAR(sum, 0.5 * double(d.grid.kept.size()), 1e-9);
-  const auto dir = std::filesystem::temp_directory_path() / ("aff-agg-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  // What agglomeration makes passes the reader's checks (normalisers included) and writes back the
+  // same bytes; every field's round trip is tests/io/descriptor_io_test.cpp's.
+  test::TempDir dir;
   writeAgglomerated(dir / "a.bin", d);
   const auto back = readAgglomerated(dir / "a.bin");
-  ASSERT_EQ(back.pairs.size(), d.pairs.size());
-  for (std::size_t p = 0; p < d.pairs.size(); ++p) {
-    EXPECT_EQ(back.pairs[p].name, d.pairs[p].name);
-    EXPECT_EQ(back.pairs[p].category, d.pairs[p].category);
-    EXPECT_EQ(back.pairs[p].query, d.pairs[p].query);
-    EXPECT_EQ(back.pairs[p].reference, d.pairs[p].reference);
-    EXPECT_EQ(back.pairs[p].trainingPose, d.pairs[p].trainingPose);
-    EXPECT_EQ(back.pairs[p].queryDiagonal, d.pairs[p].queryDiagonal);
-    EXPECT_EQ(back.pairs[p].normalisers, d.pairs[p].normalisers);
-  }
   EXPECT_EQ(back.key, "affordance");
   EXPECT_EQ(back.grid.keypointsBefore, 2u * 8 * 32);
-  ASSERT_EQ(back.grid.centroids.size(), d.grid.centroids.size());
-  ASSERT_EQ(back.grid.kept.size(), d.grid.kept.size());
-  for (std::size_t i = 0; i < d.grid.kept.size(); ++i) {
-    EXPECT_EQ(back.grid.kept[i].position, d.grid.kept[i].position);
-    EXPECT_EQ(back.grid.kept[i].pair, d.grid.kept[i].pair);
-    EXPECT_EQ(back.grid.kept[i].orientation, d.grid.kept[i].orientation);
-  }
-  // Damaged files: tests/io/descriptor_io_test.cpp.
-  std::filesystem::remove_all(dir);
+  writeAgglomerated(dir / "b.bin", back);
+  EXPECT_EQ(readFile(dir / "b.bin"), readFile(dir / "a.bin"));
 }
 
 }  // namespace

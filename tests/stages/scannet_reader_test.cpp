@@ -8,6 +8,7 @@
 #include "pipeline/engine/log.h"
 #include "pipeline/engine/runner.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/groundtruth_json.h"
 #include "pipeline/io/ply.h"
 #include "pipeline/io/vdb_store.h"
 #include "stages/builtin.h"
@@ -134,6 +135,54 @@ TEST_F(Reader, MissingRootFailsTheStageWithItsName) {
   EXPECT_NE(capture.text().find("stage 'read': /nonexistent/scans: scene root folder does not exist"),
             std::string::npos)
       << capture.text();
+}
+
+TEST_F(Reader, GroundTruthIsCheckedAndPassedOnBesideThePoints) {
+  SceneGroundTruth truth;
+  truth.scene = "scene0000_00";
+  truth.sceneType = "kitchen";
+  truth.width = truth.depth = 1;
+  truth.height = 2.5;
+  truth.surfaces = {{"table", "Place", 0.75, Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.5, 0.4)}};
+  writeGroundTruth(dir_ / "scans/scene0000_00/scene0000_00_groundtruth.json", truth);
+  // scene0001_00's is malformed: that scene fails, naming the file and the key; the others go on.
+  test::writeText(dir_ / "scans/scene0001_00/scene0001_00_groundtruth.json", "{\"scene\": 7}");
+  log::Capture capture;
+  EXPECT_EQ(run({{"stages.read.options.scenes", "[scene0000_00, scene0001_00]"}}), kExitItemsFailed);
+  const fs::path copy = dir_ / "out/read/scene0000_00_groundtruth.json";
+  ASSERT_TRUE(fs::exists(copy));
+  EXPECT_EQ(readFile(copy), readFile(dir_ / "scans/scene0000_00/scene0000_00_groundtruth.json"));
+  EXPECT_EQ(readGroundTruth(copy).surfaces.at(0).height, 0.75);
+  EXPECT_NE(capture.text().find("ground truth: 1 afforded surfaces, 0 library objects"), std::string::npos)
+      << capture.text();
+  EXPECT_NE(capture.text().find(
+                "[read] scene0001_00: " + (dir_ / "scans/scene0001_00/scene0001_00_groundtruth.json").string() +
+                ": scene: expected a string, got a number"),
+            std::string::npos)
+      << capture.text();
+  EXPECT_FALSE(fs::exists(dir_ / "out/read/scene0001_00.vdb"));  // failed before any work
+  // The manifest lists it with role groundtruth, so later stages find it.
+  const auto manifest = nlohmann::json::parse(readFile(dir_ / "out/manifest.json"));
+  bool listed = false;
+  for (const auto& f : manifest["stages"]["read"]["items"]["scene0000_00"]["files"])
+    listed |= f["role"] == "groundtruth" && f["path"] == "read/scene0000_00_groundtruth.json";
+  EXPECT_TRUE(listed) << manifest.dump(1);
+
+  // Without alignment the points are not in the ground truth's frame: it is not passed on.
+  test::writeText(dir_ / "scans/scene0001_00/scene0001_00_groundtruth.json", formatGroundTruth(truth));
+  log::Capture second;
+  EXPECT_EQ(run({{"stages.read.options.scenes", "[scene0000_00]"}, {"stages.read.options.align", "false"}}), kExitOk);
+  EXPECT_NE(second.text().find("scene0000_00: the ground truth is in the aligned frame but the points are not"),
+            std::string::npos)
+      << second.text();
+  const auto after = nlohmann::json::parse(readFile(dir_ / "out/manifest.json"));
+  for (const auto& f : after["stages"]["read"]["items"]["scene0000_00"]["files"]) EXPECT_NE(f["role"], "groundtruth");
+}
+
+TEST_F(Reader, ScenesWithoutGroundTruthSayNone) {
+  log::Capture capture;
+  EXPECT_EQ(run({{"stages.read.options.scenes", "[scene0000_00]"}}), kExitOk);
+  EXPECT_NE(capture.text().find("ground truth: none"), std::string::npos) << capture.text();
 }
 
 }  // namespace

@@ -1,0 +1,96 @@
+#include "stages/assets/training_pose.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+#include "pipeline/core/error.h"
+
+namespace aff {
+namespace {
+
+// Every n-th point, for the drop search; the final checks use all of them.
+std::vector<Vec3f> subsample(const std::vector<Vec3f>& points, std::size_t max) {
+  if (points.size() <= max) return points;
+  std::vector<Vec3f> out;
+  const double stride = double(points.size()) / double(max);
+  for (std::size_t i = 0; i < max; ++i) out.push_back(points[std::size_t(double(i) * stride)]);
+  return out;
+}
+
+// Where the recipe puts the rotated query: over the target, and dropped to contact when asked.
+Vec3d placeQuery(const PairSpec& spec, const std::vector<Vec3f>& rotated, const SceneSdf& sceneSdf) {
+  Vec3d offset = spec.pose.target - spec.pose.anchor;
+  if (!spec.pose.heightGiven) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const auto& p : rotated) lowest = std::min(lowest, double(p.z()));
+    offset.z() = sceneSdf.bounds().max.z() + sceneSdf.band() + 0.01 - lowest;
+  }
+  if (spec.pose.drop) {
+    const auto dropped = dropToContact(sceneSdf, subsample(rotated, 20000), offset, spec.pose.gap);
+    if (!dropped)
+      throw Error(spec.file + ": the query object falls past the scene object without touching it (check pose.target)");
+    offset = *dropped;
+  }
+  return offset;
+}
+
+// The smallest distance of the scene's vertices near the posed query to the query's own field: a
+// thin scene part poking between query vertices is seen only from the query's side. Infinity when
+// none is within reach.
+double sceneToQuery(const PairSpec& spec, const Mesh& posedQuery, const Mesh& scene, double voxel) {
+  const double queryVoxel = std::min(voxel, boundsOf(posedQuery).size().minCoeff() / 8);
+  Aabb reach = boundsOf(posedQuery);
+  const double queryReach = contactReach(spec, queryVoxel);
+  reach.min.array() -= queryReach;
+  reach.max.array() += queryReach;
+  std::vector<Vec3f> nearby;
+  for (const auto& p : scene.positions)
+    if ((p.cast<double>().array() >= reach.min.array()).all() && (p.cast<double>().array() <= reach.max.array()).all())
+      nearby.push_back(p);
+  if (nearby.empty()) return std::numeric_limits<double>::infinity();
+  const SceneSdf querySdf(posedQuery, queryVoxel, queryReach);
+  const double d = querySdf.minDistance(nearby);
+  return querySdf.inBand(d) ? d : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+double contactReach(const PairSpec& spec, double voxel) {
+  return std::max({spec.tolerance, 2 * spec.pose.gap, spec.maxPenetration}) + 2 * voxel;
+}
+
+TrainingPose findTrainingPose(const PairSpec& spec, const Mesh& query, const Mesh& scene, const SceneSdf& sceneSdf,
+                              double voxel) {
+  const Eigen::Matrix3d rotation = rotationFromDegrees(spec.pose.rotateDegrees);
+  std::vector<Vec3f> rotated;
+  rotated.reserve(query.positions.size());
+  for (const auto& p : query.positions) rotated.push_back((rotation * p.cast<double>()).cast<float>());
+  const Vec3d offset = placeQuery(spec, rotated, sceneSdf);
+
+  // Checks on every vertex: the query's in the scene's field, the scene's (near the query) in the query's.
+  TrainingPose out;
+  const double queryToScene = sceneSdf.minDistance(rotated, offset);
+  out.posedQuery = query;
+  for (std::size_t k = 0; k < rotated.size(); ++k) out.posedQuery.positions[k] = rotated[k] + offset.cast<float>();
+  out.posedQuery.normals.clear();
+  // A value at the edge of the band only says "at least this far".
+  out.clearance = std::min(sceneSdf.inBand(queryToScene) ? queryToScene : std::numeric_limits<double>::infinity(),
+                           sceneToQuery(spec, out.posedQuery, scene, voxel));
+  out.penetration = std::max(0.0, -out.clearance);
+  char measured[160];
+  std::snprintf(measured, sizeof measured, "clearance %.2f mm, penetration %.2f mm", out.clearance * 1000,
+                out.penetration * 1000);
+  if (out.penetration > spec.maxPenetration)
+    throw Error(spec.file + ": the objects interpenetrate at the training pose (" + measured + ", allowed " +
+                std::to_string(spec.maxPenetration * 1000).substr(0, 4) + " mm)");
+  if (out.clearance > spec.tolerance)
+    throw Error(spec.file + ": the objects do not touch at the training pose (" + measured + ", tolerance " +
+                std::to_string(spec.tolerance * 1000).substr(0, 4) + " mm)");
+  out.pose.topLeftCorner<3, 3>() = rotation;
+  out.pose.topRightCorner<3, 1>() = offset;
+  return out;
+}
+
+}  // namespace aff

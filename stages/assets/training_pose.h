@@ -1,0 +1,31 @@
+// Finding and checking a pair's training pose: the query object rotated, moved over its target on
+// the scene object and dropped to contact (the pair YAML's recipe), then both objects' distance
+// fields checked for interpenetration and clearance. The algorithm behind assets.pairs.
+#pragma once
+
+#include "pipeline/core/types.h"
+#include "stages/assets/contact.h"
+#include "stages/assets/pair_spec.h"
+
+namespace aff {
+
+struct TrainingPose {
+  Mat4d pose = Mat4d::Identity();  // query object frame -> scene object frame
+  Mesh posedQuery;                 // the query's mesh at the pose, without normals
+  double clearance = 0;            // the objects' smallest distance (negative: interpenetrating)
+  double penetration = 0;          // max(0, -clearance)
+};
+
+/// How far a distance field of resolution `voxel` must see for a pair's checks: beyond its
+/// tolerance, gap and allowed penetration (plus interpolation margin), so no check reads a saturated
+/// value.
+double contactReach(const PairSpec& spec, double voxel);
+
+/// Poses `query` (object frame) against `scene`, whose distance field `sceneSdf` reaches at least
+/// contactReach(spec, voxel); `voxel` bounds the resolution of the query's own field. Throws
+/// aff::Error naming spec.file when the query falls past the scene object, when the objects
+/// interpenetrate by more than spec.maxPenetration, or stay further apart than spec.tolerance.
+TrainingPose findTrainingPose(const PairSpec& spec, const Mesh& query, const Mesh& scene, const SceneSdf& sceneSdf,
+                              double voxel);
+
+}  // namespace aff
