@@ -1,7 +1,7 @@
 # The demo: the object library, the training poses and Interaction Tensors of one pair per category,
 # two small synthetic ScanNet-format scenes read back like real ScanNet folders and stored as
-# OpenVDB points grids, the agglomerated descriptor, and predictions on both scenes (agglomerated and
-# the one-pair-at-a-time baseline).
+# OpenVDB points grids, the agglomerated descriptor, predictions on both scenes (agglomerated and
+# the one-pair-at-a-time baseline), and their evaluation (geometric oracle, ground truth, Table I).
 # Runs in well under a minute once built: `scripts/run.sh configs/demo.yaml`.
 version: 1
 run:
@@ -42,3 +42,6 @@ stages:
     inputs: [read, train]
     options:
       mode: single
+  - tag: evaluate
+    type: evaluate.affordances    # oracle verdicts, ground-truth surfaces, agglomerated against the baseline
+    inputs: [read, predict, predict_single, objects]

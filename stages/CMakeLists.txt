@@ -29,9 +29,12 @@ target_link_libraries(aff_stage_agglomerate ${aff_stage_deps})
 add_library(aff_stage_predict predict/predict_stage.cpp predict/predictor.cpp predict/test_vectors.cpp)
 target_link_libraries(aff_stage_predict ${aff_stage_deps})
 
+add_library(aff_stage_evaluate evaluate/evaluate_stage.cpp evaluate/metrics.cpp evaluate/oracle.cpp evaluate/report.cpp)
+target_link_libraries(aff_stage_evaluate ${aff_stage_deps})
+
 add_library(aff_stages builtin.cpp)
 target_link_libraries(aff_stages PUBLIC aff_engine aff_stage_assets aff_stage_readers aff_stage_synthesize
-                                        aff_stage_train aff_stage_agglomerate aff_stage_predict)
+                                        aff_stage_train aff_stage_agglomerate aff_stage_predict aff_stage_evaluate)
 
 # The include rules, checked at every build (cheap: it greps the sources).
 add_custom_target(aff_layering ALL

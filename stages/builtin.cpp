@@ -3,6 +3,7 @@
 #include "stages/agglomerate/agglomerate_stage.h"
 #include "stages/assets/objects_stage.h"
 #include "stages/assets/pairs_stage.h"
+#include "stages/evaluate/evaluate_stage.h"
 #include "stages/predict/predict_stage.h"
 #include "stages/readers/scannet_reader.h"
 #include "stages/synthesize/scenes.h"
@@ -12,6 +13,7 @@ namespace aff {
 
 void registerBuiltinStages(StageRegistry& registry) {
   registry.add(AgglomerateStage::registration());
+  registry.add(EvaluateStage::registration());
   registry.add(ObjectLibraryStage::registration());
   registry.add(PairPosesStage::registration());
   registry.add(PredictStage::registration());

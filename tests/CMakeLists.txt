@@ -22,6 +22,7 @@ add_executable(unit_tests
   stages/agglomeration_test.cpp
   stages/assets_test.cpp
   stages/ibs_test.cpp
+  stages/evaluate_test.cpp
   stages/interaction_tensor_test.cpp
   stages/pairs_test.cpp
   stages/predict_stage_test.cpp

@@ -1,9 +1,12 @@
 // One prediction of predict.affordances: at a test point of a scene, a (pair, orientation) whose
 // score reached the threshold (or any score, with write_all_scores), and the query object's pose
-// there. The rows of `<scene>.csv`; pipeline/io/predictions_csv.h reads and writes them.
+// there. The rows of `<scene>.csv`; pipeline/io/predictions_csv.h reads and writes them, and the
+// scene's summary (`<scene>.json`, pipeline/io/prediction_summary_json.h).
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 
 #include "pipeline/core/types.h"
@@ -20,6 +23,20 @@ struct Prediction {
   double angle = 0;                // degrees about +Z: 360 orientation / orientations
   double score = 0;                // in [0, 1]
   Mat4d pose = Mat4d::Identity();  // query object frame -> scene frame
+};
+
+/// What predict.affordances says of one scene's run (`<scene>.json`): how it scored and what it found.
+struct PredictionSummary {
+  std::string scene;
+  std::string mode;                // agglomerated or single
+  std::optional<double> cellSize;  // the agglomerated descriptor's cell size; none in single mode
+  std::string backend, kernel;
+  double threshold = 0;
+  std::size_t scenePoints = 0, testPoints = 0;
+  double searchRadius = 0;
+  std::size_t pairs = 0, centroids = 0, keypoints = 0;
+  std::size_t matches = 0, testPointsWithAMatch = 0;
+  std::map<std::string, std::size_t> matchesPerCategory, matchesPerPair;
 };
 
 }  // namespace aff

@@ -6,6 +6,7 @@ add_library(aff_io
   groundtruth_json.cpp
   obj.cpp
   ply.cpp
+  prediction_summary_json.cpp
   predictions_csv.cpp
   scannet.cpp
   vdb_store.cpp)

@@ -92,23 +92,23 @@ std::map<std::string, std::shared_ptr<Object>> loadObjects(const StageContext& c
 // The signed distance field of every scene object the pairs to redo need, the expensive part, built
 // side by side, each reaching as far as its most demanding pair needs. A field that cannot be built
 // fails its pairs.
-std::map<std::string, std::shared_ptr<SceneSdf>> buildSceneFields(
+std::map<std::string, std::shared_ptr<SignedDistanceField>> buildSceneFields(
     const std::map<std::string, std::shared_ptr<Object>>& objects, std::vector<PairWork>& work, double voxel) {
   std::map<std::string, double> reach;
   for (const PairWork& w : work)
     if (w.ready()) reach[w.spec.scene] = std::max(reach[w.spec.scene], contactReach(w.spec, voxel));
   std::vector<std::string> names;
   for (const auto& [name, r] : reach) names.push_back(name);
-  std::vector<std::shared_ptr<SceneSdf>> built(names.size());
+  std::vector<std::shared_ptr<SignedDistanceField>> built(names.size());
   std::vector<std::string> errors(names.size());
   tbb::parallel_for(std::size_t(0), names.size(), [&](std::size_t k) {
     try {
-      built[k] = std::make_shared<SceneSdf>(objects.at(names[k])->mesh, voxel, reach.at(names[k]));
+      built[k] = std::make_shared<SignedDistanceField>(objects.at(names[k])->mesh, voxel, reach.at(names[k]));
     } catch (const std::exception& e) {
       errors[k] = "distance field of '" + names[k] + "': " + e.what();
     }
   });
-  std::map<std::string, std::shared_ptr<SceneSdf>> fields;
+  std::map<std::string, std::shared_ptr<SignedDistanceField>> fields;
   for (std::size_t k = 0; k < names.size(); ++k) {
     fields[names[k]] = built[k];
     for (PairWork& w : work)

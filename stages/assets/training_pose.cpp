@@ -20,7 +20,7 @@ std::vector<Vec3f> subsample(const std::vector<Vec3f>& points, std::size_t max) 
 }
 
 // Where the recipe puts the rotated query: over the target, and dropped to contact when asked.
-Vec3d placeQuery(const PairSpec& spec, const std::vector<Vec3f>& rotated, const SceneSdf& sceneSdf) {
+Vec3d placeQuery(const PairSpec& spec, const std::vector<Vec3f>& rotated, const SignedDistanceField& sceneSdf) {
   Vec3d offset = spec.pose.target - spec.pose.anchor;
   if (!spec.pose.heightGiven) {
     double lowest = std::numeric_limits<double>::infinity();
@@ -50,7 +50,7 @@ double sceneToQuery(const PairSpec& spec, const Mesh& posedQuery, const Mesh& sc
     if ((p.cast<double>().array() >= reach.min.array()).all() && (p.cast<double>().array() <= reach.max.array()).all())
       nearby.push_back(p);
   if (nearby.empty()) return std::numeric_limits<double>::infinity();
-  const SceneSdf querySdf(posedQuery, queryVoxel, queryReach);
+  const SignedDistanceField querySdf(posedQuery, queryVoxel, queryReach);
   const double d = querySdf.minDistance(nearby);
   return querySdf.inBand(d) ? d : std::numeric_limits<double>::infinity();
 }
@@ -61,8 +61,8 @@ double contactReach(const PairSpec& spec, double voxel) {
   return std::max({spec.tolerance, 2 * spec.pose.gap, spec.maxPenetration}) + 2 * voxel;
 }
 
-TrainingPose findTrainingPose(const PairSpec& spec, const Mesh& query, const Mesh& scene, const SceneSdf& sceneSdf,
-                              double voxel) {
+TrainingPose findTrainingPose(const PairSpec& spec, const Mesh& query, const Mesh& scene,
+                              const SignedDistanceField& sceneSdf, double voxel) {
   const Eigen::Matrix3d rotation = rotationFromDegrees(spec.pose.rotateDegrees);
   std::vector<Vec3f> rotated;
   rotated.reserve(query.positions.size());

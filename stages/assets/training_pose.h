@@ -25,7 +25,7 @@ double contactReach(const PairSpec& spec, double voxel);
 /// contactReach(spec, voxel); `voxel` bounds the resolution of the query's own field. Throws
 /// aff::Error naming spec.file when the query falls past the scene object, when the objects
 /// interpenetrate by more than spec.maxPenetration, or stay further apart than spec.tolerance.
-TrainingPose findTrainingPose(const PairSpec& spec, const Mesh& query, const Mesh& scene, const SceneSdf& sceneSdf,
-                              double voxel);
+TrainingPose findTrainingPose(const PairSpec& spec, const Mesh& query, const Mesh& scene,
+                              const SignedDistanceField& sceneSdf, double voxel);
 
 }  // namespace aff

@@ -15,6 +15,7 @@
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/descriptor_io.h"
 #include "pipeline/io/ply.h"
+#include "pipeline/io/prediction_summary_json.h"
 #include "pipeline/io/predictions_csv.h"
 #include "pipeline/io/vdb_store.h"
 #include "stages/predict/predictor.h"
@@ -306,23 +307,24 @@ PredictStage::SceneCounts PredictStage::writeSceneOutputs(StageContext& ctx, con
                  jsonPath = ctx.dir() / (scene + ".json");
   writeFileAtomic(csvPath, csv);
   writePly(plyPath, ply);
-  const nlohmann::json summary = {{"scene", scene},
-                                  {"mode", mode_},
-                                  {"cell_size", mode_ == "agglomerated" ? nlohmann::json(cellSize_) : nlohmann::json()},
-                                  {"backend", backend_},
-                                  {"kernel", score_.kernel == ScoreKernel::Paper ? "paper" : "authors"},
-                                  {"threshold", threshold_},
-                                  {"scene_points", points.size()},
-                                  {"test_points", tests.size()},
-                                  {"search_radius", model.searchRadius},
-                                  {"pairs", model.pairs.size()},
-                                  {"centroids", model.centroids},
-                                  {"keypoints", model.keypoints},
-                                  {"matches", counts.matches},
-                                  {"test_points_with_a_match", counts.pointsWithMatch},
-                                  {"matches_per_category", perCategory},
-                                  {"matches_per_pair", perPair}};
-  writeFileAtomic(jsonPath, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  PredictionSummary summary;
+  summary.scene = scene;
+  summary.mode = mode_;
+  if (mode_ == "agglomerated") summary.cellSize = cellSize_;
+  summary.backend = backend_;
+  summary.kernel = score_.kernel == ScoreKernel::Paper ? "paper" : "authors";
+  summary.threshold = threshold_;
+  summary.scenePoints = points.size();
+  summary.testPoints = tests.size();
+  summary.searchRadius = model.searchRadius;
+  summary.pairs = model.pairs.size();
+  summary.centroids = model.centroids;
+  summary.keypoints = model.keypoints;
+  summary.matches = counts.matches;
+  summary.testPointsWithAMatch = counts.pointsWithMatch;
+  summary.matchesPerCategory = perCategory;
+  summary.matchesPerPair = perPair;
+  writePredictionSummary(jsonPath, summary);
   files = {{"predictions", csvPath}, {"points", plyPath}, {"summary", jsonPath}};
   return counts;
 }

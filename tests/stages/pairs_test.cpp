@@ -28,7 +28,7 @@ Mesh solid(const std::string& yaml, double voxel) { return meshCsg(test::csgFrom
 
 TEST(Contact, SphereDropsOntoASlabAtTheGap) {
   const Mesh slab = solid("{box: {size: [0.4, 0.5, 0.2], center: [0, 0, 0.1]}}", 0.005);  // top at z = 0.2
-  const SceneSdf sdf(slab, 0.003);
+  const SignedDistanceField sdf(slab, 0.003);
   EXPECT_NEAR(sdf.distance(Vec3d(0, 0, 0.203)), 0.003, 2e-4);
   EXPECT_NEAR(sdf.distance(Vec3d(0, 0, 0.1)), -sdf.band(), 1e-6);  // deep inside: saturated, negative
   const Mesh ball = solid("{sphere: {radius: 0.05}}", 0.002);      // centred on the origin
@@ -44,7 +44,7 @@ TEST(Contact, SphereDropsOntoASlabAtTheGap) {
 
 TEST(Contact, MissesAndCollisionsAreReported) {
   const Mesh slab = solid("{box: {size: [0.4, 0.5, 0.2], center: [0, 0, 0.1]}}", 0.005);
-  const SceneSdf sdf(slab, 0.003);
+  const SignedDistanceField sdf(slab, 0.003);
   const Mesh ball = solid("{sphere: {radius: 0.05}}", 0.002);
   EXPECT_FALSE(dropToContact(sdf, ball.positions, Vec3d(1.0, 0, 1.0), 0.001));       // nothing below
   EXPECT_THROW(dropToContact(sdf, ball.positions, Vec3d(0, 0, 0.2), 0.001), Error);  // starts inside

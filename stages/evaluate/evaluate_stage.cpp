@@ -1,0 +1,404 @@
+#include "stages/evaluate/evaluate_stage.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "pipeline/core/error.h"
+#include "pipeline/core/groundtruth.h"
+#include "pipeline/core/names.h"
+#include "pipeline/engine/progress.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/io/groundtruth_json.h"
+#include "pipeline/io/ply.h"
+#include "pipeline/io/prediction_summary_json.h"
+#include "pipeline/io/predictions_csv.h"
+#include "pipeline/io/vdb_store.h"
+#include "stages/evaluate/metrics.h"
+#include "stages/evaluate/report.h"
+
+namespace aff {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const char* kSceneStage = "readers.scannet";
+const char* kPredictStage = "predict.affordances";
+const char* kObjectStage = "assets.objects";
+const std::vector<std::string> kCategories = {"Fill", "Hang", "Place", "Ride", "Sit"};
+
+// The query object of a pair: pair files are named <category>-<query> (assets.pairs checks it).
+std::string queryOf(const Prediction& p) {
+  return p.pair.size() > p.category.size() + 1 ? p.pair.substr(p.category.size() + 1) : p.pair;
+}
+
+// Where a category's predictions count as landing on an afforded place of the ground truth: the
+// tops of its surfaces, and the boxes of the library objects that afford it (a sink, a rack, a stool).
+struct Afforded {
+  std::string name;
+  Aabb region;
+};
+std::map<std::string, std::vector<Afforded>> affordedPlaces(const SceneGroundTruth& truth, double tolerance) {
+  std::map<std::string, std::vector<Afforded>> out;
+  for (const auto& s : truth.surfaces) {
+    Aabb r;
+    r.extend(Vec3d(s.min.x() - tolerance, s.min.y() - tolerance, s.height - tolerance));
+    r.extend(Vec3d(s.max.x() + tolerance, s.max.y() + tolerance, s.height + tolerance));
+    out[s.affordance].push_back({s.object, r});
+  }
+  for (const auto& o : truth.libraryObjects) {
+    if (o.affordance.empty()) continue;
+    Aabb r;
+    r.extend(o.min - Vec3d::Constant(tolerance));
+    r.extend(o.max + Vec3d::Constant(tolerance));
+    out[o.affordance].push_back({o.object, r});
+  }
+  return out;
+}
+
+bool inside(const Aabb& box, const Vec3d& p) {
+  return (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
+}
+
+// The height the floor is at: the lowest percent of the scene's points (robust to stray points
+// below it).
+double floorHeight(const std::vector<Vec3f>& points) {
+  if (points.empty()) return 0;
+  std::vector<float> z;
+  z.reserve(points.size());
+  for (const auto& p : points) z.push_back(p.z());
+  const std::size_t k = z.size() / 100;
+  std::nth_element(z.begin(), z.begin() + std::ptrdiff_t(k), z.end());
+  return z[k];
+}
+
+// Counts of the oracle's verdicts in one group of predictions.
+struct Tally {
+  std::size_t judged = 0, valid = 0;
+  std::map<std::string, std::size_t> reasons;
+  void add(const Verdict& v) {
+    ++judged;
+    valid += v.valid();
+    ++reasons[v.reason];
+  }
+  json toJson() const {
+    return {{"predictions", judged},
+            {"valid", valid},
+            {"precision", judged ? json(double(valid) / double(judged)) : json()},
+            {"reasons", reasons}};
+  }
+};
+
+}  // namespace
+
+// One prediction stage among the inputs.
+struct EvaluateStage::Run {
+  std::string tag;
+  std::string mode;  // agglomerated or single
+  std::optional<double> cellSize;
+  bool allScores = false;  // the tables hold scores below the run's threshold (write_all_scores)
+  std::map<std::string, std::vector<Prediction>> scenes;  // rows scored at or above the lower of the thresholds
+};
+
+StageInfo EvaluateStage::registration() {
+  return {"evaluate.affordances",
+          "Judges every prediction with a geometric oracle and the scenes' ground truth, and compares the "
+          "agglomerated descriptor with the single baseline (paper Table I, Fig. 9) and the oracle's ROC",
+          false, 1, [] { return std::make_unique<EvaluateStage>(); }};
+}
+
+void EvaluateStage::declareOptions(OptionTable& o) {
+  o.add("threshold", &threshold_, 0.7,
+        "A prediction is a (test point, pair, orientation) scored at or above this, in every run compared.")
+      .atLeast(0)
+      .atMost(1);
+  o.add("roc_min_score", &rocMinScore_, 0.3,
+        "Runs with every score written: the ROC judges the rows scored at or above this (lower: a longer curve, "
+        "more to judge).")
+      .atLeast(0)
+      .atMost(1);
+  o.add("surface_tolerance", &surfaceTolerance_, 0.03,
+        "How near a test point must come to an afforded surface's top (or a library object's box) of the ground "
+        "truth to land on it, metres.")
+      .greaterThan(0)
+      .atMost(0.5);
+  oracle_.declare(o);
+  o.add("scenes", &scenes_, {}, "Scene names or shell globs; empty: every scene of the input.");
+}
+
+void EvaluateStage::checkOptions(StageCheck& check) {
+  int scenes = 0, predictions = 0, objects = 0;
+  for (const auto& t : check.inputTypes()) {
+    if (t == kSceneStage)
+      ++scenes;
+    else if (t == kPredictStage)
+      ++predictions;
+    else if (t == kObjectStage)
+      ++objects;
+    else
+      check.inputError("a " + t + " stage is not an input of evaluate.affordances (allowed: " + kSceneStage + ", " +
+                       kPredictStage + ", " + kObjectStage + ")");
+  }
+  if (scenes != 1)
+    check.inputError(std::string("needs exactly one ") + kSceneStage + " input (got " + std::to_string(scenes) + ")");
+  if (objects != 1)
+    check.inputError(std::string("needs exactly one ") + kObjectStage + " input, the query objects' meshes (got " +
+                     std::to_string(objects) + ")");
+  if (predictions < 1) check.inputError(std::string("needs at least one ") + kPredictStage + " input (got 0)");
+}
+
+std::vector<EvaluateStage::Run> EvaluateStage::loadRuns(StageContext& ctx, Hasher& key) const {
+  std::vector<Run> runs;
+  const double keepFrom = std::min(threshold_, rocMinScore_);
+  for (const auto& in : ctx.inputs()) {
+    if (in.type != kPredictStage) continue;
+    Run run;
+    run.tag = in.tag;
+    for (const auto& item : in.items) {
+      if (!item.ok() || !matchesAny(item.name, scenes_)) continue;
+      const FileRecord* table = item.file("predictions");
+      const FileRecord* summaryFile = item.file("summary");
+      if (!table || !summaryFile) continue;
+      key.text(in.tag).text(item.name).text(table->hash).text(summaryFile->hash);
+      const PredictionSummary summary = readPredictionSummary(ctx.resolve(*summaryFile));
+      if (!run.mode.empty() && (summary.mode != run.mode || summary.cellSize != run.cellSize))
+        throw Error("stage '" + in.tag + "': scene " + item.name + " was predicted in another mode or cell size");
+      run.mode = summary.mode;
+      run.cellSize = summary.cellSize;
+      std::vector<Prediction>& rows = run.scenes[item.name];
+      forEachPrediction(ctx.resolve(*table), [&](const Prediction& p) {
+        run.allScores |= p.score < summary.threshold;
+        if (p.score >= keepFrom) rows.push_back(p);
+      });
+    }
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
+void EvaluateStage::process(StageContext& ctx) {
+  Hasher key = ctx.keyFor("evaluation");
+  std::vector<Run> runs = loadRuns(ctx, key);
+  const StageResult* sceneStage = nullptr;
+  const StageResult* objectStage = nullptr;
+  for (const auto& in : ctx.inputs()) {
+    if (in.type == kSceneStage) sceneStage = &in;
+    if (in.type == kObjectStage) objectStage = &in;
+  }
+  struct SceneFiles {
+    std::string name;
+    fs::path points;
+    std::optional<fs::path> truth;
+  };
+  std::vector<SceneFiles> scenes;
+  for (const auto& item : sceneStage->items) {
+    if (!item.ok() || !matchesAny(item.name, scenes_) || !item.file("points")) continue;
+    SceneFiles s{item.name, ctx.resolve(*item.file("points")), std::nullopt};
+    key.text(item.name).text(item.file("points")->hash);
+    if (const FileRecord* t = item.file("groundtruth")) {
+      s.truth = ctx.resolve(*t);
+      key.text(t->hash);
+    }
+    scenes.push_back(std::move(s));
+  }
+  // The query objects the predictions need, each with its distance field, built side by side.
+  std::map<std::string, std::unique_ptr<OracleObject>> objects;
+  for (const auto& run : runs)
+    for (const auto& [scene, rows] : run.scenes)
+      for (const auto& p : rows) objects.emplace(queryOf(p), nullptr);
+  std::vector<std::string> names;
+  for (const auto& [name, o] : objects) {
+    const ItemRecord* item = objectStage->item(name);
+    if (!item || !item->ok() || !item->file("mesh"))
+      throw Error("object '" + name + "' is not in the output of stage '" + objectStage->tag + "'");
+    key.text(name).text(item->file("mesh")->hash);
+    names.push_back(name);
+  }
+  const std::string itemKey = key.hex();
+  if (ctx.reuse("evaluation", itemKey)) return;
+  std::vector<std::unique_ptr<OracleObject>> built(names.size());
+  tbb::parallel_for(std::size_t(0), names.size(), [&](std::size_t i) {
+    built[i] =
+        std::make_unique<OracleObject>(readPly(ctx.resolve(*objectStage->item(names[i])->file("mesh"))), oracle_);
+  });
+  for (std::size_t i = 0; i < names.size(); ++i) objects[names[i]] = std::move(built[i]);
+
+  // Per run: the verdicts' tallies by category, Place above the floor, the afforded places that
+  // received a valid prediction, and the ROC's (score, valid) pairs by category.
+  struct RunTally {
+    std::map<std::string, Tally> byCategory;
+    Tally placeAboveFloor;
+    std::map<std::string, std::pair<std::size_t, std::size_t>> surfaces;  // category -> (reached, total)
+    std::map<std::string, std::pair<std::vector<double>, std::vector<bool>>> roc;
+  };
+  std::vector<RunTally> tallies(runs.size());
+  std::vector<std::pair<std::string, fs::path>> files;
+  Progress progress("[" + tag() + "] scenes", scenes.size());
+  for (const auto& scene : scenes) {
+    const ScenePoints stored = readScenePoints(scene.points);
+    const SceneOracle oracle(stored.points.positions, oracle_);
+    const double floorZ = floorHeight(stored.points.positions);
+    std::map<std::string, std::vector<Afforded>> afforded;
+    if (scene.truth) afforded = affordedPlaces(readGroundTruth(*scene.truth), surfaceTolerance_);
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const auto found = runs[r].scenes.find(scene.name);
+      if (found == runs[r].scenes.end()) continue;
+      const std::vector<Prediction>& rows = found->second;
+      std::vector<Verdict> verdicts(rows.size());
+      std::vector<int> landed(rows.size(), -1);  // index into afforded[category], or -1
+      // Grain 16: a verdict costs tens of microseconds.
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows.size(), 16),
+                        [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                            verdicts[i] = oracle.judge(*objects.at(queryOf(rows[i])), rows[i].pose, rows[i].category);
+                            const auto places = afforded.find(rows[i].category);
+                            if (places == afforded.end()) continue;
+                            for (std::size_t k = 0; k < places->second.size(); ++k)
+                              if (inside(places->second[k].region, rows[i].position)) landed[i] = int(k);
+                          }
+                        });
+      std::string csv =
+          "scene,test_point,pair,category,orientation,score,valid,reason,inside,deepest,support,above,bar,seat,"
+          "lands_on\n";
+      RunTally& t = tallies[r];
+      std::map<std::string, std::vector<bool>> reached;
+      for (const auto& [cat, places] : afforded) reached[cat].assign(places.size(), false);
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        const Prediction& p = rows[i];
+        const Verdict& v = verdicts[i];
+        const std::string lands = landed[i] >= 0 ? afforded.at(p.category)[std::size_t(landed[i])].name : "";
+        char line[160];
+        std::snprintf(line, sizeof line, ",%llu,", (unsigned long long)p.testPoint);
+        csv += p.scene + line + p.pair + "," + p.category + "," + std::to_string(p.orientation) + ",";
+        std::snprintf(line, sizeof line, "%.6f,%d,%s,%zu,%.4f,%zu,%zu,%zu,%zu,", p.score, int(v.valid()), v.reason,
+                      v.inside, v.deepest, v.support, v.above, v.bar, v.seat);
+        csv += line + lands + "\n";
+        if (runs[r].allScores) {
+          for (const std::string& c : {p.category, std::string("all")}) {
+            t.roc[c].first.push_back(p.score);
+            t.roc[c].second.push_back(v.valid());
+          }
+        }
+        if (p.score < threshold_) continue;
+        t.byCategory[p.category].add(v);
+        t.byCategory["all"].add(v);
+        if (p.category == "Place" && p.position.z() > floorZ + 0.1) t.placeAboveFloor.add(v);
+        if (v.valid() && landed[i] >= 0) reached[p.category][std::size_t(landed[i])] = true;
+      }
+      for (const auto& [cat, flags] : reached) {
+        t.surfaces[cat].first += std::size_t(std::count(flags.begin(), flags.end(), true));
+        t.surfaces[cat].second += flags.size();
+      }
+      const fs::path out = ctx.dir() / "oracle" / runs[r].tag / (scene.name + ".csv");
+      fs::create_directories(out.parent_path());
+      writeFileAtomic(out, csv);
+      files.emplace_back("oracle_" + runs[r].tag + "_" + scene.name, out);
+    }
+    progress.advance();
+  }
+
+  // Against the baseline: every agglomerated run with the single one, on the scenes both scored.
+  std::vector<BaselineResult> baseline;
+  const Run* single = nullptr;
+  for (const auto& run : runs)
+    if (run.mode == "single") {
+      if (single) warn("more than one single-mode prediction input; '" + single->tag + "' is the baseline");
+      if (!single) single = &run;
+    }
+  if (!single) warn("no single-mode prediction input: no comparison with the baseline (Table I, Fig. 9)");
+  for (const auto& run : runs) {
+    if (!single || run.mode != "agglomerated") continue;
+    std::vector<Prediction> a, b;
+    for (const auto& [scene, rows] : run.scenes) {
+      const auto other = single->scenes.find(scene);
+      if (other == single->scenes.end()) continue;
+      a.insert(a.end(), rows.begin(), rows.end());
+      b.insert(b.end(), other->second.begin(), other->second.end());
+    }
+    baseline.push_back({run.tag, run.cellSize.value_or(0), compareWithBaseline(a, b, threshold_)});
+  }
+  std::sort(baseline.begin(), baseline.end(),
+            [](const BaselineResult& x, const BaselineResult& y) { return x.cellSize < y.cellSize; });
+
+  std::vector<RocResult> rocs;
+  json summary = {{"threshold", threshold_}, {"scenes", scenes.size()}, {"runs", json::object()}};
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const RunTally& t = tallies[r];
+    json oracleJson = json::object(), surfaces = json::object(), rocJson = json::object();
+    for (const auto& [cat, tally] : t.byCategory) oracleJson[cat] = tally.toJson();
+    for (const auto& [cat, counts] : t.surfaces)
+      surfaces[cat] = {{"reached", counts.first},
+                       {"afforded", counts.second},
+                       {"recall", counts.second ? json(double(counts.first) / double(counts.second)) : json()}};
+    for (const auto& [cat, data] : t.roc) {
+      RocResult roc{runs[r].tag, cat, rocCurve(data.first, data.second)};
+      const auto best = bestByF1(roc.curve);
+      const auto at = std::find_if(roc.curve.begin(), roc.curve.end(),
+                                   [&](const RocPoint& p) { return std::abs(p.threshold - threshold_) < 1e-9; });
+      rocJson[cat] = {{"best_threshold", best ? json(best->threshold) : json()},
+                      {"best_f1", best ? json(*best->f1()) : json()},
+                      {"at_threshold", at == roc.curve.end() ? json()
+                                                             : json({{"precision", formatMeasure(at->precision())},
+                                                                     {"recall", formatMeasure(at->recall())}})}};
+      rocs.push_back(std::move(roc));
+    }
+    summary["runs"][runs[r].tag] = {{"mode", runs[r].mode},
+                                    {"cell_size", runs[r].cellSize ? json(*runs[r].cellSize) : json()},
+                                    {"all_scores", runs[r].allScores},
+                                    {"oracle", oracleJson},
+                                    {"place_above_floor", t.placeAboveFloor.toJson()},
+                                    {"surface_recall", surfaces},
+                                    {"roc", rocJson}};
+  }
+  for (const auto& b : baseline) {
+    const CategoryTable t = categoryTable(b.pairs, false);
+    json cats = json::object();
+    for (const auto& [cat, s] : t.categories)
+      cats[cat] = {{"tp", s.pooled.tp},
+                   {"fp", s.pooled.fp},
+                   {"fn", s.pooled.fn},
+                   {"precision", formatMeasure(s.pooled.precision())},
+                   {"recall", formatMeasure(s.pooled.recall())},
+                   {"f1", formatMeasure(s.pooled.f1())}};
+    summary["runs"][b.run]["against_baseline"] = {{"baseline", single->tag},
+                                                  {"categories", cats},
+                                                  {"pooled",
+                                                   {{"precision", formatMeasure(t.overall.pooled.precision())},
+                                                    {"recall", formatMeasure(t.overall.pooled.recall())},
+                                                    {"f1", formatMeasure(t.overall.pooled.f1())}}},
+                                                  {"mean_of_categories",
+                                                   {{"precision", formatMeasure(t.categoryMeanPrecision)},
+                                                    {"recall", formatMeasure(t.categoryMeanRecall)},
+                                                    {"f1", formatMeasure(t.categoryMeanF1)}}}};
+  }
+  const std::vector<std::pair<std::string, std::string>> tables = {{"metrics.csv", metricsCsv(baseline)},
+                                                                   {"fig9.csv", fig9Csv(baseline)},
+                                                                   {"table_1.md", table1Markdown(baseline)},
+                                                                   {"roc.csv", rocCsv(rocs)}};
+  for (const auto& [name, text] : tables) {
+    writeFileAtomic(ctx.dir() / name, text);
+    files.emplace_back(name, ctx.dir() / name);
+  }
+  writeFileAtomic(ctx.dir() / "summary.json", summary.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
+  files.emplace_back("summary", ctx.dir() / "summary.json");
+  ctx.done("evaluation", itemKey, files);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const auto all = tallies[r].byCategory.find("all");
+    std::string line = runs[r].tag + ": ";
+    for (const auto& [cat, tally] : tallies[r].byCategory)
+      if (cat != "all")
+        line += cat + " " + std::to_string(tally.valid) + "/" + std::to_string(tally.judged) + " valid, ";
+    info(line + (all == tallies[r].byCategory.end()
+                     ? std::string("no predictions")
+                     : std::to_string(all->second.valid) + "/" + std::to_string(all->second.judged) + " in all"));
+  }
+}
+
+}  // namespace aff

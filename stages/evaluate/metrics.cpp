@@ -1,0 +1,139 @@
+#include "stages/evaluate/metrics.h"
+
+#include <cmath>
+#include <set>
+#include <tuple>
+
+namespace aff {
+namespace {
+
+std::optional<double> ratio(std::size_t a, std::size_t b) {
+  if (b == 0) return std::nullopt;
+  return double(a) / double(b);
+}
+
+std::optional<double> harmonic(std::optional<double> p, std::optional<double> r) {
+  if (!p || !r) return std::nullopt;
+  return *p + *r > 0 ? 2 * *p * *r / (*p + *r) : 0.0;
+}
+
+std::optional<double> mean(const std::vector<double>& v) {
+  if (v.empty()) return std::nullopt;
+  double s = 0;
+  for (double x : v) s += x;
+  return s / double(v.size());
+}
+
+using PairKey = std::tuple<std::string, std::uint64_t, std::string>;  // scene, test point, pair
+using SlotKey = std::tuple<std::string, std::uint64_t, std::string, int>;
+
+}  // namespace
+
+std::optional<double> Counts::precision() const { return ratio(tp, tp + fp); }
+std::optional<double> Counts::recall() const { return ratio(tp, tp + fn); }
+std::optional<double> Counts::f1() const { return harmonic(precision(), recall()); }
+Counts& Counts::operator+=(const Counts& o) {
+  tp += o.tp, fp += o.fp, fn += o.fn;
+  return *this;
+}
+
+std::vector<PairComparison> compareWithBaseline(const std::vector<Prediction>& agglomerated,
+                                                const std::vector<Prediction>& baseline, double threshold) {
+  std::map<std::string, std::string> category;
+  std::set<PairKey> aPairs, bPairs;
+  std::set<SlotKey> aSlots, bSlots;
+  auto collect = [&](const std::vector<Prediction>& rows, std::set<PairKey>& pairs, std::set<SlotKey>& slots) {
+    for (const auto& p : rows) {
+      category.emplace(p.pair, p.category);
+      if (p.score < threshold) continue;
+      pairs.emplace(p.scene, p.testPoint, p.pair);
+      slots.emplace(p.scene, p.testPoint, p.pair, p.orientation);
+    }
+  };
+  collect(agglomerated, aPairs, aSlots);
+  collect(baseline, bPairs, bSlots);
+  std::map<std::string, PairComparison> out;
+  for (const auto& [pair, cat] : category) out[pair] = {pair, cat, {}, {}};
+  for (const auto& k : aPairs) ++(bPairs.count(k) ? out[std::get<2>(k)].byPair.tp : out[std::get<2>(k)].byPair.fp);
+  for (const auto& k : bPairs)
+    if (!aPairs.count(k)) ++out[std::get<2>(k)].byPair.fn;
+  for (const auto& k : aSlots)
+    ++(bSlots.count(k) ? out[std::get<2>(k)].byOrientation.tp : out[std::get<2>(k)].byOrientation.fp);
+  for (const auto& k : bSlots)
+    if (!aSlots.count(k)) ++out[std::get<2>(k)].byOrientation.fn;
+  std::vector<PairComparison> list;
+  for (auto& [name, c] : out) list.push_back(std::move(c));
+  return list;
+}
+
+Summary summarise(const std::vector<Counts>& members) {
+  Summary s;
+  std::vector<double> p, r, f;
+  for (const auto& c : members) {
+    s.pooled += c;
+    if (auto x = c.precision()) p.push_back(*x);
+    if (auto x = c.recall()) r.push_back(*x);
+    if (auto x = c.f1()) f.push_back(*x);
+  }
+  s.members = members.size();
+  s.meanPrecision = mean(p);
+  s.meanRecall = mean(r);
+  s.meanF1 = mean(f);
+  return s;
+}
+
+CategoryTable categoryTable(const std::vector<PairComparison>& pairs, bool byOrientation) {
+  std::map<std::string, std::vector<Counts>> members;
+  std::vector<Counts> all;
+  for (const auto& p : pairs) {
+    const Counts& c = byOrientation ? p.byOrientation : p.byPair;
+    members[p.category].push_back(c);
+    all.push_back(c);
+  }
+  CategoryTable t;
+  std::vector<double> pr, rc, f1;
+  for (const auto& [cat, counts] : members) {
+    t.categories[cat] = summarise(counts);
+    const Counts& pooled = t.categories[cat].pooled;
+    if (auto x = pooled.precision()) pr.push_back(*x);
+    if (auto x = pooled.recall()) rc.push_back(*x);
+    if (auto x = pooled.f1()) f1.push_back(*x);
+  }
+  t.overall = summarise(all);
+  t.categoryMeanPrecision = mean(pr);
+  t.categoryMeanRecall = mean(rc);
+  t.categoryMeanF1 = mean(f1);
+  return t;
+}
+
+std::optional<double> RocPoint::precision() const { return ratio(validPredicted, predicted); }
+std::optional<double> RocPoint::recall() const { return ratio(validPredicted, valid); }
+std::optional<double> RocPoint::f1() const { return harmonic(precision(), recall()); }
+
+std::vector<RocPoint> rocCurve(const std::vector<double>& scores, const std::vector<bool>& valid, int steps) {
+  std::vector<RocPoint> curve;
+  std::size_t validCount = 0;
+  for (bool v : valid) validCount += v;
+  for (int s = 0; s <= steps; ++s) {
+    RocPoint p;
+    // Thresholds on a decimal grid (0, 0.05, ...), exact enough that 0.7 is the stage's 0.7.
+    p.threshold = std::round(1e6 * double(s) / steps) / 1e6;
+    p.valid = validCount;
+    p.total = scores.size();
+    for (std::size_t i = 0; i < scores.size(); ++i)
+      if (scores[i] >= p.threshold) ++p.predicted, p.validPredicted += valid[i];
+    curve.push_back(p);
+  }
+  return curve;
+}
+
+std::optional<RocPoint> bestByF1(const std::vector<RocPoint>& curve) {
+  std::optional<RocPoint> best;
+  for (const auto& p : curve) {
+    const auto f = p.f1();
+    if (f && (!best || *f > *best->f1())) best = p;
+  }
+  return best;
+}
+
+}  // namespace aff

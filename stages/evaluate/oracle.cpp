@@ -1,0 +1,129 @@
+#include "stages/evaluate/oracle.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+
+#include "pipeline/core/error.h"
+
+namespace aff {
+
+void OracleOptions::declare(OptionTable& o) {
+  o.bind("penetration_depth", &penetrationDepth,
+         "Depth in metres a scene point may lie inside the posed object before it counts as penetrating (scan "
+         "noise).")
+      .atLeast(0)
+      .atMost(0.1);
+  o.bind("penetration_points", &penetrationPoints, "How many scene points deeper than that are still allowed.")
+      .atMost(100000);
+  o.bind("support_gap", &supportGap,
+         "Place, Sit, Fill, Ride: scene points up to this many metres below the object's lowest part support it.")
+      .greaterThan(0)
+      .atMost(0.2);
+  o.bind("support_points", &supportPoints, "How many supporting scene points are needed.").atLeast(1).atMost(1000);
+  o.bind("max_headroom", &maxHeadroom,
+         "Place, Sit: the free space needed above the object, metres: its own height, at most this.")
+      .greaterThan(0)
+      .atMost(3);
+  o.bind("enclosure_points", &enclosurePoints, "How many scene points in that space make the object enclosed.")
+      .atLeast(1)
+      .atMost(1000);
+  o.bind("tap_reach", &tapReach, "Fill: how far above the container's opening the tap may be, metres.")
+      .greaterThan(0)
+      .atMost(3);
+  o.bind("seat_gap", &seatGap, "Ride: how near the seat must come to the rider, metres.").greaterThan(0).atMost(0.2);
+  o.bind("sdf_voxel", &sdfVoxel, "Resolution of the query objects' signed distance fields, metres.")
+      .atLeast(0.0005)
+      .atMost(0.05);
+}
+
+void OracleOptions::check() const { checkBoundOptions(*this, "oracle options"); }
+
+OracleObject::OracleObject(Mesh mesh, const OracleOptions& options) : mesh_(std::move(mesh)), box_(boundsOf(mesh_)) {
+  if (mesh_.faces.empty()) throw Error("the query object's mesh has no faces");
+  // The field must see the penetration depth and the seat gap without saturating.
+  const double reach = std::max(options.penetrationDepth, options.seatGap) + 2 * options.sdfVoxel;
+  sdf_ = std::make_unique<SignedDistanceField>(mesh_, std::min(options.sdfVoxel, box_.size().minCoeff() / 4), reach);
+}
+
+SceneOracle::SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& options)
+    : points_(points), options_(options), index_(points, 0.05) {
+  options_.check();
+}
+
+namespace {
+
+Aabb transformedBox(const Aabb& box, const Eigen::Affine3d& t) {
+  Aabb out;
+  for (int c = 0; c < 8; ++c)
+    out.extend(t * Vec3d(c & 1 ? box.max.x() : box.min.x(), c & 2 ? box.max.y() : box.min.y(),
+                         c & 4 ? box.max.z() : box.min.z()));
+  return out;
+}
+
+// The box's footprint grown (or shrunk, for a negative margin) by `margin` on every side, between
+// heights z0 and z1; a shrunk side keeps at least `minimum` of its width.
+Aabb slab(const Aabb& box, double margin, double z0, double z1, double minimum = 0.01) {
+  Aabb out;
+  for (int a = 0; a < 2; ++a) {
+    const double centre = 0.5 * (box.min[a] + box.max[a]);
+    const double half = std::max(0.5 * (box.max[a] - box.min[a]) + margin, 0.5 * minimum);
+    out.min[a] = centre - half;
+    out.max[a] = centre + half;
+  }
+  out.min.z() = z0;
+  out.max.z() = z1;
+  return out;
+}
+
+bool needsSupport(const std::string& c) { return c == "Place" || c == "Sit" || c == "Fill" || c == "Ride"; }
+
+}  // namespace
+
+Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const std::string& category) const {
+  const Eigen::Affine3d toScene(pose);
+  const Eigen::Affine3d toObject = toScene.inverse();
+  const Aabb world = transformedBox(object.box(), toScene);
+  const double height = world.max.z() - world.min.z();
+  Verdict v;
+  // Penetration, and (for Hang and Ride) what passes near the object without touching it.
+  const double upper = object.box().max.z() - 0.35 * (object.box().max.z() - object.box().min.z());
+  const double seatFrom = object.box().min.z() + 0.25 * (object.box().max.z() - object.box().min.z());
+  index_.forEachInBox(world, [&](std::uint32_t i) {
+    const Vec3d q = toObject * points_[i].cast<double>();
+    const double d = object.sdf().distance(q);
+    if (d < -options_.penetrationDepth) ++v.inside;
+    if (d < 0) v.deepest = std::max(v.deepest, -d);
+    if (d > 0 && q.z() >= upper) ++v.bar;
+    if (d >= 0 && d <= options_.seatGap && q.z() >= seatFrom) ++v.seat;
+  });
+  auto count = [&](const Aabb& box) {
+    std::size_t n = 0;
+    index_.forEachInBox(box, [&](std::uint32_t) { ++n; });
+    return n;
+  };
+  if (v.inside > options_.penetrationPoints) return v.reason = reason::kPenetration, v;
+  if (needsSupport(category)) {
+    v.support =
+        count(slab(world, 0.01, world.min.z() - options_.supportGap, world.min.z() + 0.5 * options_.supportGap));
+    if (v.support < options_.supportPoints) return v.reason = reason::kNoSupport, v;
+  }
+  if (category == "Place" || category == "Sit") {
+    const double headroom = std::min(height, options_.maxHeadroom);
+    v.above = count(slab(world, -0.01, world.max.z() + 0.01, world.max.z() + 0.01 + headroom));
+    if (v.above >= options_.enclosurePoints) return v.reason = reason::kEnclosed, v;
+  } else if (category == "Fill") {
+    // The opening: the middle half of the footprint, looking up.
+    const Vec3d size = world.max - world.min;
+    v.above = count(
+        slab(world, -0.25 * std::min(size.x(), size.y()), world.max.z() + 0.01, world.max.z() + options_.tapReach));
+    if (v.above == 0) return v.reason = reason::kNoTap, v;
+  } else if (category == "Hang") {
+    if (v.bar == 0) return v.reason = reason::kNoBar, v;
+  } else if (category == "Ride") {
+    if (v.seat < options_.supportPoints) return v.reason = reason::kNoSeat, v;
+  }
+  return v;
+}
+
+}  // namespace aff

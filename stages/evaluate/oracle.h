@@ -1,0 +1,90 @@
+// The geometric oracle: a judge of physical plausibility in place of the paper's crowd study. It
+// places the query object's closed mesh at a predicted pose among the scene's points and checks, in
+// this order, that the object does not penetrate the scene (its signed distance field), that what
+// the category needs is there (Place and Sit: support under the object's lowest part and free space
+// above it; Fill: something above the opening, the tap; Hang: a part of the scene through the
+// object's upper part that it does not touch, the bar; Ride: support under it and a seat touching
+// it), and gives the first reason it fails as a short code.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pipeline/core/prediction.h"
+#include "pipeline/core/types.h"
+#include "pipeline/engine/options.h"
+#include "pipeline/spatial/point_box_index.h"
+#include "pipeline/spatial/signed_distance.h"
+
+namespace aff {
+
+/// The oracle's tolerances. The initialisers are evaluate.affordances' defaults.
+struct OracleOptions {
+  double penetrationDepth = 0.01;     // metres a scene point may lie inside the object (scan noise)
+  std::size_t penetrationPoints = 5;  // how many deeper points are still allowed (stray noise)
+  double supportGap = 0.03;           // metres below the object's lowest part that count as support
+  std::size_t supportPoints = 3;      // scene points there needed for support
+  double maxHeadroom = 0.5;           // free space needed above: the object's height, at most this, metres
+  std::size_t enclosurePoints = 3;    // scene points in that space that make the object enclosed
+  double tapReach = 0.5;              // Fill: how far above the opening the tap may be, metres
+  double seatGap = 0.03;              // Ride: how near the seat must come to the object, metres
+  double sdfVoxel = 0.004;            // resolution of the objects' distance fields, metres
+
+  void declare(OptionTable& table);
+  void check() const;
+};
+
+/// The reasons a prediction fails, as written in the oracle tables.
+namespace reason {
+inline const char* const kValid = "valid";
+inline const char* const kPenetration = "penetration";
+inline const char* const kNoSupport = "no_support";
+inline const char* const kEnclosed = "enclosed";
+inline const char* const kNoTap = "no_tap";
+inline const char* const kNoBar = "no_bar";
+inline const char* const kNoSeat = "no_seat";
+}  // namespace reason
+
+/// A query object as the oracle uses it: its mesh in the object frame and its distance field.
+class OracleObject {
+ public:
+  OracleObject(Mesh mesh, const OracleOptions& options);
+  const Mesh& mesh() const { return mesh_; }
+  const Aabb& box() const { return box_; }  // in the object frame
+  const SignedDistanceField& sdf() const { return *sdf_; }
+
+ private:
+  Mesh mesh_;
+  Aabb box_;
+  std::unique_ptr<SignedDistanceField> sdf_;
+};
+
+/// What the oracle measured for one prediction.
+struct Verdict {
+  const char* reason = reason::kValid;  // the first check that fails, or "valid"
+  bool valid() const { return std::string(reason) == reason::kValid; }
+  std::size_t inside = 0;   // scene points deeper inside the object than penetrationDepth
+  double deepest = 0;       // the deepest scene point's depth inside the object, metres (0: none inside)
+  std::size_t support = 0;  // scene points under the lowest part (Place, Sit, Ride)
+  std::size_t above = 0;    // scene points in the space above (Place, Sit) or over the opening (Fill)
+  std::size_t bar = 0;      // Hang: scene points through the upper part without touching it
+  std::size_t seat = 0;     // Ride: scene points touching the object above its lowest part
+};
+
+/// Judges predictions in one scene.
+class SceneOracle {
+ public:
+  /// `points` are the scene's points in the aligned frame (kept by reference).
+  SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& options);
+  /// The verdict for `object` (the prediction's query) at `pose` (object frame -> scene), for a
+  /// prediction of `category` (Place, Fill, Hang, Sit, Ride; any other is judged on penetration only).
+  Verdict judge(const OracleObject& object, const Mat4d& pose, const std::string& category) const;
+
+ private:
+  const std::vector<Vec3f>& points_;
+  OracleOptions options_;
+  PointBoxIndex index_;
+};
+
+}  // namespace aff

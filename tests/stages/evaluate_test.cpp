@@ -1,0 +1,196 @@
+// The evaluation on hand-built cases with known answers: the oracle's verdicts for an object standing
+// on a table, floating above it, sunk into it, under a shelf board, a container under a tap or not,
+// a ring hung on a bar or not; the baseline comparison on hand-made prediction tables with known
+// precision and recall; and the ROC of scores that sort the verdicts perfectly.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "stages/assets/csg.h"
+#include "stages/evaluate/metrics.h"
+#include "stages/evaluate/oracle.h"
+#include "tests/csg_util.h"
+
+namespace aff {
+namespace {
+
+// A table top 1 x 1 m at z = 0.75 (1 cm grid), and whatever `extra` adds.
+std::vector<Vec3f> tableTop(const std::vector<Vec3f>& extra = {}) {
+  std::vector<Vec3f> points;
+  for (int i = 0; i <= 100; ++i)
+    for (int j = 0; j <= 100; ++j) points.emplace_back(0.01f * i, 0.01f * j, 0.75f);
+  points.insert(points.end(), extra.begin(), extra.end());
+  return points;
+}
+
+// A horizontal board of points at height z over [x0, x1] x [y0, y1].
+std::vector<Vec3f> board(float x0, float x1, float y0, float y1, float z) {
+  std::vector<Vec3f> points;
+  for (float x = x0; x <= x1; x += 0.01f)
+    for (float y = y0; y <= y1; y += 0.01f) points.emplace_back(x, y, z);
+  return points;
+}
+
+// A 10 cm cube in the object frame (bottom at z = 0, centred on x = y = 0).
+const OracleObject& cube() {
+  static const OracleObject object(
+      meshCsg(test::csgFromYaml("{box: {size: [0.1, 0.1, 0.1], center: [0, 0, 0.05]}}"), 0.004), OracleOptions{});
+  return object;
+}
+
+Mat4d at(double x, double y, double z) {
+  Mat4d m = Mat4d::Identity();
+  m(0, 3) = x, m(1, 3) = y, m(2, 3) = z;
+  return m;
+}
+
+TEST(Oracle, PlaceOnATableAboveItSunkAndUnderAShelf) {
+  const std::vector<Vec3f> table = tableTop();
+  const SceneOracle oracle(table, OracleOptions{});
+  const Verdict standing = oracle.judge(cube(), at(0.5, 0.5, 0.751), "Place");
+  EXPECT_TRUE(standing.valid()) << standing.reason;
+  EXPECT_GT(standing.support, 50u);
+  EXPECT_EQ(standing.inside, 0u);
+  const Verdict floating = oracle.judge(cube(), at(0.5, 0.5, 0.85), "Place");
+  EXPECT_STREQ(floating.reason, reason::kNoSupport);
+  EXPECT_EQ(floating.support, 0u);
+  const Verdict sunk = oracle.judge(cube(), at(0.5, 0.5, 0.72), "Place");
+  EXPECT_STREQ(sunk.reason, reason::kPenetration);
+  EXPECT_GT(sunk.inside, 50u);
+  EXPECT_NEAR(sunk.deepest, 0.03, 0.005);
+  // A shelf board 2 cm above the cube's top: no room to put it there.
+  const std::vector<Vec3f> shelf = tableTop(board(0.3f, 0.7f, 0.3f, 0.7f, 0.871f));
+  const SceneOracle underShelf(shelf, OracleOptions{});
+  const Verdict enclosed = underShelf.judge(cube(), at(0.5, 0.5, 0.751), "Place");
+  EXPECT_STREQ(enclosed.reason, reason::kEnclosed);
+  EXPECT_GE(enclosed.above, 64u);  // the footprint less a centimetre each side, on a 1 cm grid
+  // The same board 40 cm up leaves the cube's own height free.
+  const std::vector<Vec3f> high = tableTop(board(0.3f, 0.7f, 0.3f, 0.7f, 1.25f));
+  EXPECT_TRUE(SceneOracle(high, OracleOptions{}).judge(cube(), at(0.5, 0.5, 0.751), "Place").valid());
+  // A turned pose is judged in the object's own frame: turned 45 degrees about Z it still stands.
+  Mat4d turned = at(0.5, 0.5, 0.751);
+  turned.topLeftCorner<3, 3>() = Eigen::AngleAxisd(M_PI / 4, Vec3d::UnitZ()).toRotationMatrix();
+  EXPECT_TRUE(oracle.judge(cube(), turned, "Place").valid());
+}
+
+TEST(Oracle, FillNeedsATapAboveTheOpening) {
+  // A tap: a short column of points 25 cm above the table, over the container's middle.
+  std::vector<Vec3f> tap;
+  for (int k = 0; k < 5; ++k) tap.emplace_back(0.5f, 0.5f, 1.0f + 0.01f * k);
+  const std::vector<Vec3f> withTap = tableTop(tap), without = tableTop();
+  EXPECT_TRUE(SceneOracle(withTap, OracleOptions{}).judge(cube(), at(0.5, 0.5, 0.751), "Fill").valid());
+  const Verdict dry = SceneOracle(without, OracleOptions{}).judge(cube(), at(0.5, 0.5, 0.751), "Fill");
+  EXPECT_STREQ(dry.reason, reason::kNoTap);
+  // The tap must be over the opening, not beside the container.
+  std::vector<Vec3f> beside;
+  for (int k = 0; k < 5; ++k) beside.emplace_back(0.8f, 0.5f, 1.0f + 0.01f * k);
+  const std::vector<Vec3f> besideTap = tableTop(beside);
+  EXPECT_STREQ(SceneOracle(besideTap, OracleOptions{}).judge(cube(), at(0.5, 0.5, 0.751), "Fill").reason,
+               reason::kNoTap);
+}
+
+TEST(Oracle, HangNeedsABarThroughTheUpperPart) {
+  // A ring standing upright (its hole along Y): the tube 1.5 cm thick around a 5 cm circle, spanning
+  // z 1.37 .. 1.50 when posed; the hole's top at 1.47. A bar along Y rests 5 mm under it.
+  static const OracleObject ring(
+      meshCsg(test::csgFromYaml("{torus: {major: 0.05, minor: 0.015, center: [0, 0, 0.065], rotate: [90, 0, 0]}}"),
+              0.002),
+      OracleOptions{});
+  const Mat4d pose = at(0.5, 0.5, 1.37);
+  auto bar = [](float z) {
+    std::vector<Vec3f> points;
+    for (int k = -40; k <= 40; ++k) points.emplace_back(0.5f, 0.5f + 0.001f * k, z);
+    return points;
+  };
+  const std::vector<Vec3f> resting = bar(1.465f);
+  const Verdict hung = SceneOracle(resting, OracleOptions{}).judge(ring, pose, "Hang");
+  EXPECT_TRUE(hung.valid()) << hung.reason << " inside " << hung.inside;
+  EXPECT_GT(hung.bar, 0u);
+  const std::vector<Vec3f> nothing = {Vec3f(3, 3, 0)};
+  EXPECT_STREQ(SceneOracle(nothing, OracleOptions{}).judge(ring, pose, "Hang").reason, reason::kNoBar);
+  // A bar through the ring's material (the tube's centre line at the top) is a penetration.
+  const std::vector<Vec3f> through = bar(1.485f);
+  EXPECT_STREQ(SceneOracle(through, OracleOptions{}).judge(ring, pose, "Hang").reason, reason::kPenetration);
+}
+
+TEST(Oracle, OptionsOutsideTheirRangesAreRefusedByName) {
+  OracleOptions o;
+  o.supportGap = -1;
+  try {
+    o.check();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "oracle options: support_gap: -1 is out of range (allowed: a number > 0 and <= 0.2)");
+  }
+}
+
+Prediction row(const std::string& scene, std::uint64_t t, const std::string& pair, int o, double score) {
+  Prediction p;
+  p.scene = scene;
+  p.testPoint = t;
+  p.pair = pair;
+  p.category = pair.substr(0, pair.find('-'));
+  p.orientation = o;
+  p.score = score;
+  return p;
+}
+
+TEST(Metrics, AgainstTheBaselineOnHandMadeTables) {
+  // Baseline: Place-mug at test points 1, 2, 3 (orientation 0), Hang-cap at 5.
+  const std::vector<Prediction> single = {row("s", 1, "Place-mug", 0, 0.9), row("s", 2, "Place-mug", 0, 0.8),
+                                          row("s", 3, "Place-mug", 0, 0.75), row("s", 5, "Hang-cap", 2, 0.9),
+                                          row("s", 9, "Place-mug", 0, 0.5)};  // below the threshold
+  // Agglomerated: Place-mug at 1 (same orientation), 2 (another orientation), 4 (not in the baseline);
+  // nothing for Hang-cap; and a score below the threshold that does not count.
+  const std::vector<Prediction> agglomerated = {row("s", 1, "Place-mug", 0, 0.95), row("s", 2, "Place-mug", 3, 0.8),
+                                                row("s", 4, "Place-mug", 1, 0.71), row("s", 3, "Place-mug", 0, 0.69)};
+  const std::vector<PairComparison> c = compareWithBaseline(agglomerated, single, 0.7);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].pair, "Hang-cap");
+  EXPECT_EQ(c[0].byPair.tp, 0u);
+  EXPECT_EQ(c[0].byPair.fn, 1u);
+  EXPECT_FALSE(c[0].byPair.precision().has_value());  // no predictions
+  EXPECT_EQ(*c[0].byPair.recall(), 0.0);
+  EXPECT_EQ(c[1].pair, "Place-mug");
+  EXPECT_EQ(c[1].byPair.tp, 2u);  // test points 1 and 2
+  EXPECT_EQ(c[1].byPair.fp, 1u);  // 4
+  EXPECT_EQ(c[1].byPair.fn, 1u);  // 3
+  EXPECT_DOUBLE_EQ(*c[1].byPair.precision(), 2.0 / 3);
+  EXPECT_DOUBLE_EQ(*c[1].byPair.recall(), 2.0 / 3);
+  EXPECT_EQ(c[1].byOrientation.tp, 1u);  // only test point 1 has the same orientation
+  EXPECT_EQ(c[1].byOrientation.fp, 2u);
+  EXPECT_EQ(c[1].byOrientation.fn, 2u);
+  const CategoryTable t = categoryTable(c, false);
+  EXPECT_EQ(t.overall.pooled.tp, 2u);
+  EXPECT_EQ(t.overall.pooled.fn, 2u);
+  EXPECT_DOUBLE_EQ(*t.overall.pooled.recall(), 0.5);
+  // The paper's average: the mean of the categories' measures (Hang's recall 0, Place's 2/3).
+  EXPECT_DOUBLE_EQ(*t.categoryMeanRecall, 1.0 / 3);
+  EXPECT_DOUBLE_EQ(*t.categoryMeanPrecision, 2.0 / 3);  // Hang has no precision
+}
+
+TEST(Metrics, RocOfScoresThatSortTheVerdictsPerfectly) {
+  // Valid predictions all score 0.8 or more, invalid ones 0.6 or less.
+  const std::vector<double> scores = {0.95, 0.9, 0.8, 0.6, 0.4, 0.1};
+  const std::vector<bool> valid = {true, true, true, false, false, false};
+  const auto curve = rocCurve(scores, valid, 20);
+  ASSERT_EQ(curve.size(), 21u);
+  EXPECT_EQ(curve.front().threshold, 0.0);
+  EXPECT_EQ(curve.back().threshold, 1.0);
+  EXPECT_DOUBLE_EQ(*curve[0].precision(), 0.5);  // everything predicted
+  EXPECT_DOUBLE_EQ(*curve[0].recall(), 1.0);
+  for (const auto& p : curve)
+    if (p.threshold > 0.6 && p.threshold <= 0.8) {
+      EXPECT_DOUBLE_EQ(*p.precision(), 1.0) << p.threshold;
+      EXPECT_DOUBLE_EQ(*p.recall(), 1.0) << p.threshold;
+    }
+  const auto best = bestByF1(curve);
+  ASSERT_TRUE(best.has_value());
+  EXPECT_DOUBLE_EQ(*best->f1(), 1.0);
+  EXPECT_NEAR(best->threshold, 0.65, 1e-9);            // the lowest threshold that separates them
+  EXPECT_FALSE(curve.back().precision().has_value());  // nothing scores 1
+}
+
+}  // namespace
+}  // namespace aff
