@@ -92,6 +92,11 @@ void PredictStage::declareOptions(OptionTable& o) {
         "Write every (test point, pair, orientation) score to the CSV, not only those at or above the threshold "
         "(for ROC curves; large, and about 3x slower: without it, a pair and orientation is abandoned at a test "
         "point as soon as it cannot reach the threshold, and centroids no live one needs are not searched).");
+  o.add("write_scores_from", &writeFrom_, 1.0,
+        "Also write the scores at or above this that miss the threshold (for ROC curves over the range, at a "
+        "fraction of write_all_scores' size and time); 1: only the matches.")
+      .atLeast(0)
+      .atMost(1);
   o.add("scenes", &scenes_, {}, "Scene names or shell globs; empty: every scene of the input.").selectsItems();
 }
 
@@ -241,7 +246,7 @@ std::vector<double> PredictStage::scoreScene(const Model& model, const TestVecto
   scores.assign(tests.size() * model.slots, 0.f);
   // Only the scores at or above the threshold are written, unless all are asked for: the others
   // may be abandoned as soon as they cannot reach it.
-  const float abandonBelow = writeAllScores_ ? 0.f : float(threshold_);
+  const float abandonBelow = writeAllScores_ ? 0.f : float(std::min(threshold_, writeFrom_));
   const std::vector<std::uint32_t> order = spatialOrder(points, tests);
   tbb::enumerable_thread_specific<ScoreScratch> scratch;
   std::vector<double> secondsPerModel;
@@ -286,7 +291,7 @@ PredictStage::SceneCounts PredictStage::writeSceneOutputs(StageContext& ctx, con
           ++perPair[pair.name];
           if (s > best) best = s, bestCategory = pair.category;
         }
-        if (!match && !writeAllScores_) continue;
+        if (!match && !writeAllScores_ && !(s >= float(writeFrom_))) continue;
         row.testPoint = i;
         row.pointIndex = tests[i];
         row.position = t.cast<double>();

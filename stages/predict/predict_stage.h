@@ -54,6 +54,7 @@ class PredictStage : public Stage {
   ScoreOptions score_;   // kernel, paper_min_sigma, search_radius_scale
   std::string backend_;  // delaunay | embree | brute_force | kdtree
   bool writeAllScores_ = false;
+  double writeFrom_ = 1.0;  // also write scores at or above this below the threshold
   std::vector<std::string> scenes_;  // names or globs
 };
 

@@ -21,8 +21,10 @@ void kernelOf(const ScoreOptions& o, float w, float& a, float& b) {
     a = w;
     b = float(1.0 / (2.0 * sigma * sigma));
   } else {
+    // The printed Eq. 3: each term the Gaussian density of width w_k, 1 / sqrt(2 pi w_k^2), with no
+    // other weight (so the smallest weights, the narrowest windows, count the most).
     const double sigma = std::max(double(w), o.paperMinSigma);
-    a = float(w / (std::sqrt(2.0 * M_PI) * sigma));
+    a = float(1.0 / (std::sqrt(2.0 * M_PI) * sigma));
     b = float(1.0 / (2.0 * sigma * sigma));
   }
 }

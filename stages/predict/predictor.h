@@ -5,8 +5,15 @@
 // (pair, orientation) slot sums its keypoints' kernel values:
 //   D_k = |v - p_k| / |p_k|,  s = sum_k a_k exp(-b_k D_k^2) / sum_k a_k.
 // The authors' kernel: a_k = w_k, b_k = 1 / (2 sigma_k^2), sigma_k = 0.4 (1 + w_k).
-// The paper's printed Eq. 3: sigma_k = max(w_k, min_sigma), a_k = w_k / (sqrt(2 pi) sigma_k), so each
-// term is the Gaussian density and the score is that sum over its largest possible value.
+// The paper's printed Eq. 3, s = 1/N sum_k 1/sqrt(2 pi w_k^2) exp(-D_k^2 / (2 w_k^2)): sigma_k =
+// max(w_k, min_sigma) and a_k = 1 / (sqrt(2 pi) sigma_k), each term the Gaussian density of width
+// sigma_k (narrow windows, the small weights, count the most), the score that sum over its largest
+// possible value, so in [0, 1]. (Until December 2026 a_k was w_k / (sqrt(2 pi) sigma_k): a plain mean.)
+//
+// Exactness: the nearest scene point is found by comparing squared distances in float, evaluated as
+// dx*dx + dy*dy + dz*dz (squaredDistance in types.h); points closer than float resolution tie, and a
+// tie goes to the lowest index. Every backend and the brute-force reference keep this rule, so
+// "exact" means the same index as a float brute force.
 //
 // With a threshold, slots are abandoned as soon as they cannot reach it: every term is at most a_k,
 // so once a slot's deficit sum_k (a_k - term_k) over the keypoints seen exceeds (1 - threshold) of

@@ -78,7 +78,7 @@ inline std::vector<double> referenceScores(const AgglomeratedDescriptor& d, cons
         a = w;
       } else {
         sigma = std::max(w, minSigma);
-        a = w / (std::sqrt(2 * M_PI) * sigma);
+        a = 1 / (std::sqrt(2 * M_PI) * sigma);
       }
       num[offset[k.pair] + k.orientation] += a * std::exp(-D * D / (2 * sigma * sigma));
       den[offset[k.pair] + k.orientation] += a;
