@@ -44,4 +44,4 @@ stages:
       mode: single
   - tag: evaluate
     type: evaluate.affordances    # oracle verdicts, ground-truth surfaces, agglomerated against the baseline
-    inputs: [read, predict, predict_single, objects]
+    inputs: [read, predict, predict_single, objects, pairs]

@@ -51,4 +51,4 @@ stages:
     options: {mode: single, write_scores_from: 0.3}
   - tag: evaluate
     type: evaluate.affordances
-    inputs: [read, predict_05, predict_075, predict_1, single, objects]
+    inputs: [read, predict_05, predict_075, predict_1, single, objects, pairs]

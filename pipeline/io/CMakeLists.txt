@@ -5,6 +5,7 @@ add_library(aff_io
   descriptor_io.cpp
   groundtruth_json.cpp
   obj.cpp
+  pair_pose_json.cpp
   ply.cpp
   prediction_summary_json.cpp
   predictions_csv.cpp

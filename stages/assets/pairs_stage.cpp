@@ -4,12 +4,12 @@
 
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/names.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/pair_pose_json.h"
 #include "pipeline/io/ply.h"
 #include "stages/assets/contact.h"
 #include "stages/assets/pair_spec.h"
@@ -121,22 +121,19 @@ std::map<std::string, std::shared_ptr<SignedDistanceField>> buildSceneFields(
 std::vector<std::pair<std::string, fs::path>> writePairOutputs(const fs::path& dir, const PairWork& w,
                                                                const Mesh& scene, const TrainingPose& posed) {
   const PairSpec& spec = w.spec;
-  std::vector<double> rowMajor;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) rowMajor.push_back(posed.pose(r, c));
-  nlohmann::json summary = {{"pair", spec.pair},
-                            {"category", spec.category},
-                            {"query", spec.query},
-                            {"scene", spec.scene},
-                            {"pose", rowMajor},
-                            {"pose_frame", "query object frame -> scene object frame, row-major 4x4"},
-                            {"clearance", posed.clearance},
-                            {"penetration", posed.penetration},
-                            {"tolerance", spec.tolerance},
-                            {"source_file", w.file.generic_string()}};
-  if (spec.reference) summary["reference"] = {spec.reference->x(), spec.reference->y(), spec.reference->z()};
+  PairPose record;
+  record.pair = spec.pair;
+  record.category = spec.category;
+  record.query = spec.query;
+  record.scene = spec.scene;
+  record.pose = posed.pose;
+  record.clearance = posed.clearance;
+  record.penetration = posed.penetration;
+  record.tolerance = spec.tolerance;
+  record.sourceFile = w.file.generic_string();
+  record.reference = spec.reference;
   const fs::path jsonPath = dir / (w.name + ".json"), plyPath = dir / (w.name + ".ply");
-  writeFileAtomic(jsonPath, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  writePairPose(jsonPath, record);
   Mesh both = scene;
   const auto base = std::uint32_t(both.positions.size());
   const Mesh& query = posed.posedQuery;

@@ -16,6 +16,7 @@
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/groundtruth_json.h"
+#include "pipeline/io/pair_pose_json.h"
 #include "pipeline/io/ply.h"
 #include "pipeline/io/prediction_summary_json.h"
 #include "pipeline/io/predictions_csv.h"
@@ -32,6 +33,7 @@ namespace {
 const char* kSceneStage = "readers.scannet";
 const char* kPredictStage = "predict.affordances";
 const char* kObjectStage = "assets.objects";
+const char* kPairStage = "assets.pairs";
 const std::vector<std::string> kCategories = {"Fill", "Hang", "Place", "Ride", "Sit"};
 
 // The query object of a pair: pair files are named <category>-<query> (assets.pairs checks it).
@@ -134,7 +136,7 @@ void EvaluateStage::declareOptions(OptionTable& o) {
 }
 
 void EvaluateStage::checkOptions(StageCheck& check) {
-  int scenes = 0, predictions = 0, objects = 0;
+  int scenes = 0, predictions = 0, objects = 0, pairs = 0;
   for (const auto& t : check.inputTypes()) {
     if (t == kSceneStage)
       ++scenes;
@@ -142,9 +144,11 @@ void EvaluateStage::checkOptions(StageCheck& check) {
       ++predictions;
     else if (t == kObjectStage)
       ++objects;
+    else if (t == kPairStage)
+      ++pairs;
     else
       check.inputError("a " + t + " stage is not an input of evaluate.affordances (allowed: " + kSceneStage + ", " +
-                       kPredictStage + ", " + kObjectStage + ")");
+                       kPredictStage + ", " + kObjectStage + ", " + kPairStage + ")");
   }
   if (scenes != 1)
     check.inputError(std::string("needs exactly one ") + kSceneStage + " input (got " + std::to_string(scenes) + ")");
@@ -152,6 +156,9 @@ void EvaluateStage::checkOptions(StageCheck& check) {
     check.inputError(std::string("needs exactly one ") + kObjectStage + " input, the query objects' meshes (got " +
                      std::to_string(objects) + ")");
   if (predictions < 1) check.inputError(std::string("needs at least one ") + kPredictStage + " input (got 0)");
+  if (pairs > 1)
+    check.inputError(std::string("takes at most one ") + kPairStage + " input, the training poses (got " +
+                     std::to_string(pairs) + ")");
 }
 
 std::vector<EvaluateStage::Run> EvaluateStage::loadRuns(StageContext& ctx, Hasher& key) const {
@@ -188,9 +195,11 @@ void EvaluateStage::process(StageContext& ctx) {
   std::vector<Run> runs = loadRuns(ctx, key);
   const StageResult* sceneStage = nullptr;
   const StageResult* objectStage = nullptr;
+  const StageResult* pairStage = nullptr;
   for (const auto& in : ctx.inputs()) {
     if (in.type == kSceneStage) sceneStage = &in;
     if (in.type == kObjectStage) objectStage = &in;
+    if (in.type == kPairStage) pairStage = &in;
   }
   struct SceneFiles {
     std::string name;
@@ -208,18 +217,33 @@ void EvaluateStage::process(StageContext& ctx) {
     }
     scenes.push_back(std::move(s));
   }
-  // The query objects the predictions need, each with its distance field, built side by side.
+  // The query objects the predictions need, each with its distance field, built side by side; with
+  // the training poses, each pair's near field too.
   std::map<std::string, std::unique_ptr<OracleObject>> objects;
+  std::map<std::string, PairPose> poses;
   for (const auto& run : runs)
     for (const auto& [scene, rows] : run.scenes)
-      for (const auto& p : rows) objects.emplace(queryOf(p), nullptr);
-  std::vector<std::string> names;
-  for (const auto& [name, o] : objects) {
+      for (const auto& p : rows) {
+        objects.emplace(queryOf(p), nullptr);
+        if (pairStage) poses.emplace(p.pair, PairPose{});
+      }
+  auto meshFile = [&](const std::string& name) -> const FileRecord& {
     const ItemRecord* item = objectStage->item(name);
     if (!item || !item->ok() || !item->file("mesh"))
       throw Error("object '" + name + "' is not in the output of stage '" + objectStage->tag + "'");
-    key.text(name).text(item->file("mesh")->hash);
+    return *item->file("mesh");
+  };
+  std::vector<std::string> names;
+  for (const auto& [name, o] : objects) {
+    key.text(name).text(meshFile(name).hash);
     names.push_back(name);
+  }
+  for (auto& [pair, pose] : poses) {
+    const ItemRecord* item = pairStage->item(pair);
+    if (!item || !item->ok() || !item->file("pose"))
+      throw Error("pair '" + pair + "' has no training pose in the output of stage '" + pairStage->tag + "'");
+    pose = readPairPose(ctx.resolve(*item->file("pose")));
+    key.text(pair).text(item->file("pose")->hash).text(meshFile(pose.scene).hash);
   }
   const std::string itemKey = key.hex();
   if (ctx.reuse("evaluation", itemKey)) return;
@@ -229,6 +253,16 @@ void EvaluateStage::process(StageContext& ctx) {
         std::make_unique<OracleObject>(readPly(ctx.resolve(*objectStage->item(names[i])->file("mesh"))), oracle_);
   });
   for (std::size_t i = 0; i < names.size(); ++i) objects[names[i]] = std::move(built[i]);
+  std::vector<std::string> pairNames;
+  for (const auto& [pair, pose] : poses) pairNames.push_back(pair);
+  std::vector<NearField> fields(pairNames.size());
+  tbb::parallel_for(std::size_t(0), pairNames.size(), [&](std::size_t i) {
+    const PairPose& pose = poses.at(pairNames[i]);
+    fields[i] =
+        nearFieldOf(objects.at(pose.query)->mesh(), pose.pose, readPly(ctx.resolve(meshFile(pose.scene))), oracle_);
+  });
+  std::map<std::string, const NearField*> nearFields;
+  for (std::size_t i = 0; i < pairNames.size(); ++i) nearFields[pairNames[i]] = &fields[i];
 
   // Per run: the verdicts' tallies by category, Place above the floor, the afforded places that
   // received a valid prediction, and the ROC's (score, valid) pairs by category.
@@ -257,7 +291,9 @@ void EvaluateStage::process(StageContext& ctx) {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows.size(), 16),
                         [&](const tbb::blocked_range<std::size_t>& range) {
                           for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                            verdicts[i] = oracle.judge(*objects.at(queryOf(rows[i])), rows[i].pose, rows[i].category);
+                            const auto field = nearFields.find(rows[i].pair);
+                            verdicts[i] = oracle.judge(*objects.at(queryOf(rows[i])), rows[i].pose, rows[i].category,
+                                                       field == nearFields.end() ? nullptr : field->second);
                             const auto places = afforded.find(rows[i].category);
                             if (places == afforded.end()) continue;
                             for (std::size_t k = 0; k < places->second.size(); ++k)
@@ -265,8 +301,8 @@ void EvaluateStage::process(StageContext& ctx) {
                           }
                         });
       std::string csv =
-          "scene,test_point,pair,category,orientation,score,valid,reason,inside,deepest,support,above,bar,seat,"
-          "lands_on\n";
+          "scene,test_point,pair,category,orientation,score,valid,reason,inside,deepest,near_field,support,above,bar,"
+          "seat,lands_on\n";
       RunTally& t = tallies[r];
       std::map<std::string, std::vector<bool>> reached;
       for (const auto& [cat, places] : afforded) reached[cat].assign(places.size(), false);
@@ -277,8 +313,8 @@ void EvaluateStage::process(StageContext& ctx) {
         char line[160];
         std::snprintf(line, sizeof line, ",%llu,", (unsigned long long)p.testPoint);
         csv += p.scene + line + p.pair + "," + p.category + "," + std::to_string(p.orientation) + ",";
-        std::snprintf(line, sizeof line, "%.6f,%d,%s,%zu,%.4f,%zu,%zu,%zu,%zu,", p.score, int(v.valid()), v.reason,
-                      v.inside, v.deepest, v.support, v.above, v.bar, v.seat);
+        std::snprintf(line, sizeof line, "%.6f,%d,%s,%zu,%.4f,%.3f,%zu,%zu,%zu,%zu,", p.score, int(v.valid()), v.reason,
+                      v.inside, v.deepest, v.nearField, v.support, v.above, v.bar, v.seat);
         csv += line + lands + "\n";
         if (runs[r].allScores) {
           for (const std::string& c : {p.category, std::string("all")}) {

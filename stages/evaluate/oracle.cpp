@@ -5,6 +5,7 @@
 #include <array>
 
 #include "pipeline/core/error.h"
+#include "pipeline/spatial/surface_sampling.h"
 
 namespace aff {
 
@@ -32,6 +33,20 @@ void OracleOptions::declare(OptionTable& o) {
       .greaterThan(0)
       .atMost(3);
   o.bind("seat_gap", &seatGap, "Ride: how near the seat must come to the rider, metres.").greaterThan(0).atMost(0.2);
+  o.bind("contact_distance", &contactDistance,
+         "Near field: the query's surface within this many metres of the training scene object at the training pose "
+         "is its contact with it.")
+      .greaterThan(0)
+      .atMost(0.2);
+  o.bind("near_field_tolerance", &nearFieldTolerance,
+         "Near field: a contact point is matched where the test scene is within its training distance plus this, "
+         "metres.")
+      .greaterThan(0)
+      .atMost(0.2);
+  o.bind("min_near_field", &minNearField,
+         "Near field: the share of the contact that must be matched (with an assets.pairs input), else no_contact.")
+      .atLeast(0)
+      .atMost(1);
   o.bind("sdf_voxel", &sdfVoxel, "Resolution of the query objects' signed distance fields, metres.")
       .atLeast(0.0005)
       .atMost(0.05);
@@ -46,8 +61,22 @@ OracleObject::OracleObject(Mesh mesh, const OracleOptions& options) : mesh_(std:
   sdf_ = std::make_unique<SignedDistanceField>(mesh_, std::min(options.sdfVoxel, box_.size().minCoeff() / 4), reach);
 }
 
+NearField nearFieldOf(const Mesh& query, const Mat4d& pose, const Mesh& scene, const OracleOptions& options,
+                      std::size_t samples) {
+  const SignedDistanceField field(scene, options.sdfVoxel, options.contactDistance + 2 * options.sdfVoxel);
+  const Eigen::Affine3d toScene(pose);
+  NearField out;
+  for (const Vec3f& p : sampleSurface(query, samples, 0x6e656172ull).positions) {
+    const double d = std::abs(field.distance(toScene * p.cast<double>()));
+    if (d > options.contactDistance) continue;
+    out.points.push_back(p);
+    out.distances.push_back(float(d));
+  }
+  return out;
+}
+
 SceneOracle::SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& options)
-    : points_(points), options_(options), index_(points, 0.05) {
+    : points_(points), options_(options), index_(points, 0.05), nearest_(points) {
   options_.check();
 }
 
@@ -80,7 +109,8 @@ bool needsSupport(const std::string& c) { return c == "Place" || c == "Sit" || c
 
 }  // namespace
 
-Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const std::string& category) const {
+Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const std::string& category,
+                           const NearField* nearField) const {
   const Eigen::Affine3d toScene(pose);
   const Eigen::Affine3d toObject = toScene.inverse();
   const Aabb world = transformedBox(object.box(), toScene);
@@ -103,6 +133,15 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     return n;
   };
   if (v.inside > options_.penetrationPoints) return v.reason = reason::kPenetration, v;
+  if (nearField && !nearField->points.empty()) {
+    std::size_t matched = 0;
+    for (std::size_t k = 0; k < nearField->points.size(); ++k) {
+      const float reach = nearField->distances[k] + float(options_.nearFieldTolerance);
+      matched += nearest_.nearest((toScene * nearField->points[k].cast<double>()).cast<float>(), reach).found;
+    }
+    v.nearField = double(matched) / double(nearField->points.size());
+    if (v.nearField < options_.minNearField) return v.reason = reason::kNoContact, v;
+  }
   if (needsSupport(category)) {
     v.support =
         count(slab(world, 0.01, world.min.z() - options_.supportGap, world.min.z() + 0.5 * options_.supportGap));

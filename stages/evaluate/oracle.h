@@ -4,7 +4,8 @@
 // the category needs is there (Place and Sit: support under the object's lowest part and free space
 // above it; Fill: something above the opening, the tap; Hang: a part of the scene through the
 // object's upper part that it does not touch, the bar; Ride: support under it and a seat touching
-// it), and gives the first reason it fails as a short code.
+// it), and, where the training relation is known, that the scene comes as near the object where the
+// training scene object did (the near field); it gives the first reason it fails as a short code.
 #pragma once
 
 #include <memory>
@@ -14,6 +15,7 @@
 #include "pipeline/core/prediction.h"
 #include "pipeline/core/types.h"
 #include "pipeline/engine/options.h"
+#include "pipeline/spatial/nn_index.h"
 #include "pipeline/spatial/point_box_index.h"
 #include "pipeline/spatial/signed_distance.h"
 
@@ -30,6 +32,9 @@ struct OracleOptions {
   double tapReach = 0.5;              // Fill: how far above the opening the tap may be, metres
   double seatGap = 0.03;              // Ride: how near the seat must come to the object, metres
   double sdfVoxel = 0.004;            // resolution of the objects' distance fields, metres
+  double contactDistance = 0.02;      // near field: query surface this near the training scene object
+  double nearFieldTolerance = 0.02;   // ... must have the test scene within its training distance plus this
+  double minNearField = 0.5;          // the share of the near field that must, else no_contact
 
   void declare(OptionTable& table);
   void check() const;
@@ -44,6 +49,7 @@ inline const char* const kEnclosed = "enclosed";
 inline const char* const kNoTap = "no_tap";
 inline const char* const kNoBar = "no_bar";
 inline const char* const kNoSeat = "no_seat";
+inline const char* const kNoContact = "no_contact";
 }  // namespace reason
 
 /// A query object as the oracle uses it: its mesh in the object frame and its distance field.
@@ -60,6 +66,17 @@ class OracleObject {
   std::unique_ptr<SignedDistanceField> sdf_;
 };
 
+/// The training relation of a pair: points of the query's surface (object frame) that lay within
+/// contactDistance of the training scene object at the training pose, with their distances there.
+struct NearField {
+  std::vector<Vec3f> points;
+  std::vector<float> distances;
+};
+/// The near field of `query` (object frame) posed by `pose` against `scene` (its own frame): of
+/// `samples` surface samples (seeded), those that came within contactDistance. Deterministic.
+NearField nearFieldOf(const Mesh& query, const Mat4d& pose, const Mesh& scene, const OracleOptions& options,
+                      std::size_t samples = 4000);
+
 /// What the oracle measured for one prediction.
 struct Verdict {
   const char* reason = reason::kValid;  // the first check that fails, or "valid"
@@ -70,6 +87,7 @@ struct Verdict {
   std::size_t above = 0;    // scene points in the space above (Place, Sit) or over the opening (Fill)
   std::size_t bar = 0;      // Hang: scene points through the upper part without touching it
   std::size_t seat = 0;     // Ride: scene points touching the object above its lowest part
+  double nearField = -1;    // the share of the near field the scene matches; -1: not checked
 };
 
 /// Judges predictions in one scene.
@@ -79,12 +97,15 @@ class SceneOracle {
   SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& options);
   /// The verdict for `object` (the prediction's query) at `pose` (object frame -> scene), for a
   /// prediction of `category` (Place, Fill, Hang, Sit, Ride; any other is judged on penetration only).
-  Verdict judge(const OracleObject& object, const Mat4d& pose, const std::string& category) const;
+  /// With `nearField`, the pair's training relation is checked too (after penetration).
+  Verdict judge(const OracleObject& object, const Mat4d& pose, const std::string& category,
+                const NearField* nearField = nullptr) const;
 
  private:
   const std::vector<Vec3f>& points_;
   OracleOptions options_;
   PointBoxIndex index_;
+  NearestNeighbourIndex nearest_;
 };
 
 }  // namespace aff

@@ -11,6 +11,7 @@
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/descriptor_io.h"
+#include "pipeline/io/pair_pose_json.h"
 #include "pipeline/io/ply.h"
 #include "stages/train/interaction_tensor.h"
 
@@ -48,16 +49,13 @@ struct PairInputs {
 };
 
 PairInputs pairInputs(const StageContext& ctx, const StageResult& objects, const ItemRecord& item) {
-  const nlohmann::json pose = nlohmann::json::parse(readFile(ctx.resolve(*item.file("pose"))));
+  const PairPose pose = readPairPose(ctx.resolve(*item.file("pose")));
   PairInputs in;
-  in.query = pose.at("query");
-  in.scene = pose.at("scene");
-  in.category = pose.at("category");
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) in.pose(r, c) = pose.at("pose").at(std::size_t(r * 4 + c)).get<double>();
-  if (pose.contains("reference"))
-    in.reference =
-        Vec3f(pose["reference"][0].get<float>(), pose["reference"][1].get<float>(), pose["reference"][2].get<float>());
+  in.query = pose.query;
+  in.scene = pose.scene;
+  in.category = pose.category;
+  in.pose = pose.pose;
+  if (pose.reference) in.reference = pose.reference->cast<float>();
   auto meshOf = [&](const std::string& name) {
     const ItemRecord* o = objects.item(name);
     if (!o || !o->ok() || !o->file("mesh"))

@@ -1,15 +1,22 @@
 // The evaluation on hand-built cases with known answers: the oracle's verdicts for an object standing
 // on a table, floating above it, sunk into it, under a shelf board, a container under a tap or not,
 // a ring hung on a bar or not; the baseline comparison on hand-made prediction tables with known
-// precision and recall; and the ROC of scores that sort the verdicts perfectly.
+// precision and recall; the ROC of scores that sort the verdicts perfectly; and the stage end to end.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 
+#include "pipeline/engine/runner.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/io/predictions_csv.h"
+#include "pipeline/io/vdb_store.h"
 #include "stages/assets/csg.h"
+#include "stages/builtin.h"
 #include "stages/evaluate/metrics.h"
 #include "stages/evaluate/oracle.h"
 #include "tests/csg_util.h"
+#include "tests/test_util.h"
 
 namespace aff {
 namespace {
@@ -113,6 +120,25 @@ TEST(Oracle, HangNeedsABarThroughTheUpperPart) {
   EXPECT_STREQ(SceneOracle(through, OracleOptions{}).judge(ring, pose, "Hang").reason, reason::kPenetration);
 }
 
+TEST(Oracle, TheNearFieldComparesTheSceneWithTheTrainingRelation) {
+  // Trained standing on a slab: the near field is the cube's bottom.
+  const Mesh slab = meshCsg(test::csgFromYaml("{box: {size: [0.6, 0.6, 0.04], center: [0, 0, -0.02]}}"), 0.004);
+  const NearField field = nearFieldOf(cube().mesh(), at(0, 0, 0.001), slab, OracleOptions{});
+  ASSERT_GT(field.points.size(), 100u);
+  for (const auto& p : field.points) EXPECT_LT(p.z(), 0.025f);  // only the bottom comes that near
+  const std::vector<Vec3f> table = tableTop();
+  const Verdict standing = SceneOracle(table, OracleOptions{}).judge(cube(), at(0.5, 0.5, 0.751), "Place", &field);
+  EXPECT_TRUE(standing.valid()) << standing.reason;
+  EXPECT_GT(standing.nearField, 0.95);
+  // Against a wall with nothing under it: what touches is its side, not its bottom.
+  std::vector<Vec3f> wall;
+  for (float y = 0.3f; y <= 0.7f; y += 0.01f)
+    for (float z = 0.5f; z <= 1.2f; z += 0.01f) wall.emplace_back(0.551f, y, z);
+  const Verdict beside = SceneOracle(wall, OracleOptions{}).judge(cube(), at(0.5, 0.5, 0.751), "Place", &field);
+  EXPECT_STREQ(beside.reason, reason::kNoContact);
+  EXPECT_LT(beside.nearField, 0.5);
+}
+
 TEST(Oracle, OptionsOutsideTheirRangesAreRefusedByName) {
   OracleOptions o;
   o.supportGap = -1;
@@ -190,6 +216,81 @@ TEST(Metrics, RocOfScoresThatSortTheVerdictsPerfectly) {
   EXPECT_DOUBLE_EQ(*best->f1(), 1.0);
   EXPECT_NEAR(best->threshold, 0.65, 1e-9);            // the lowest threshold that separates them
   EXPECT_FALSE(curve.back().precision().has_value());  // nothing scores 1
+}
+
+}  // namespace
+}  // namespace aff
+
+// The stage end to end on a small pipeline whose agglomerated descriptor cannot merge anything
+// (0.5 mm cells, keyed by pair and orientation): it scores as the single baseline does, so against
+// the baseline it must find precision and recall of about 1, and every prediction gets a verdict.
+namespace aff {
+namespace {
+
+class EvaluateStageTest : public ::testing::Test {
+ protected:
+  EvaluateStageTest() {
+    registerBuiltinStages(registry_);
+    initializeVdb();
+  }
+  std::string config(const std::string& evaluateInputs = "[read, predict, single, objects]") {
+    return "version: 1\nrun: {output: '" + (dir_ / "out").string() +
+           "', seed: 5}\nstages:\n"
+           "  - tag: objects\n    type: assets.objects\n    options: {library: '" AFF_SOURCE_DIR
+           "/configs/objects', objects: [mug, wood-table], source: procedural}\n"
+           "  - tag: pairs\n    type: assets.pairs\n    options: {folder: '" AFF_SOURCE_DIR
+           "/configs/affordances', pairs: [Place-mug]}\n"
+           "  - tag: train\n    type: train.interaction\n    inputs: [objects, pairs]\n"
+           "    options: {query_samples: 3000, scene_samples: 6000, keypoints: 64}\n"
+           "  - tag: agglomerate\n    type: agglomerate.descriptors\n"
+           "    options: {cell_sizes: [0.0005], key: affordance_orientation}\n"
+           "  - tag: scenes\n    type: synthesize.scenes\n    inputs: []\n"
+           "    options: {count: 2, room_size: [3, 4], resolution: 0.05}\n"
+           "  - tag: read\n    type: readers.scannet\n    options: {voxel_size: 0.05}\n"
+           "  - tag: predict\n    type: predict.affordances\n    inputs: [read, agglomerate]\n"
+           "    options: {cell_size: 0.0005, test_points: 40, threshold: 0.3, write_scores_from: 0.1}\n"
+           "  - tag: single\n    type: predict.affordances\n    inputs: [read, train]\n"
+           "    options: {mode: single, test_points: 40, threshold: 0.3}\n"
+           "  - tag: evaluate\n    type: evaluate.affordances\n    inputs: " +
+           evaluateInputs + "\n    options: {threshold: 0.3, roc_min_score: 0.1}\n";
+  }
+  test::TempDir dir_;
+  StageRegistry registry_;
+};
+
+TEST_F(EvaluateStageTest, AnUnmergedDescriptorAgreesWithTheBaselineAndEveryPredictionIsJudged) {
+  Plan plan = makePlan(parseConfig(config(), "t.yaml"), registry_);
+  ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
+  const auto summary = nlohmann::json::parse(readFile(dir_ / "out/evaluate/summary.json"));
+  const auto& against = summary["runs"]["predict"]["against_baseline"];
+  EXPECT_EQ(against["baseline"], "single");
+  EXPECT_GE(std::stod(against["pooled"]["precision"].get<std::string>()), 0.95) << against.dump();
+  EXPECT_GE(std::stod(against["pooled"]["recall"].get<std::string>()), 0.95) << against.dump();
+  EXPECT_EQ(summary["runs"]["predict"]["all_scores"], true);  // scores from 0.1 up were written
+  // Every prediction at or above the lower threshold has a verdict, in the same order.
+  for (const std::string scene : {"scene9000_00", "scene9001_00"}) {
+    const auto rows = readPredictionsCsv(dir_ / ("out/predict/" + scene + ".csv"));
+    const std::string oracle = readFile(dir_ / ("out/evaluate/oracle/predict/" + scene + ".csv"));
+    EXPECT_EQ(std::size_t(std::count(oracle.begin(), oracle.end(), '\n')), rows.size() + 1) << scene;
+  }
+  const auto& place = summary["runs"]["predict"]["oracle"]["Place"];
+  EXPECT_GT(place["predictions"].get<int>(), 0);
+  EXPECT_LE(place["valid"].get<int>(), place["predictions"].get<int>());
+  const std::string table = readFile(dir_ / "out/evaluate/table_1.md");
+  EXPECT_NE(table.find("| Placing |"), std::string::npos);
+  const std::string roc = readFile(dir_ / "out/evaluate/roc.csv");
+  EXPECT_NE(roc.find("predict,Place,0.70,"), std::string::npos) << roc.substr(0, 400);
+}
+
+TEST_F(EvaluateStageTest, InputsItCannotUseAreConfigErrors) {
+  try {
+    makePlan(parseConfig(config("[read, predict]"), "t.yaml"), registry_);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs exactly one assets.objects input, the query objects' meshes (got 0)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

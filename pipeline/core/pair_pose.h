@@ -1,0 +1,23 @@
+// A pair's training pose as assets.pairs finds it (`<pair>.json`): the query object placed against
+// its scene object, with how close they came. Read by training, and by the evaluation for the
+// training relation; pipeline/io/pair_pose_json.h reads and writes the file.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "pipeline/core/types.h"
+
+namespace aff {
+
+struct PairPose {
+  std::string pair, category, query, scene;  // the query and scene objects' library names
+  Mat4d pose = Mat4d::Identity();            // query object frame -> scene object frame
+  double clearance = 0;                      // the objects' smallest distance at the pose, metres
+  double penetration = 0;                    // max(0, -clearance)
+  double tolerance = 0;                      // the largest clearance the pair allows
+  std::string sourceFile;                    // the pair YAML
+  std::optional<Vec3d> reference;            // the pair's reference point, when its YAML sets one
+};
+
+}  // namespace aff
