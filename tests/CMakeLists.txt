@@ -7,6 +7,7 @@ add_executable(unit_tests
   io/atomic_file_test.cpp
   io/descriptor_io_test.cpp
   io/groundtruth_json_test.cpp
+  io/pair_pose_json_test.cpp
   io/predictions_csv_test.cpp
   io/ply_test.cpp
   io/scannet_test.cpp

@@ -1,0 +1,97 @@
+// The small JSON records between stages: a pair's training pose and a scene's prediction summary
+// round-trip with every field, and a missing or mistyped key names the file and the key.
+#include <gtest/gtest.h>
+
+#include "pipeline/core/error.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/io/pair_pose_json.h"
+#include "pipeline/io/prediction_summary_json.h"
+#include "tests/test_util.h"
+
+namespace aff {
+namespace {
+
+TEST(PairPoseJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
+  test::TempDir dir;
+  PairPose p;
+  p.pair = "Hang-cap";
+  p.category = "Hang";
+  p.query = "cap";
+  p.scene = "hanging-rack";
+  for (int k = 0; k < 16; ++k) p.pose(k / 4, k % 4) = 0.1 * k - 0.35;
+  p.clearance = 0.00093;
+  p.penetration = 0;
+  p.tolerance = 0.005;
+  p.sourceFile = "configs/affordances/Hang-cap.yaml";
+  p.reference = Vec3d(0.1, -0.2, 1.5);
+  writePairPose(dir / "p.json", p);
+  const PairPose back = readPairPose(dir / "p.json");
+  EXPECT_EQ(back.pair, p.pair);
+  EXPECT_EQ(back.category, p.category);
+  EXPECT_EQ(back.query, p.query);
+  EXPECT_EQ(back.scene, p.scene);
+  EXPECT_EQ(back.pose, p.pose);
+  EXPECT_EQ(back.clearance, p.clearance);
+  EXPECT_EQ(back.tolerance, p.tolerance);
+  EXPECT_EQ(back.sourceFile, p.sourceFile);
+  ASSERT_TRUE(back.reference.has_value());
+  EXPECT_EQ(*back.reference, *p.reference);
+  EXPECT_EQ(formatPairPose(back), readFile(dir / "p.json"));
+  std::string text = readFile(dir / "p.json");
+  text.replace(text.find("\"scene\""), 7, "\"scen\"");
+  test::writeText(dir / "bad.json", text);
+  EXPECT_EQ(test::errorOf(readPairPose, dir / "bad.json"), ": scene: missing");
+  test::writeText(dir / "pose.json", "{\"pose\": [1, 2]}");
+  EXPECT_EQ(test::errorOf(readPairPose, dir / "pose.json"), ": pair: missing");
+}
+
+TEST(PredictionSummaryJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
+  test::TempDir dir;
+  PredictionSummary s;
+  s.scene = "scene9000_00";
+  s.mode = "agglomerated";
+  s.cellSize = 0.0075;
+  s.backend = "delaunay";
+  s.kernel = "authors";
+  s.threshold = 0.7;
+  s.scenePoints = 123456;
+  s.testPoints = 1234;
+  s.searchRadius = 0.433;
+  s.pairs = 5;
+  s.centroids = 9000;
+  s.keypoints = 12000;
+  s.matches = 77;
+  s.testPointsWithAMatch = 40;
+  s.matchesPerCategory = {{"Place", 70}, {"Sit", 7}};
+  s.matchesPerPair = {{"Place-mug", 70}, {"Sit-human-sitting", 7}};
+  writePredictionSummary(dir / "s.json", s);
+  const PredictionSummary back = readPredictionSummary(dir / "s.json");
+  EXPECT_EQ(back.scene, s.scene);
+  EXPECT_EQ(back.mode, s.mode);
+  EXPECT_EQ(back.cellSize, s.cellSize);
+  EXPECT_EQ(back.backend, s.backend);
+  EXPECT_EQ(back.kernel, s.kernel);
+  EXPECT_EQ(back.threshold, s.threshold);
+  EXPECT_EQ(back.scenePoints, s.scenePoints);
+  EXPECT_EQ(back.testPoints, s.testPoints);
+  EXPECT_EQ(back.searchRadius, s.searchRadius);
+  EXPECT_EQ(back.pairs, s.pairs);
+  EXPECT_EQ(back.centroids, s.centroids);
+  EXPECT_EQ(back.keypoints, s.keypoints);
+  EXPECT_EQ(back.matches, s.matches);
+  EXPECT_EQ(back.testPointsWithAMatch, s.testPointsWithAMatch);
+  EXPECT_EQ(back.matchesPerCategory, s.matchesPerCategory);
+  EXPECT_EQ(back.matchesPerPair, s.matchesPerPair);
+  EXPECT_EQ(formatPredictionSummary(back), readFile(dir / "s.json"));
+  s.mode = "single";
+  s.cellSize.reset();
+  writePredictionSummary(dir / "single.json", s);
+  EXPECT_FALSE(readPredictionSummary(dir / "single.json").cellSize.has_value());
+  std::string text = readFile(dir / "s.json");
+  text.replace(text.find("\"matches\": 77"), 13, "\"matches\": -1");
+  test::writeText(dir / "bad.json", text);
+  EXPECT_EQ(test::errorOf(readPredictionSummary, dir / "bad.json"), ": matches: expected a count");
+}
+
+}  // namespace
+}  // namespace aff
