@@ -45,10 +45,14 @@ stages:
     type: predict.affordances
     inputs: [read, agglomerate]
     options: {cell_size: 0.01, write_scores_from: 0.3}
+  - tag: predict_1_paper
+    type: predict.affordances        # the printed Eq. 3 instead of the authors' kernel, to compare
+    inputs: [read, agglomerate]
+    options: {cell_size: 0.01, kernel: paper, write_scores_from: 0.3}
   - tag: single
     type: predict.affordances
     inputs: [read, train]
     options: {mode: single, write_scores_from: 0.3}
   - tag: evaluate
     type: evaluate.affordances
-    inputs: [read, predict_05, predict_075, predict_1, single, objects, pairs]
+    inputs: [read, predict_05, predict_075, predict_1, predict_1_paper, single, objects, pairs]

@@ -114,12 +114,13 @@ TEST(Config, StageChecksNameBothValues) {
 }
 
 TEST(Config, UnknownStageType) {
+  // The allowed types are the registry's, so adding a stage type changes no test here.
+  StageRegistry registry;
+  registerBuiltinStages(registry);
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scanet\n    options: {root: r}\n"),
-            "c.yaml:4:11: error: stage 'read': type: 'readers.scanet' is not a stage type (allowed: "
-            "agglomerate.descriptors, assets.objects, "
-            "assets.pairs, predict.affordances, "
-            "readers.scannet, "
-            "synthesize.scenes, train.interaction); did you mean 'readers.scannet'?");
+            "c.yaml:4:11: error: stage 'read': type: 'readers.scanet' is not a stage type (allowed: " +
+                joinList(registry.names()) + "); did you mean 'readers.scannet'?");
+  EXPECT_NE(joinList(registry.names()).find("readers.scannet, synthesize.scenes"), std::string::npos);
 }
 
 TEST(Config, DuplicateAndUndefinedTagsAndCycles) {
