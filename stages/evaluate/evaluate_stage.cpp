@@ -105,9 +105,91 @@ struct EvaluateStage::Run {
   std::string tag;
   std::string mode;  // agglomerated or single
   std::optional<double> cellSize;
-  bool allScores = false;  // the tables hold scores below the run's threshold (write_all_scores)
-  std::map<std::string, std::vector<Prediction>> scenes;  // rows scored at or above the lower of the thresholds
+  bool allScores = false;                  // the tables hold scores below the run's threshold (write_all_scores)
+  std::map<std::string, fs::path> tables;  // per scene, its predictions table
 };
+
+namespace {
+
+// The query objects (mesh and distance field) and, with the training poses, the pairs' near fields,
+// built the first time a scene's predictions need them, side by side.
+class OracleLibrary {
+ public:
+  OracleLibrary(const StageContext& ctx, const StageResult& objects, const StageResult* pairs,
+                const OracleOptions& options)
+      : ctx_(ctx), objects_(objects), pairs_(pairs), options_(options) {}
+
+  /// The hashes of everything the library may read, for the stage's key.
+  void hash(Hasher& key) const {
+    for (const auto& item : objects_.items)
+      if (item.ok() && item.file("mesh")) key.text(item.name).text(item.file("mesh")->hash);
+    if (pairs_)
+      for (const auto& item : pairs_->items)
+        if (item.ok() && item.file("pose")) key.text(item.name).text(item.file("pose")->hash);
+  }
+  /// Builds what `rows` need and has not been built.
+  void prepare(const std::vector<Prediction>& rows) {
+    std::vector<std::string> queries, pairs;
+    for (const auto& p : rows) {
+      if (!objects.count(queryOf(p)) && std::find(queries.begin(), queries.end(), queryOf(p)) == queries.end())
+        queries.push_back(queryOf(p));
+      if (pairs_ && !fields.count(p.pair) && std::find(pairs.begin(), pairs.end(), p.pair) == pairs.end())
+        pairs.push_back(p.pair);
+    }
+    std::vector<std::unique_ptr<OracleObject>> built(queries.size());
+    tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t i) {
+      built[i] = std::make_unique<OracleObject>(readPly(ctx_.resolve(meshFile(queries[i]))), options_);
+    });
+    for (std::size_t i = 0; i < queries.size(); ++i) objects[queries[i]] = std::move(built[i]);
+    std::vector<PairPose> poses;
+    for (const auto& pair : pairs) {
+      const ItemRecord* item = pairs_->item(pair);
+      if (!item || !item->ok() || !item->file("pose"))
+        throw Error("pair '" + pair + "' has no training pose in the output of stage '" + pairs_->tag + "'");
+      poses.push_back(readPairPose(ctx_.resolve(*item->file("pose"))));
+      if (!objects.count(poses.back().query))
+        objects[poses.back().query] =
+            std::make_unique<OracleObject>(readPly(ctx_.resolve(meshFile(poses.back().query))), options_);
+    }
+    // The training scene objects' fields (a handful: the table, the stool, the sink, ...), each once.
+    std::vector<std::string> scenes;
+    for (const auto& pose : poses)
+      if (!sceneFields_.count(pose.scene) && std::find(scenes.begin(), scenes.end(), pose.scene) == scenes.end())
+        scenes.push_back(pose.scene);
+    std::vector<std::unique_ptr<SignedDistanceField>> builtFields(scenes.size());
+    tbb::parallel_for(std::size_t(0), scenes.size(), [&](std::size_t i) {
+      builtFields[i] = contactField(readPly(ctx_.resolve(meshFile(scenes[i]))), options_);
+    });
+    for (std::size_t i = 0; i < scenes.size(); ++i) sceneFields_[scenes[i]] = std::move(builtFields[i]);
+    std::vector<NearField> near(pairs.size());
+    tbb::parallel_for(std::size_t(0), pairs.size(), [&](std::size_t i) {
+      near[i] =
+          nearFieldOf(objects.at(poses[i].query)->mesh(), poses[i].pose, *sceneFields_.at(poses[i].scene), options_);
+    });
+    for (std::size_t i = 0; i < pairs.size(); ++i) fields[pairs[i]] = std::move(near[i]);
+  }
+  Verdict judge(const SceneOracle& oracle, const Prediction& p) const {
+    const auto field = fields.find(p.pair);
+    return oracle.judge(*objects.at(queryOf(p)), p.pose, p.category, field == fields.end() ? nullptr : &field->second);
+  }
+
+ private:
+  const FileRecord& meshFile(const std::string& name) const {
+    const ItemRecord* item = objects_.item(name);
+    if (!item || !item->ok() || !item->file("mesh"))
+      throw Error("object '" + name + "' is not in the output of stage '" + objects_.tag + "'");
+    return *item->file("mesh");
+  }
+  const StageContext& ctx_;
+  const StageResult& objects_;
+  const StageResult* pairs_;
+  const OracleOptions& options_;
+  std::map<std::string, std::unique_ptr<OracleObject>> objects;
+  std::map<std::string, NearField> fields;
+  std::map<std::string, std::unique_ptr<SignedDistanceField>> sceneFields_;
+};
+
+}  // namespace
 
 StageInfo EvaluateStage::registration() {
   return {"evaluate.affordances",
@@ -163,7 +245,6 @@ void EvaluateStage::checkOptions(StageCheck& check) {
 
 std::vector<EvaluateStage::Run> EvaluateStage::loadRuns(StageContext& ctx, Hasher& key) const {
   std::vector<Run> runs;
-  const double keepFrom = std::min(threshold_, rocMinScore_);
   for (const auto& in : ctx.inputs()) {
     if (in.type != kPredictStage) continue;
     Run run;
@@ -179,11 +260,7 @@ std::vector<EvaluateStage::Run> EvaluateStage::loadRuns(StageContext& ctx, Hashe
         throw Error("stage '" + in.tag + "': scene " + item.name + " was predicted in another mode or cell size");
       run.mode = summary.mode;
       run.cellSize = summary.cellSize;
-      std::vector<Prediction>& rows = run.scenes[item.name];
-      forEachPrediction(ctx.resolve(*table), [&](const Prediction& p) {
-        run.allScores |= p.score < summary.threshold;
-        if (p.score >= keepFrom) rows.push_back(p);
-      });
+      run.tables[item.name] = ctx.resolve(*table);
     }
     runs.push_back(std::move(run));
   }
@@ -217,52 +294,20 @@ void EvaluateStage::process(StageContext& ctx) {
     }
     scenes.push_back(std::move(s));
   }
-  // The query objects the predictions need, each with its distance field, built side by side; with
-  // the training poses, each pair's near field too.
-  std::map<std::string, std::unique_ptr<OracleObject>> objects;
-  std::map<std::string, PairPose> poses;
-  for (const auto& run : runs)
-    for (const auto& [scene, rows] : run.scenes)
-      for (const auto& p : rows) {
-        objects.emplace(queryOf(p), nullptr);
-        if (pairStage) poses.emplace(p.pair, PairPose{});
-      }
-  auto meshFile = [&](const std::string& name) -> const FileRecord& {
-    const ItemRecord* item = objectStage->item(name);
-    if (!item || !item->ok() || !item->file("mesh"))
-      throw Error("object '" + name + "' is not in the output of stage '" + objectStage->tag + "'");
-    return *item->file("mesh");
-  };
-  std::vector<std::string> names;
-  for (const auto& [name, o] : objects) {
-    key.text(name).text(meshFile(name).hash);
-    names.push_back(name);
-  }
-  for (auto& [pair, pose] : poses) {
-    const ItemRecord* item = pairStage->item(pair);
-    if (!item || !item->ok() || !item->file("pose"))
-      throw Error("pair '" + pair + "' has no training pose in the output of stage '" + pairStage->tag + "'");
-    pose = readPairPose(ctx.resolve(*item->file("pose")));
-    key.text(pair).text(item->file("pose")->hash).text(meshFile(pose.scene).hash);
-  }
+  OracleLibrary library(ctx, *objectStage, pairStage, oracle_);
+  library.hash(key);
   const std::string itemKey = key.hex();
   if (ctx.reuse("evaluation", itemKey)) return;
-  std::vector<std::unique_ptr<OracleObject>> built(names.size());
-  tbb::parallel_for(std::size_t(0), names.size(), [&](std::size_t i) {
-    built[i] =
-        std::make_unique<OracleObject>(readPly(ctx.resolve(*objectStage->item(names[i])->file("mesh"))), oracle_);
-  });
-  for (std::size_t i = 0; i < names.size(); ++i) objects[names[i]] = std::move(built[i]);
-  std::vector<std::string> pairNames;
-  for (const auto& [pair, pose] : poses) pairNames.push_back(pair);
-  std::vector<NearField> fields(pairNames.size());
-  tbb::parallel_for(std::size_t(0), pairNames.size(), [&](std::size_t i) {
-    const PairPose& pose = poses.at(pairNames[i]);
-    fields[i] =
-        nearFieldOf(objects.at(pose.query)->mesh(), pose.pose, readPly(ctx.resolve(meshFile(pose.scene))), oracle_);
-  });
-  std::map<std::string, const NearField*> nearFields;
-  for (std::size_t i = 0; i < pairNames.size(); ++i) nearFields[pairNames[i]] = &fields[i];
+  const Run* single = nullptr;
+  for (const auto& run : runs)
+    if (run.mode == "single") {
+      if (single) warn("more than one single-mode prediction input; '" + single->tag + "' is the baseline");
+      if (!single) single = &run;
+    }
+  if (!single) warn("no single-mode prediction input: no comparison with the baseline (Table I, Fig. 9)");
+  // Against the baseline, per agglomerated run: the pairs' counts, added up scene by scene.
+  std::vector<std::map<std::string, PairComparison>> against(runs.size());
+  const double keepFrom = std::min(threshold_, rocMinScore_);
 
   // Per run: the verdicts' tallies by category, Place above the floor, the afforded places that
   // received a valid prediction, and the ROC's (score, valid) pairs by category.
@@ -281,19 +326,35 @@ void EvaluateStage::process(StageContext& ctx) {
     const double floorZ = floorHeight(stored.points.positions);
     std::map<std::string, std::vector<Afforded>> afforded;
     if (scene.truth) afforded = affordedPlaces(readGroundTruth(*scene.truth), surfaceTolerance_);
+    // This scene's rows of every run, scored at or above the lower of the thresholds.
+    std::vector<std::optional<std::vector<Prediction>>> sceneRows(runs.size());
     for (std::size_t r = 0; r < runs.size(); ++r) {
-      const auto found = runs[r].scenes.find(scene.name);
-      if (found == runs[r].scenes.end()) continue;
-      const std::vector<Prediction>& rows = found->second;
+      const auto table = runs[r].tables.find(scene.name);
+      if (table == runs[r].tables.end()) continue;
+      const double runThreshold = readPredictionSummary(table->second.parent_path() / (scene.name + ".json")).threshold;
+      std::vector<Prediction>& rows = sceneRows[r].emplace();
+      forEachPrediction(table->second, [&](const Prediction& p) {
+        runs[r].allScores |= p.score < runThreshold;
+        if (p.score >= keepFrom) rows.push_back(p);
+      });
+    }
+    const std::size_t baselineIndex = single ? std::size_t(single - runs.data()) : runs.size();
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      if (!sceneRows[r]) continue;
+      const std::vector<Prediction>& rows = *sceneRows[r];
+      if (single && runs[r].mode == "agglomerated" && sceneRows[baselineIndex])
+        for (auto& c : compareWithBaseline(rows, *sceneRows[baselineIndex], threshold_)) {
+          auto [it, fresh] = against[r].emplace(c.pair, c);
+          if (!fresh) it->second.byPair += c.byPair, it->second.byOrientation += c.byOrientation;
+        }
+      library.prepare(rows);
       std::vector<Verdict> verdicts(rows.size());
       std::vector<int> landed(rows.size(), -1);  // index into afforded[category], or -1
       // Grain 16: a verdict costs tens of microseconds.
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows.size(), 16),
                         [&](const tbb::blocked_range<std::size_t>& range) {
                           for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                            const auto field = nearFields.find(rows[i].pair);
-                            verdicts[i] = oracle.judge(*objects.at(queryOf(rows[i])), rows[i].pose, rows[i].category,
-                                                       field == nearFields.end() ? nullptr : field->second);
+                            verdicts[i] = library.judge(oracle, rows[i]);
                             const auto places = afforded.find(rows[i].category);
                             if (places == afforded.end()) continue;
                             for (std::size_t k = 0; k < places->second.size(); ++k)
@@ -340,25 +401,12 @@ void EvaluateStage::process(StageContext& ctx) {
     progress.advance();
   }
 
-  // Against the baseline: every agglomerated run with the single one, on the scenes both scored.
   std::vector<BaselineResult> baseline;
-  const Run* single = nullptr;
-  for (const auto& run : runs)
-    if (run.mode == "single") {
-      if (single) warn("more than one single-mode prediction input; '" + single->tag + "' is the baseline");
-      if (!single) single = &run;
-    }
-  if (!single) warn("no single-mode prediction input: no comparison with the baseline (Table I, Fig. 9)");
-  for (const auto& run : runs) {
-    if (!single || run.mode != "agglomerated") continue;
-    std::vector<Prediction> a, b;
-    for (const auto& [scene, rows] : run.scenes) {
-      const auto other = single->scenes.find(scene);
-      if (other == single->scenes.end()) continue;
-      a.insert(a.end(), rows.begin(), rows.end());
-      b.insert(b.end(), other->second.begin(), other->second.end());
-    }
-    baseline.push_back({run.tag, run.cellSize.value_or(0), compareWithBaseline(a, b, threshold_)});
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    if (!single || runs[r].mode != "agglomerated") continue;
+    BaselineResult result{runs[r].tag, runs[r].cellSize.value_or(0), {}};
+    for (auto& [pair, c] : against[r]) result.pairs.push_back(std::move(c));
+    baseline.push_back(std::move(result));
   }
   std::sort(baseline.begin(), baseline.end(),
             [](const BaselineResult& x, const BaselineResult& y) { return x.cellSize < y.cellSize; });

@@ -61,9 +61,12 @@ OracleObject::OracleObject(Mesh mesh, const OracleOptions& options) : mesh_(std:
   sdf_ = std::make_unique<SignedDistanceField>(mesh_, std::min(options.sdfVoxel, box_.size().minCoeff() / 4), reach);
 }
 
-NearField nearFieldOf(const Mesh& query, const Mat4d& pose, const Mesh& scene, const OracleOptions& options,
-                      std::size_t samples) {
-  const SignedDistanceField field(scene, options.sdfVoxel, options.contactDistance + 2 * options.sdfVoxel);
+std::unique_ptr<SignedDistanceField> contactField(const Mesh& scene, const OracleOptions& options) {
+  return std::make_unique<SignedDistanceField>(scene, options.sdfVoxel, options.contactDistance + 2 * options.sdfVoxel);
+}
+
+NearField nearFieldOf(const Mesh& query, const Mat4d& pose, const SignedDistanceField& field,
+                      const OracleOptions& options, std::size_t samples) {
   const Eigen::Affine3d toScene(pose);
   NearField out;
   for (const Vec3f& p : sampleSurface(query, samples, 0x6e656172ull).positions) {

@@ -72,10 +72,13 @@ struct NearField {
   std::vector<Vec3f> points;
   std::vector<float> distances;
 };
-/// The near field of `query` (object frame) posed by `pose` against `scene` (its own frame): of
-/// `samples` surface samples (seeded), those that came within contactDistance. Deterministic.
-NearField nearFieldOf(const Mesh& query, const Mat4d& pose, const Mesh& scene, const OracleOptions& options,
-                      std::size_t samples = 4000);
+/// The distance field of a training scene object that nearFieldOf reads.
+std::unique_ptr<SignedDistanceField> contactField(const Mesh& scene, const OracleOptions& options);
+/// The near field of `query` (object frame) posed by `pose` against the training scene object whose
+/// contactField is `scene`: of `samples` surface samples (seeded), those that came within
+/// contactDistance. Deterministic.
+NearField nearFieldOf(const Mesh& query, const Mat4d& pose, const SignedDistanceField& scene,
+                      const OracleOptions& options, std::size_t samples = 4000);
 
 /// What the oracle measured for one prediction.
 struct Verdict {

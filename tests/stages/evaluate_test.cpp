@@ -123,7 +123,8 @@ TEST(Oracle, HangNeedsABarThroughTheUpperPart) {
 TEST(Oracle, TheNearFieldComparesTheSceneWithTheTrainingRelation) {
   // Trained standing on a slab: the near field is the cube's bottom.
   const Mesh slab = meshCsg(test::csgFromYaml("{box: {size: [0.6, 0.6, 0.04], center: [0, 0, -0.02]}}"), 0.004);
-  const NearField field = nearFieldOf(cube().mesh(), at(0, 0, 0.001), slab, OracleOptions{});
+  const NearField field =
+      nearFieldOf(cube().mesh(), at(0, 0, 0.001), *contactField(slab, OracleOptions{}), OracleOptions{});
   ASSERT_GT(field.points.size(), 100u);
   for (const auto& p : field.points) EXPECT_LT(p.z(), 0.025f);  // only the bottom comes that near
   const std::vector<Vec3f> table = tableTop();
