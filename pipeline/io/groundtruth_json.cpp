@@ -5,6 +5,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/json_fields.h"
 
 namespace aff {
 namespace {
@@ -12,54 +13,6 @@ using nlohmann::json;
 
 json vec(const Vec3d& v) { return {v.x(), v.y(), v.z()}; }
 json vec(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
-
-// A JSON value with its key path, for errors that say where in the file the problem is.
-struct Field {
-  const json& value;
-  std::string path;
-  const std::string& file;
-
-  [[noreturn]] void fail(const std::string& problem) const {
-    throw Error(file + ": " + (path.empty() ? std::string("the top level") : path) + ": " + problem);
-  }
-  std::string kind() const {
-    return value.is_null()     ? "null"
-           : value.is_string() ? "a string"
-           : value.is_number() ? "a number"
-           : value.is_array()  ? "a list"
-           : value.is_object() ? "an object"
-                               : "a boolean";
-  }
-  Field at(const std::string& key) const {
-    if (!value.is_object()) fail("expected an object, got " + kind());
-    const auto it = value.find(key);
-    const std::string sub = path.empty() ? key : path + "." + key;
-    if (it == value.end()) throw Error(file + ": " + sub + ": missing");
-    return {*it, sub, file};
-  }
-  Field at(std::size_t i) const { return {value[i], path + "[" + std::to_string(i) + "]", file}; }
-  std::size_t size() const {
-    if (!value.is_array()) fail("expected a list, got " + kind());
-    return value.size();
-  }
-  std::string text() const {
-    if (!value.is_string()) fail("expected a string, got " + kind());
-    return value.get<std::string>();
-  }
-  double number() const {
-    if (!value.is_number()) fail("expected a number, got " + kind());
-    const double v = value.get<double>();
-    if (!std::isfinite(v)) fail("expected a finite number");
-    return v;
-  }
-  template <int N>
-  Eigen::Matrix<double, N, 1> vector() const {
-    if (size() != std::size_t(N)) fail("expected " + std::to_string(N) + " numbers, got " + std::to_string(size()));
-    Eigen::Matrix<double, N, 1> v;
-    for (int k = 0; k < N; ++k) v[k] = at(std::size_t(k)).number();
-    return v;
-  }
-};
 
 }  // namespace
 
@@ -97,34 +50,29 @@ void writeGroundTruth(const std::filesystem::path& path, const SceneGroundTruth&
 }
 
 SceneGroundTruth parseGroundTruth(const std::string& text, const std::string& name) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw Error(name + ": not valid JSON (" + e.what() + ")");
-  }
-  const Field top{doc, "", name};
+  const json doc = parseJson(text, name);
+  const JsonField top{doc, "", name};
   SceneGroundTruth t;
   t.scene = top.at("scene").text();
   t.sceneType = top.at("scene_type").text();
   t.frame = top.at("frame").text();
-  const Field room = top.at("room");
+  const JsonField room = top.at("room");
   t.width = room.at("width").number();
   t.depth = room.at("depth").number();
   t.height = room.at("height").number();
-  const Field objects = top.at("objects");
+  const JsonField objects = top.at("objects");
   for (std::size_t i = 0; i < objects.size(); ++i) {
-    const Field o = objects.at(i);
+    const JsonField o = objects.at(i);
     t.objects.push_back({o.at("name").text(), o.at("min").vector<3>(), o.at("max").vector<3>()});
   }
-  const Field placed = top.at("library_objects");
+  const JsonField placed = top.at("library_objects");
   for (std::size_t i = 0; i < placed.size(); ++i) {
-    const Field o = placed.at(i);
+    const JsonField o = placed.at(i);
     SceneGroundTruth::PlacedObject p;
     p.object = o.at("object").text();
     p.on = o.at("on").text();
     p.affordance = o.at("affordance").text();
-    const Field pose = o.at("pose");
+    const JsonField pose = o.at("pose");
     if (pose.size() != 16)
       pose.fail("expected 16 numbers (a 4x4 matrix, row-major), got " + std::to_string(pose.size()));
     for (int k = 0; k < 16; ++k) p.pose(k / 4, k % 4) = pose.at(std::size_t(k)).number();
@@ -132,9 +80,9 @@ SceneGroundTruth parseGroundTruth(const std::string& text, const std::string& na
     p.max = o.at("max").vector<3>();
     t.libraryObjects.push_back(std::move(p));
   }
-  const Field surfaces = top.at("surfaces");
+  const JsonField surfaces = top.at("surfaces");
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
-    const Field s = surfaces.at(i);
+    const JsonField s = surfaces.at(i);
     t.surfaces.push_back({s.at("object").text(), s.at("affordance").text(), s.at("height").number(),
                           s.at("min").vector<2>(), s.at("max").vector<2>()});
   }

@@ -4,6 +4,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/json_fields.h"
 
 namespace aff {
 
@@ -33,57 +34,27 @@ void writePredictionSummary(const std::filesystem::path& path, const PredictionS
 
 PredictionSummary readPredictionSummary(const std::filesystem::path& path) {
   const std::string name = path.string();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(readFile(path));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error(name + ": not valid JSON (" + e.what() + ")");
-  }
-  if (!j.is_object()) throw Error(name + ": expected a JSON object");
-  auto at = [&](const char* key) -> const nlohmann::json& {
-    if (!j.contains(key)) throw Error(name + ": " + key + ": missing");
-    return j.at(key);
-  };
-  auto text = [&](const char* key) {
-    if (!at(key).is_string()) throw Error(name + ": " + key + ": expected a string");
-    return at(key).get<std::string>();
-  };
-  auto number = [&](const char* key) {
-    if (!at(key).is_number()) throw Error(name + ": " + key + ": expected a number");
-    return at(key).get<double>();
-  };
-  auto count = [&](const char* key) {
-    if (!at(key).is_number_unsigned()) throw Error(name + ": " + key + ": expected a count");
-    return at(key).get<std::size_t>();
-  };
-  auto counts = [&](const char* key) {
-    std::map<std::string, std::size_t> m;
-    if (!at(key).is_object()) throw Error(name + ": " + key + ": expected an object of counts");
-    for (const auto& [k, v] : at(key).items()) {
-      if (!v.is_number_unsigned()) throw Error(name + ": " + key + "." + k + ": expected a count");
-      m[k] = v.get<std::size_t>();
-    }
-    return m;
-  };
+  const nlohmann::json doc = parseJson(readFile(path), name);
+  const JsonField top{doc, "", name};
   PredictionSummary s;
-  s.scene = text("scene");
-  s.mode = text("mode");
+  s.scene = top.at("scene").text();
+  s.mode = top.at("mode").text();
   if (s.mode != "agglomerated" && s.mode != "single")
-    throw Error(name + ": mode: '" + s.mode + "' is not one of agglomerated, single");
-  if (!at("cell_size").is_null()) s.cellSize = number("cell_size");
-  s.backend = text("backend");
-  s.kernel = text("kernel");
-  s.threshold = number("threshold");
-  s.scenePoints = count("scene_points");
-  s.testPoints = count("test_points");
-  s.searchRadius = number("search_radius");
-  s.pairs = count("pairs");
-  s.centroids = count("centroids");
-  s.keypoints = count("keypoints");
-  s.matches = count("matches");
-  s.testPointsWithAMatch = count("test_points_with_a_match");
-  s.matchesPerCategory = counts("matches_per_category");
-  s.matchesPerPair = counts("matches_per_pair");
+    top.at("mode").fail("'" + s.mode + "' is not one of agglomerated, single");
+  if (!top.at("cell_size").value.is_null()) s.cellSize = top.at("cell_size").number();
+  s.backend = top.at("backend").text();
+  s.kernel = top.at("kernel").text();
+  s.threshold = top.at("threshold").number();
+  s.scenePoints = top.at("scene_points").count();
+  s.testPoints = top.at("test_points").count();
+  s.searchRadius = top.at("search_radius").number();
+  s.pairs = top.at("pairs").count();
+  s.centroids = top.at("centroids").count();
+  s.keypoints = top.at("keypoints").count();
+  s.matches = top.at("matches").count();
+  s.testPointsWithAMatch = top.at("test_points_with_a_match").count();
+  s.matchesPerCategory = top.at("matches_per_category").counts();
+  s.matchesPerPair = top.at("matches_per_pair").counts();
   return s;
 }
 

@@ -90,7 +90,8 @@ TEST(PredictionSummaryJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   std::string text = readFile(dir / "s.json");
   text.replace(text.find("\"matches\": 77"), 13, "\"matches\": -1");
   test::writeText(dir / "bad.json", text);
-  EXPECT_EQ(test::errorOf(readPredictionSummary, dir / "bad.json"), ": matches: expected a count");
+  EXPECT_EQ(test::errorOf(readPredictionSummary, dir / "bad.json"),
+            ": matches: expected a count, got a negative or fractional number");
 }
 
 }  // namespace
