@@ -189,6 +189,93 @@ class OracleLibrary {
   std::map<std::string, std::unique_ptr<SignedDistanceField>> sceneFields_;
 };
 
+// Per run: the verdicts' tallies by category, Place above the floor, the afforded places that
+// received a valid prediction, and the ROC's (score, valid) pairs by category.
+struct RunTally {
+  std::map<std::string, Tally> byCategory;
+  Tally placeAboveFloor;
+  std::map<std::string, std::pair<std::size_t, std::size_t>> surfaces;  // category -> (reached, total)
+  std::map<std::string, std::pair<std::vector<double>, std::vector<bool>>> roc;
+};
+
+// Judges one run's rows of one scene: adds to the run's tallies and returns the oracle table.
+std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const std::vector<Prediction>& rows,
+                     const std::map<std::string, std::vector<Afforded>>& afforded, double floorZ, double threshold,
+                     bool allScores, RunTally& t) {
+  library.prepare(rows);
+  std::vector<Verdict> verdicts(rows.size());
+  std::vector<int> landed(rows.size(), -1);  // index into afforded[category], or -1
+  // Grain 16: a verdict costs tens of microseconds.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows.size(), 16),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        verdicts[i] = library.judge(oracle, rows[i]);
+                        const auto places = afforded.find(rows[i].category);
+                        if (places == afforded.end()) continue;
+                        for (std::size_t k = 0; k < places->second.size(); ++k)
+                          if (inside(places->second[k].region, rows[i].position)) landed[i] = int(k);
+                      }
+                    });
+  std::string csv =
+      "scene,test_point,pair,category,orientation,score,valid,reason,inside,deepest,near_field,support,above,bar,"
+      "seat,lands_on\n";
+  std::map<std::string, std::vector<bool>> reached;
+  for (const auto& [cat, places] : afforded) reached[cat].assign(places.size(), false);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Prediction& p = rows[i];
+    const Verdict& v = verdicts[i];
+    const std::string lands = landed[i] >= 0 ? afforded.at(p.category)[std::size_t(landed[i])].name : "";
+    char line[160];
+    std::snprintf(line, sizeof line, ",%llu,", (unsigned long long)p.testPoint);
+    csv += p.scene + line + p.pair + "," + p.category + "," + std::to_string(p.orientation) + ",";
+    std::snprintf(line, sizeof line, "%.6f,%d,%s,%zu,%.4f,%.3f,%zu,%zu,%zu,%zu,", p.score, int(v.valid()), v.reason,
+                  v.inside, v.deepest, v.nearField, v.support, v.above, v.bar, v.seat);
+    csv += line + lands + "\n";
+    if (allScores) {
+      for (const std::string& c : {p.category, std::string("all")}) {
+        t.roc[c].first.push_back(p.score);
+        t.roc[c].second.push_back(v.valid());
+      }
+    }
+    if (p.score < threshold) continue;
+    t.byCategory[p.category].add(v);
+    t.byCategory["all"].add(v);
+    if (p.category == "Place" && p.position.z() > floorZ + 0.1) t.placeAboveFloor.add(v);
+    if (v.valid() && landed[i] >= 0) reached[p.category][std::size_t(landed[i])] = true;
+  }
+  for (const auto& [cat, flags] : reached) {
+    t.surfaces[cat].first += std::size_t(std::count(flags.begin(), flags.end(), true));
+    t.surfaces[cat].second += flags.size();
+  }
+  return csv;
+}
+
+// A run's part of summary.json; its ROC curves go to `rocs`.
+json runSummary(const std::string& tag, const std::string& mode, const std::optional<double>& cellSize, bool allScores,
+                const RunTally& t, double threshold, std::vector<RocResult>& rocs) {
+  json oracleJson = json::object(), surfaces = json::object(), rocJson = json::object();
+  for (const auto& [cat, tally] : t.byCategory) oracleJson[cat] = tally.toJson();
+  for (const auto& [cat, counts] : t.surfaces)
+    surfaces[cat] = {{"reached", counts.first},
+                     {"afforded", counts.second},
+                     {"recall", counts.second ? json(double(counts.first) / double(counts.second)) : json()}};
+  for (const auto& [cat, data] : t.roc) {
+    RocResult roc{tag, cat, rocCurve(data.first, data.second)};
+    const auto best = bestByF1(roc.curve);
+    const auto at = std::find_if(roc.curve.begin(), roc.curve.end(),
+                                 [&](const RocPoint& p) { return std::abs(p.threshold - threshold) < 1e-9; });
+    rocJson[cat] = {{"best_threshold", best ? json(best->threshold) : json()},
+                    {"best_f1", best ? json(*best->f1()) : json()},
+                    {"at_threshold", at == roc.curve.end() ? json()
+                                                           : json({{"precision", formatMeasure(at->precision())},
+                                                                   {"recall", formatMeasure(at->recall())}})}};
+    rocs.push_back(std::move(roc));
+  }
+  return {{"mode", mode},         {"cell_size", cellSize ? json(*cellSize) : json()}, {"all_scores", allScores},
+          {"oracle", oracleJson}, {"place_above_floor", t.placeAboveFloor.toJson()},  {"surface_recall", surfaces},
+          {"roc", rocJson}};
+}
+
 }  // namespace
 
 StageInfo EvaluateStage::registration() {
@@ -309,14 +396,6 @@ void EvaluateStage::process(StageContext& ctx) {
   std::vector<std::map<std::string, PairComparison>> against(runs.size());
   const double keepFrom = std::min(threshold_, rocMinScore_);
 
-  // Per run: the verdicts' tallies by category, Place above the floor, the afforded places that
-  // received a valid prediction, and the ROC's (score, valid) pairs by category.
-  struct RunTally {
-    std::map<std::string, Tally> byCategory;
-    Tally placeAboveFloor;
-    std::map<std::string, std::pair<std::size_t, std::size_t>> surfaces;  // category -> (reached, total)
-    std::map<std::string, std::pair<std::vector<double>, std::vector<bool>>> roc;
-  };
   std::vector<RunTally> tallies(runs.size());
   std::vector<std::pair<std::string, fs::path>> files;
   Progress progress("[" + tag() + "] scenes", scenes.size());
@@ -347,52 +426,8 @@ void EvaluateStage::process(StageContext& ctx) {
           auto [it, fresh] = against[r].emplace(c.pair, c);
           if (!fresh) it->second.byPair += c.byPair, it->second.byOrientation += c.byOrientation;
         }
-      library.prepare(rows);
-      std::vector<Verdict> verdicts(rows.size());
-      std::vector<int> landed(rows.size(), -1);  // index into afforded[category], or -1
-      // Grain 16: a verdict costs tens of microseconds.
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows.size(), 16),
-                        [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                            verdicts[i] = library.judge(oracle, rows[i]);
-                            const auto places = afforded.find(rows[i].category);
-                            if (places == afforded.end()) continue;
-                            for (std::size_t k = 0; k < places->second.size(); ++k)
-                              if (inside(places->second[k].region, rows[i].position)) landed[i] = int(k);
-                          }
-                        });
-      std::string csv =
-          "scene,test_point,pair,category,orientation,score,valid,reason,inside,deepest,near_field,support,above,bar,"
-          "seat,lands_on\n";
-      RunTally& t = tallies[r];
-      std::map<std::string, std::vector<bool>> reached;
-      for (const auto& [cat, places] : afforded) reached[cat].assign(places.size(), false);
-      for (std::size_t i = 0; i < rows.size(); ++i) {
-        const Prediction& p = rows[i];
-        const Verdict& v = verdicts[i];
-        const std::string lands = landed[i] >= 0 ? afforded.at(p.category)[std::size_t(landed[i])].name : "";
-        char line[160];
-        std::snprintf(line, sizeof line, ",%llu,", (unsigned long long)p.testPoint);
-        csv += p.scene + line + p.pair + "," + p.category + "," + std::to_string(p.orientation) + ",";
-        std::snprintf(line, sizeof line, "%.6f,%d,%s,%zu,%.4f,%.3f,%zu,%zu,%zu,%zu,", p.score, int(v.valid()), v.reason,
-                      v.inside, v.deepest, v.nearField, v.support, v.above, v.bar, v.seat);
-        csv += line + lands + "\n";
-        if (runs[r].allScores) {
-          for (const std::string& c : {p.category, std::string("all")}) {
-            t.roc[c].first.push_back(p.score);
-            t.roc[c].second.push_back(v.valid());
-          }
-        }
-        if (p.score < threshold_) continue;
-        t.byCategory[p.category].add(v);
-        t.byCategory["all"].add(v);
-        if (p.category == "Place" && p.position.z() > floorZ + 0.1) t.placeAboveFloor.add(v);
-        if (v.valid() && landed[i] >= 0) reached[p.category][std::size_t(landed[i])] = true;
-      }
-      for (const auto& [cat, flags] : reached) {
-        t.surfaces[cat].first += std::size_t(std::count(flags.begin(), flags.end(), true));
-        t.surfaces[cat].second += flags.size();
-      }
+      const std::string csv =
+          judgeRun(oracle, library, rows, afforded, floorZ, threshold_, runs[r].allScores, tallies[r]);
       const fs::path out = ctx.dir() / "oracle" / runs[r].tag / (scene.name + ".csv");
       fs::create_directories(out.parent_path());
       writeFileAtomic(out, csv);
@@ -413,34 +448,9 @@ void EvaluateStage::process(StageContext& ctx) {
 
   std::vector<RocResult> rocs;
   json summary = {{"threshold", threshold_}, {"scenes", scenes.size()}, {"runs", json::object()}};
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    const RunTally& t = tallies[r];
-    json oracleJson = json::object(), surfaces = json::object(), rocJson = json::object();
-    for (const auto& [cat, tally] : t.byCategory) oracleJson[cat] = tally.toJson();
-    for (const auto& [cat, counts] : t.surfaces)
-      surfaces[cat] = {{"reached", counts.first},
-                       {"afforded", counts.second},
-                       {"recall", counts.second ? json(double(counts.first) / double(counts.second)) : json()}};
-    for (const auto& [cat, data] : t.roc) {
-      RocResult roc{runs[r].tag, cat, rocCurve(data.first, data.second)};
-      const auto best = bestByF1(roc.curve);
-      const auto at = std::find_if(roc.curve.begin(), roc.curve.end(),
-                                   [&](const RocPoint& p) { return std::abs(p.threshold - threshold_) < 1e-9; });
-      rocJson[cat] = {{"best_threshold", best ? json(best->threshold) : json()},
-                      {"best_f1", best ? json(*best->f1()) : json()},
-                      {"at_threshold", at == roc.curve.end() ? json()
-                                                             : json({{"precision", formatMeasure(at->precision())},
-                                                                     {"recall", formatMeasure(at->recall())}})}};
-      rocs.push_back(std::move(roc));
-    }
-    summary["runs"][runs[r].tag] = {{"mode", runs[r].mode},
-                                    {"cell_size", runs[r].cellSize ? json(*runs[r].cellSize) : json()},
-                                    {"all_scores", runs[r].allScores},
-                                    {"oracle", oracleJson},
-                                    {"place_above_floor", t.placeAboveFloor.toJson()},
-                                    {"surface_recall", surfaces},
-                                    {"roc", rocJson}};
-  }
+  for (std::size_t r = 0; r < runs.size(); ++r)
+    summary["runs"][runs[r].tag] =
+        runSummary(runs[r].tag, runs[r].mode, runs[r].cellSize, runs[r].allScores, tallies[r], threshold_, rocs);
   for (const auto& b : baseline) {
     const CategoryTable t = categoryTable(b.pairs, false);
     json cats = json::object();
