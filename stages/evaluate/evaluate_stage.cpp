@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -397,6 +398,8 @@ void EvaluateStage::process(StageContext& ctx) {
   const double keepFrom = std::min(threshold_, rocMinScore_);
 
   std::vector<RunTally> tallies(runs.size());
+  std::size_t judged = 0;  // predictions, and the seconds judging them took (objects and fields included)
+  double judging = 0;
   std::vector<std::pair<std::string, fs::path>> files;
   Progress progress("[" + tag() + "] scenes", scenes.size());
   for (const auto& scene : scenes) {
@@ -426,8 +429,11 @@ void EvaluateStage::process(StageContext& ctx) {
           auto [it, fresh] = against[r].emplace(c.pair, c);
           if (!fresh) it->second.byPair += c.byPair, it->second.byOrientation += c.byOrientation;
         }
+      const auto started = std::chrono::steady_clock::now();
       const std::string csv =
           judgeRun(oracle, library, rows, afforded, floorZ, threshold_, runs[r].allScores, tallies[r]);
+      judged += rows.size();
+      judging += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       const fs::path out = ctx.dir() / "oracle" / runs[r].tag / (scene.name + ".csv");
       fs::create_directories(out.parent_path());
       writeFileAtomic(out, csv);
@@ -483,6 +489,10 @@ void EvaluateStage::process(StageContext& ctx) {
   writeFileAtomic(ctx.dir() / "summary.json", summary.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
   files.emplace_back("summary", ctx.dir() / "summary.json");
   ctx.done("evaluation", itemKey, files);
+  char rate[160];
+  std::snprintf(rate, sizeof rate, "judged %zu predictions in %.1f s (%.0f per second)", judged, judging,
+                judging > 0 ? double(judged) / judging : 0.0);
+  info(rate);
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const auto all = tallies[r].byCategory.find("all");
     std::string line = runs[r].tag + ": ";

@@ -47,6 +47,10 @@ void OracleOptions::declare(OptionTable& o) {
          "Near field: the share of the contact that must be matched (with an assets.pairs input), else no_contact.")
       .atLeast(0)
       .atMost(1);
+  o.bind("near_field_points", &nearFieldPoints,
+         "Near field: at most this many contact points, evenly spread, are tested per prediction (its cost).")
+      .atLeast(1)
+      .atMost(100000);
   o.bind("sdf_voxel", &sdfVoxel, "Resolution of the query objects' signed distance fields, metres.")
       .atLeast(0.0005)
       .atMost(0.05);
@@ -74,6 +78,18 @@ NearField nearFieldOf(const Mesh& query, const Mat4d& pose, const SignedDistance
     if (d > options.contactDistance) continue;
     out.points.push_back(p);
     out.distances.push_back(float(d));
+  }
+  // Every prediction tests each of these with a nearest-neighbour query, the oracle's main cost: an
+  // even subset of nearFieldPoints estimates the matched share well enough.
+  if (out.points.size() > options.nearFieldPoints) {
+    NearField even;
+    const double stride = double(out.points.size()) / double(options.nearFieldPoints);
+    for (std::size_t i = 0; i < options.nearFieldPoints; ++i) {
+      const auto k = std::size_t(double(i) * stride);
+      even.points.push_back(out.points[k]);
+      even.distances.push_back(out.distances[k]);
+    }
+    return even;
   }
   return out;
 }

@@ -35,6 +35,7 @@ struct OracleOptions {
   double contactDistance = 0.02;      // near field: query surface this near the training scene object
   double nearFieldTolerance = 0.02;   // ... must have the test scene within its training distance plus this
   double minNearField = 0.5;          // the share of the near field that must, else no_contact
+  std::size_t nearFieldPoints = 64;   // at most this many contact points tested per prediction
 
   void declare(OptionTable& table);
   void check() const;

@@ -125,8 +125,8 @@ TEST(Oracle, TheNearFieldComparesTheSceneWithTheTrainingRelation) {
   const Mesh slab = meshCsg(test::csgFromYaml("{box: {size: [0.6, 0.6, 0.04], center: [0, 0, -0.02]}}"), 0.004);
   const NearField field =
       nearFieldOf(cube().mesh(), at(0, 0, 0.001), *contactField(slab, OracleOptions{}), OracleOptions{});
-  ASSERT_GT(field.points.size(), 100u);
-  for (const auto& p : field.points) EXPECT_LT(p.z(), 0.025f);  // only the bottom comes that near
+  ASSERT_EQ(field.points.size(), OracleOptions{}.nearFieldPoints);  // of the hundreds that came near
+  for (const auto& p : field.points) EXPECT_LT(p.z(), 0.025f);      // only the bottom comes that near
   const std::vector<Vec3f> table = tableTop();
   const Verdict standing = SceneOracle(table, OracleOptions{}).judge(cube(), at(0.5, 0.5, 0.751), "Place", &field);
   EXPECT_TRUE(standing.valid()) << standing.reason;
