@@ -3,8 +3,6 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/PointIndexGrid.h>
 
-#include <algorithm>
-
 #include "pipeline/core/error.h"
 #include "pipeline/io/vdb_store.h"
 
@@ -46,13 +44,6 @@ void PointBoxIndex::forEachInBox(const Aabb& box, const std::function<void(std::
   const PointList list{points_};
   it.worldSpaceSearchAndUpdate(world, accessor, list, *grid_->transform);
   for (; it; ++it) visit(std::uint32_t(*it));
-}
-
-std::vector<std::uint32_t> PointBoxIndex::inBox(const Aabb& box) const {
-  std::vector<std::uint32_t> out;
-  forEachInBox(box, [&](std::uint32_t i) { out.push_back(i); });
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
 }  // namespace aff

@@ -22,9 +22,6 @@ class PointBoxIndex {
   /// Calls `visit(i)` for every point i inside `box` (bounds included), in no fixed order.
   /// Thread-safe.
   void forEachInBox(const Aabb& box, const std::function<void(std::uint32_t)>& visit) const;
-  /// The indices of the points inside `box`, ascending.
-  std::vector<std::uint32_t> inBox(const Aabb& box) const;
-  const std::vector<Vec3f>& points() const { return points_; }
 
  private:
   struct Grid;

@@ -78,20 +78,19 @@ PairSpec loadPairSpec(const fs::path& file) {
       .atLeast(-10)
       .atMost(10);
   t.apply(root, root.loc, context, diag, "", "key");
-  auto locOf = [&](const char* key) { return t.locationOf(key); };
   if (!spec.pair.empty() && spec.pair != stem)
-    diag.error(locOf("pair"),
+    diag.error(t.locationOf("pair"),
                context + ": pair: '" + spec.pair + "' does not match the file name (allowed: '" + stem + "')");
   if (!spec.category.empty() && !spec.query.empty() && spec.pair != spec.category + "-" + spec.query)
-    diag.error(locOf("pair"), context + ": pair: '" + spec.pair +
-                                  "' is not named after its category and query object (allowed: '" + spec.category +
-                                  "-" + spec.query + "')");
+    diag.error(t.locationOf("pair"), context + ": pair: '" + spec.pair +
+                                         "' is not named after its category and query object (allowed: '" +
+                                         spec.category + "-" + spec.query + "')");
   if (reference.size() == 3) spec.reference = vec(reference);
   if (pose.isMap())
     readPose(pose, context, diag, spec.pose);
   else if (t.given("pose"))
-    diag.error(locOf("pose"), context + ": pose: " + pose.describe() + " is " + pose.kindName() +
-                                  ", not a map (allowed: a map of rotate, anchor, target, drop, gap)");
+    diag.error(t.locationOf("pose"), context + ": pose: " + pose.describe() + " is " + pose.kindName() +
+                                         ", not a map (allowed: a map of rotate, anchor, target, drop, gap)");
   diag.throwIfAny();
   return spec;
 }

@@ -106,8 +106,12 @@ struct EvaluateStage::Run {
   std::string tag;
   std::string mode;  // agglomerated or single
   std::optional<double> cellSize;
-  bool allScores = false;                  // the tables hold scores below the run's threshold (write_all_scores)
-  std::map<std::string, fs::path> tables;  // per scene, its predictions table
+  bool allScores = false;  // the tables hold scores below the run's threshold (write_all_scores)
+  struct Table {
+    fs::path path;     // the scene's predictions table
+    double threshold;  // the threshold its prediction stage used
+  };
+  std::map<std::string, Table> tables;  // per scene
 };
 
 namespace {
@@ -348,7 +352,7 @@ std::vector<EvaluateStage::Run> EvaluateStage::loadRuns(StageContext& ctx, Hashe
         throw Error("stage '" + in.tag + "': scene " + item.name + " was predicted in another mode or cell size");
       run.mode = summary.mode;
       run.cellSize = summary.cellSize;
-      run.tables[item.name] = ctx.resolve(*table);
+      run.tables[item.name] = {ctx.resolve(*table), summary.threshold};
     }
     runs.push_back(std::move(run));
   }
@@ -413,10 +417,9 @@ void EvaluateStage::process(StageContext& ctx) {
     for (std::size_t r = 0; r < runs.size(); ++r) {
       const auto table = runs[r].tables.find(scene.name);
       if (table == runs[r].tables.end()) continue;
-      const double runThreshold = readPredictionSummary(table->second.parent_path() / (scene.name + ".json")).threshold;
       std::vector<Prediction>& rows = sceneRows[r].emplace();
-      forEachPrediction(table->second, [&](const Prediction& p) {
-        runs[r].allScores |= p.score < runThreshold;
+      forEachPrediction(table->second.path, [&](const Prediction& p) {
+        runs[r].allScores |= p.score < table->second.threshold;
         if (p.score >= keepFrom) rows.push_back(p);
       });
     }
