@@ -64,6 +64,10 @@ struct AgglomeratedPair {
   Mat4d trainingPose = Mat4d::Identity();  // query object frame -> training scene object frame
   double queryDiagonal = 0;
   std::vector<double> normalisers;  // per orientation: the sum of the kept keypoints' weights
+  // The weights of the pair's trained keypoints in one orientation (every orientation is the same
+  // keypoints turned about +Z): what normalising by the whole descriptor (the paper's N^k, before
+  // agglomeration dropped any) sums.
+  std::vector<float> weights;
 };
 
 /// The agglomerated descriptor as later stages load it: the grid result plus, per pair, its name,
@@ -74,7 +78,8 @@ struct AgglomeratedDescriptor {
   Agglomerated grid;
 };
 
-/// The pair record of one descriptor, with its normalisers over all of its keypoints.
+/// The pair record of one descriptor, with its normalisers over all of its keypoints and the weights
+/// of its first orientation.
 AgglomeratedPair pairInfoOf(const Descriptor& d);
 
 }  // namespace aff

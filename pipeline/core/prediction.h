@@ -31,7 +31,9 @@ struct PredictionSummary {
   std::string mode;                // agglomerated or single
   std::optional<double> cellSize;  // the agglomerated descriptor's cell size; none in single mode
   std::string backend, kernel;
+  std::string normaliser;  // kept or trained (ScoreNormaliser)
   double threshold = 0;
+  double scoresFrom = 0;  // the lowest score the table may hold: threshold, write_scores_from, or 0 (all)
   std::size_t scenePoints = 0, testPoints = 0;
   double searchRadius = 0;
   std::size_t pairs = 0, centroids = 0, keypoints = 0;

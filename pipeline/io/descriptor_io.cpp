@@ -20,8 +20,9 @@ constexpr BinaryFormat kAgglomeratedFormat{
 constexpr std::size_t kKeypointBytes = 7 * sizeof(float);
 constexpr std::size_t kCentroidBytes = 3 * sizeof(float) + 2 * sizeof(std::uint32_t);
 constexpr std::size_t kKeptBytes = sizeof(std::uint32_t) + sizeof(std::uint16_t) + kKeypointBytes;
-// The smallest pair record: three empty names, orientations, reference, pose, diagonal, one normaliser.
-constexpr std::size_t kPairBytes = 3 * 4 + 4 + 3 * sizeof(float) + 16 * sizeof(double) + 2 * sizeof(double);
+// The smallest pair record: three empty names, orientations, reference, pose, diagonal, one
+// normaliser, an empty weight list.
+constexpr std::size_t kPairBytes = 3 * 4 + 4 + 3 * sizeof(float) + 16 * sizeof(double) + 2 * sizeof(double) + 4;
 
 void putVec(BinaryWriter& out, const Vec3f& v) {
   for (int a = 0; a < 3; ++a) out.put(v[a]);
@@ -128,6 +129,8 @@ void writeAgglomerated(const std::filesystem::path& path, const AgglomeratedDesc
     putPose(out, p.trainingPose);
     out.put(p.queryDiagonal);
     for (double n : p.normalisers) out.put(n);
+    out.put(std::uint32_t(p.weights.size()));
+    for (float w : p.weights) out.put(w);
   }
   out.put(std::uint32_t(d.grid.centroids.size()));
   for (const auto& c : d.grid.centroids) {
@@ -186,6 +189,15 @@ AgglomeratedDescriptor readAgglomerated(const std::filesystem::path& path) {
       in.get(n);
       require(in, std::isfinite(n) && n >= 0, what, "has normaliser " + std::to_string(n) + " (allowed: finite, >= 0)");
     }
+    std::uint32_t weights = 0;
+    in.get(weights);
+    in.expect(weights, sizeof(float), "trained weights");
+    p.weights.resize(weights);
+    for (auto& w : p.weights) {
+      in.get(w);
+      require(in, w >= 0.f && w <= 1.f, what,
+              "has trained weight " + std::to_string(w) + " (allowed: a number in [0, 1])");
+    }
     d.pairs.push_back(std::move(p));
   }
   std::uint32_t centroids = 0, kept = 0;
@@ -213,7 +225,11 @@ AgglomeratedDescriptor readAgglomerated(const std::filesystem::path& path) {
   in.expect(kept, kKeptBytes, "kept keypoints");
   d.grid.kept.resize(kept);
   std::vector<std::vector<double>> sums(d.pairs.size());
-  for (std::size_t p = 0; p < d.pairs.size(); ++p) sums[p].assign(d.pairs[p].normalisers.size(), 0.0);
+  std::vector<std::vector<std::size_t>> counts(d.pairs.size());
+  for (std::size_t p = 0; p < d.pairs.size(); ++p) {
+    sums[p].assign(d.pairs[p].normalisers.size(), 0.0);
+    counts[p].assign(d.pairs[p].normalisers.size(), 0);
+  }
   for (std::size_t i = 0; i < d.grid.kept.size(); ++i) {
     KeptKeypoint& k = d.grid.kept[i];
     in.get(k.pair);
@@ -227,6 +243,7 @@ AgglomeratedDescriptor readAgglomerated(const std::filesystem::path& path) {
                 ", which is not listed");
     checkKeypoint(in, k.position, k.provenance, k.weight, what);
     sums[k.pair][k.orientation] += k.weight;
+    ++counts[k.pair][k.orientation];
   }
   if (in.remaining()) throw Error(path.string() + ": " + std::to_string(in.remaining()) + " unexpected trailing bytes");
   // A normaliser is the sum of its slot's kept weights (in kept order, as agglomeration adds them);
@@ -239,6 +256,18 @@ AgglomeratedDescriptor readAgglomerated(const std::filesystem::path& path) {
               "has normaliser " + std::to_string(n) + " in orientation " + std::to_string(o) +
                   ", but its kept keypoints' weights sum to " + std::to_string(sums[p][o]));
     }
+  // The kept keypoints of an orientation are some of the trained ones: no more of them, no more weight.
+  for (std::size_t p = 0; p < d.pairs.size(); ++p) {
+    double trained = 0;
+    for (float w : d.pairs[p].weights) trained += w;
+    for (std::size_t o = 0; o < sums[p].size(); ++o)
+      require(in, counts[p][o] <= d.pairs[p].weights.size() && sums[p][o] <= trained + 1e-6 * std::max(1.0, trained),
+              "pair " + std::to_string(p) + " (" + d.pairs[p].name + ")",
+              "keeps " + std::to_string(counts[p][o]) + " keypoints of weight " + std::to_string(sums[p][o]) +
+                  " in orientation " + std::to_string(o) + ", more than its " +
+                  std::to_string(d.pairs[p].weights.size()) + " trained keypoints of weight " +
+                  std::to_string(trained));
+  }
   return d;
 }
 

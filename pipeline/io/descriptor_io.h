@@ -16,7 +16,7 @@ namespace aff {
 
 /// The format versions this build writes and reads.
 constexpr std::uint32_t kDescriptorVersion = 2;
-constexpr std::uint32_t kAgglomeratedVersion = 2;
+constexpr std::uint32_t kAgglomeratedVersion = 3;  // 3: each pair's trained weights
 
 void writeDescriptor(const std::filesystem::path& path, const Descriptor& d);
 /// Throws aff::Error "<file>: ..." for a wrong magic, another version, a size that does not match
@@ -25,8 +25,9 @@ Descriptor readDescriptor(const std::filesystem::path& path);
 
 void writeAgglomerated(const std::filesystem::path& path, const AgglomeratedDescriptor& d);
 /// Throws aff::Error "<file>: ..." as readDescriptor does, and for kept keypoints that name a pair or
-/// orientation not listed, centroid ranges that do not tile the kept keypoints, or normalisers that
-/// are not the sums of their kept keypoints' weights.
+/// orientation not listed, centroid ranges that do not tile the kept keypoints, normalisers that
+/// are not the sums of their kept keypoints' weights, or a pair that keeps more keypoints (or more
+/// weight) in an orientation than its trained weights hold.
 AgglomeratedDescriptor readAgglomerated(const std::filesystem::path& path);
 
 /// The item (and file stem) name of the agglomerated descriptor of cell size `cellSize` metres:

@@ -14,7 +14,9 @@ std::string formatPredictionSummary(const PredictionSummary& s) {
                             {"cell_size", s.cellSize ? nlohmann::json(*s.cellSize) : nlohmann::json()},
                             {"backend", s.backend},
                             {"kernel", s.kernel},
+                            {"normaliser", s.normaliser},
                             {"threshold", s.threshold},
+                            {"scores_from", s.scoresFrom},
                             {"scene_points", s.scenePoints},
                             {"test_points", s.testPoints},
                             {"search_radius", s.searchRadius},
@@ -44,7 +46,14 @@ PredictionSummary readPredictionSummary(const std::filesystem::path& path) {
   if (!top.at("cell_size").value.is_null()) s.cellSize = top.at("cell_size").number();
   s.backend = top.at("backend").text();
   s.kernel = top.at("kernel").text();
+  s.normaliser = top.at("normaliser").text();
+  if (s.normaliser != "kept" && s.normaliser != "trained")
+    top.at("normaliser").fail("'" + s.normaliser + "' is not one of kept, trained");
   s.threshold = top.at("threshold").number();
+  s.scoresFrom = top.at("scores_from").number();
+  if (!(s.scoresFrom >= 0 && s.scoresFrom <= s.threshold))
+    top.at("scores_from")
+        .fail(std::to_string(s.scoresFrom) + " is not in [0, threshold " + std::to_string(s.threshold) + "]");
   s.scenePoints = top.at("scene_points").count();
   s.testPoints = top.at("test_points").count();
   s.searchRadius = top.at("search_radius").number();

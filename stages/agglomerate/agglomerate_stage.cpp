@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 
 StageInfo AgglomerateStage::registration() {
   return {"agglomerate.descriptors",
-          "Agglomerates every trained descriptor on a uniform grid (paper Algorithm 1), for each cell size", false, 2,
+          "Agglomerates every trained descriptor on a uniform grid (paper Algorithm 1), for each cell size", false, 3,
           [] { return std::make_unique<AgglomerateStage>(); }};
 }
 

@@ -107,6 +107,7 @@ struct EvaluateStage::Run {
   std::string mode;  // agglomerated or single
   std::optional<double> cellSize;
   bool allScores = false;  // the tables hold scores below the run's threshold (write_all_scores)
+  double scoresFrom = 0;   // the lowest score every table of the run holds (the highest of the scenes')
   struct Table {
     fs::path path;     // the scene's predictions table
     double threshold;  // the threshold its prediction stage used
@@ -281,6 +282,23 @@ json runSummary(const std::string& tag, const std::string& mode, const std::opti
           {"roc", rocJson}};
 }
 
+// Per category and "all": the calibrated threshold (best F1 against the baseline) and its measures.
+json calibratedJson(const BaselineResult& b) {
+  json out = {{"from", b.calibrationFrom}, {"categories", json::object()}};
+  for (const auto& cat : b.calibration.categories()) {
+    const auto best = b.calibration.best(cat, b.calibrationFrom);
+    if (!best) continue;
+    out["categories"][cat] = {{"threshold", best->threshold},
+                              {"tp", best->counts.tp},
+                              {"fp", best->counts.fp},
+                              {"fn", best->counts.fn},
+                              {"precision", formatMeasure(best->counts.precision())},
+                              {"recall", formatMeasure(best->counts.recall())},
+                              {"f1", formatMeasure(best->counts.f1())}};
+  }
+  return out;
+}
+
 }  // namespace
 
 StageInfo EvaluateStage::registration() {
@@ -353,6 +371,7 @@ std::vector<EvaluateStage::Run> EvaluateStage::loadRuns(StageContext& ctx, Hashe
       run.mode = summary.mode;
       run.cellSize = summary.cellSize;
       run.tables[item.name] = {ctx.resolve(*table), summary.threshold};
+      run.scoresFrom = std::max(run.scoresFrom, summary.scoresFrom);
     }
     runs.push_back(std::move(run));
   }
@@ -399,6 +418,7 @@ void EvaluateStage::process(StageContext& ctx) {
   if (!single) warn("no single-mode prediction input: no comparison with the baseline (Table I, Fig. 9)");
   // Against the baseline, per agglomerated run: the pairs' counts, added up scene by scene.
   std::vector<std::map<std::string, PairComparison>> against(runs.size());
+  std::vector<BaselineCalibration> calibration(runs.size());
   const double keepFrom = std::min(threshold_, rocMinScore_);
 
   std::vector<RunTally> tallies(runs.size());
@@ -432,6 +452,8 @@ void EvaluateStage::process(StageContext& ctx) {
           auto [it, fresh] = against[r].emplace(c.pair, c);
           if (!fresh) it->second.byPair += c.byPair, it->second.byOrientation += c.byOrientation;
         }
+      if (single && runs[r].mode == "agglomerated" && sceneRows[baselineIndex])
+        calibration[r].add(rows, *sceneRows[baselineIndex], threshold_);
       const auto started = std::chrono::steady_clock::now();
       const std::string csv =
           judgeRun(oracle, library, rows, afforded, floorZ, threshold_, runs[r].allScores, tallies[r]);
@@ -448,7 +470,12 @@ void EvaluateStage::process(StageContext& ctx) {
   std::vector<BaselineResult> baseline;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     if (!single || runs[r].mode != "agglomerated") continue;
-    BaselineResult result{runs[r].tag, runs[r].cellSize.value_or(0), {}};
+    BaselineResult result{runs[r].tag,
+                          runs[r].cellSize.value_or(0),
+                          {},
+                          std::move(calibration[r]),
+                          std::max(runs[r].scoresFrom, keepFrom),
+                          threshold_};
     for (auto& [pair, c] : against[r]) result.pairs.push_back(std::move(c));
     baseline.push_back(std::move(result));
   }
@@ -479,12 +506,14 @@ void EvaluateStage::process(StageContext& ctx) {
                                                   {"mean_of_categories",
                                                    {{"precision", formatMeasure(t.categoryMeanPrecision)},
                                                     {"recall", formatMeasure(t.categoryMeanRecall)},
-                                                    {"f1", formatMeasure(t.categoryMeanF1)}}}};
+                                                    {"f1", formatMeasure(t.categoryMeanF1)}}},
+                                                  {"calibrated", calibratedJson(b)}};
   }
   const std::vector<std::pair<std::string, std::string>> tables = {{"metrics.csv", metricsCsv(baseline)},
                                                                    {"fig9.csv", fig9Csv(baseline)},
                                                                    {"table_1.md", table1Markdown(baseline)},
-                                                                   {"roc.csv", rocCsv(rocs)}};
+                                                                   {"roc.csv", rocCsv(rocs)},
+                                                                   {"calibration.csv", calibrationCsv(baseline)}};
   for (const auto& [name, text] : tables) {
     writeFileAtomic(ctx.dir() / name, text);
     files.emplace_back(name, ctx.dir() / name);

@@ -1,5 +1,6 @@
 #include "stages/evaluate/metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <tuple>
@@ -64,6 +65,82 @@ std::vector<PairComparison> compareWithBaseline(const std::vector<Prediction>& a
   std::vector<PairComparison> list;
   for (auto& [name, c] : out) list.push_back(std::move(c));
   return list;
+}
+
+namespace {
+// The highest step k of the grid with score >= k / 100, as the stage compares (score >= threshold).
+int gridStep(double score) {
+  int k = std::clamp(int(std::floor(score * 100)), 0, 100);
+  while (k < 100 && score >= double(k + 1) / 100) ++k;
+  while (k > 0 && score < double(k) / 100) --k;
+  return k;
+}
+}  // namespace
+
+void BaselineCalibration::add(const std::vector<Prediction>& agglomerated, const std::vector<Prediction>& baseline,
+                              double baselineThreshold) {
+  struct Entry {
+    double best = -1;  // the run's best score (-1: none written)
+    bool positive = false;
+    const std::string* category = nullptr;
+  };
+  std::map<PairKey, Entry> entries;
+  for (const auto& p : agglomerated) {
+    Entry& e = entries[{p.scene, p.testPoint, p.pair}];
+    e.best = std::max(e.best, p.score);
+    e.category = &p.category;
+  }
+  for (const auto& p : baseline) {
+    if (p.score < baselineThreshold) continue;
+    Entry& e = entries[{p.scene, p.testPoint, p.pair}];
+    e.positive = true;
+    if (!e.category) e.category = &p.category;
+  }
+  for (const auto& [key, e] : entries)
+    for (const std::string& c : {*e.category, std::string("all")}) {
+      Histogram& h = histograms_[c];
+      h.positives += e.positive;
+      if (e.best >= 0) ++(e.positive ? h.positive : h.negative)[std::size_t(gridStep(e.best))];
+    }
+}
+
+std::vector<BaselineCalibration::Point> BaselineCalibration::curve(const std::string& category, double from) const {
+  const auto it = histograms_.find(category);
+  if (it == histograms_.end()) return {};
+  const Histogram& h = it->second;
+  std::vector<Point> out;
+  std::size_t tp = 0, fp = 0;  // of the scores at or above the step, summed from the top down
+  for (int k = kSteps; k >= 0; --k) {
+    tp += h.positive[std::size_t(k)];
+    fp += h.negative[std::size_t(k)];
+    const double threshold = double(k) / 100;
+    if (threshold < from - 1e-9) break;
+    Point p;
+    p.threshold = threshold;
+    p.counts.tp = tp;
+    p.counts.fp = fp;
+    p.counts.fn = h.positives - tp;
+    out.push_back(p);
+  }
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+std::optional<BaselineCalibration::Point> BaselineCalibration::best(const std::string& category, double from) const {
+  std::optional<Point> best;
+  for (const auto& p : curve(category, from)) {
+    const auto f = p.counts.f1();
+    if (f && (!best || *f > *best->counts.f1())) best = p;
+  }
+  return best;
+}
+
+std::vector<std::string> BaselineCalibration::categories() const {
+  std::vector<std::string> out;
+  for (const auto& [c, h] : histograms_)
+    if (c != "all") out.push_back(c);
+  if (histograms_.count("all")) out.push_back("all");
+  return out;
 }
 
 Summary summarise(const std::vector<Counts>& members) {

@@ -36,6 +36,39 @@ struct PairComparison {
 std::vector<PairComparison> compareWithBaseline(const std::vector<Prediction>& agglomerated,
                                                 const std::vector<Prediction>& baseline, double threshold);
 
+/// The agreement with the baseline as the agglomerated run's threshold moves and the baseline's
+/// stays (the calibration: which threshold makes the agglomerated descriptor predict what
+/// the baseline does). Per (scene, test point, pair): the run's best score over the orientations,
+/// against whether the baseline predicts the pair there; added scene by scene, kept as histograms
+/// on a grid of 0.01, so any number of predictions costs 101 counters per category.
+class BaselineCalibration {
+ public:
+  /// One point of the curve: the pair-level counts with the agglomerated threshold at `threshold`.
+  struct Point {
+    double threshold = 0;
+    Counts counts;
+  };
+  /// Adds one scene's rows (any scores; the baseline's count from `baselineThreshold`).
+  void add(const std::vector<Prediction>& agglomerated, const std::vector<Prediction>& baseline,
+           double baselineThreshold);
+  /// The curve of `category` ("all" for every category) on the grid 0, 0.01, ..., 1 from `from` up
+  /// (below the lowest score the run wrote, its counts are not known). Empty for an unknown category.
+  std::vector<Point> curve(const std::string& category, double from) const;
+  /// The point of best F1 on that curve (the lowest threshold among ties), or nothing.
+  std::optional<Point> best(const std::string& category, double from) const;
+  /// The categories seen, sorted, then "all".
+  std::vector<std::string> categories() const;
+
+ private:
+  static constexpr int kSteps = 100;
+  struct Histogram {
+    std::vector<std::size_t> positive = std::vector<std::size_t>(kSteps + 1, 0);  // by the grid step a score reaches
+    std::vector<std::size_t> negative = std::vector<std::size_t>(kSteps + 1, 0);
+    std::size_t positives = 0;  // the baseline's, whatever the run scored
+  };
+  std::map<std::string, Histogram> histograms_;
+};
+
 /// Averages of a set of comparisons, both ways the paper's Table I could mean: pooled (the counts
 /// summed, then the measures) and the mean of the members' measures (over those where it is defined).
 struct Summary {

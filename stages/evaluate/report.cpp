@@ -66,7 +66,44 @@ void metricsRow(std::string& out, const BaselineResult& r, const char* level, co
          formatMeasure(meanF) + "\n";
 }
 
+// The run's threshold calibrated against the baseline: one for the run (the "all" row, the mode's
+// threshold) and, for comparison, each category's own.
+std::string calibratedMarkdown(const BaselineResult& r) {
+  const auto cats = r.calibration.categories();
+  if (cats.empty()) return "";
+  std::string out = "\nThe agglomerated threshold of best F1 against the baseline (at " + num(r.threshold, "%.2f") +
+                    "), searched on a 0.01 grid from " + num(r.calibrationFrom, "%.2f") +
+                    " (the lowest score the run wrote) up; the first row is the one threshold for the whole run, the "
+                    "others each category's own.\n\n| calibrated | threshold | precision | recall | F1 | tp | fp | fn "
+                    "|\n|---|---|---|---|---|---|---|---|\n";
+  std::vector<std::string> order = {"all"};
+  for (const auto& c : cats)
+    if (c != "all") order.push_back(c);
+  for (const auto& c : order) {
+    const auto best = r.calibration.best(c, r.calibrationFrom);
+    if (!best) continue;
+    const Counts& k = best->counts;
+    out += "| " + (c == "all" ? std::string("All predictions, one threshold") : c) + " | " +
+           num(best->threshold, "%.2f") + " | " + percent(k.precision()) + " | " + percent(k.recall()) + " | " +
+           (k.f1() ? num(*k.f1(), "%.4f") : "-") + " | " + std::to_string(k.tp) + " | " + std::to_string(k.fp) + " | " +
+           std::to_string(k.fn) + " |\n";
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string calibrationCsv(const std::vector<BaselineResult>& results) {
+  std::string out = "run,cell_size,category,threshold,tp,fp,fn,precision,recall,f1\n";
+  for (const auto& r : results)
+    for (const auto& c : r.calibration.categories())
+      for (const auto& p : r.calibration.curve(c, r.calibrationFrom))
+        out += r.run + "," + num(r.cellSize, "%g") + "," + c + "," + num(p.threshold, "%.2f") + "," +
+               std::to_string(p.counts.tp) + "," + std::to_string(p.counts.fp) + "," + std::to_string(p.counts.fn) +
+               "," + formatMeasure(p.counts.precision()) + "," + formatMeasure(p.counts.recall()) + "," +
+               formatMeasure(p.counts.f1()) + "\n";
+  return out;
+}
 
 std::string formatMeasure(const std::optional<double>& v) { return v ? num(*v, "%.4f") : ""; }
 
@@ -149,6 +186,7 @@ std::string table1Markdown(const std::vector<BaselineResult>& results) {
     line("Average", "Average", t.categoryMeanPrecision, t.categoryMeanRecall, t.categoryMeanF1, nullptr);
     line("All predictions, pooled", "", t.overall.pooled.precision(), t.overall.pooled.recall(), t.overall.pooled.f1(),
          &t.overall.pooled);
+    out += calibratedMarkdown(r);
   }
   return out;
 }

@@ -17,6 +17,9 @@ struct BaselineResult {
   std::string run;  // the predict stage's tag
   double cellSize = 0;
   std::vector<PairComparison> pairs;
+  BaselineCalibration calibration;  // the pair-level agreement as the run's threshold moves
+  double calibrationFrom = 0;       // the lowest threshold whose counts are known (the run's lowest score)
+  double threshold = 0;             // the threshold of the comparison above (the baseline's)
 };
 
 std::string metricsCsv(const std::vector<BaselineResult>& results);
@@ -24,6 +27,9 @@ std::string fig9Csv(const std::vector<BaselineResult>& results);
 /// The paper's Table I (pooled precision and recall in percent, F1) for each cell size, ours and the
 /// paper's where the paper has that cell size.
 std::string table1Markdown(const std::vector<BaselineResult>& results);
+
+/// calibration.csv: every calibration curve, run by run and category by category, with the counts.
+std::string calibrationCsv(const std::vector<BaselineResult>& results);
 
 /// One ROC curve: a prediction run and category ("all" for every category).
 struct RocResult {

@@ -57,7 +57,7 @@ StageInfo PredictStage::registration() {
   return {"predict.affordances",
           "Scores every pair and orientation at random test points of each scene (agglomerated or one pair at a "
           "time) and writes the matches with the query object's pose",
-          true, 1, [] { return std::make_unique<PredictStage>(); }};
+          true, 2, [] { return std::make_unique<PredictStage>(); }};
 }
 
 void PredictStage::declareOptions(OptionTable& o) {
@@ -318,7 +318,9 @@ PredictStage::SceneCounts PredictStage::writeSceneOutputs(StageContext& ctx, con
   if (mode_ == "agglomerated") summary.cellSize = cellSize_;
   summary.backend = backend_;
   summary.kernel = score_.kernel == ScoreKernel::Paper ? "paper" : "authors";
+  summary.normaliser = score_.normaliser == ScoreNormaliser::Trained ? "trained" : "kept";
   summary.threshold = threshold_;
+  summary.scoresFrom = writeAllScores_ ? 0.0 : std::min(threshold_, writeFrom_);
   summary.scenePoints = points.size();
   summary.testPoints = tests.size();
   summary.searchRadius = model.searchRadius;

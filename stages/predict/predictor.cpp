@@ -120,6 +120,7 @@ void orderForScoring(PredictorModel& m, float cell) {
   m.kept = std::move(ordered.kept);
   m.slot = std::move(ordered.slot);
   m.normaliser = std::move(ordered.normaliser);
+  m.divisor = m.normaliser;
 }
 
 // Scoring's part of a search: each answer's exponents -b_k D_k^2, computed as the search hands the
@@ -159,6 +160,11 @@ void ScoreOptions::declare(OptionTable& o) {
   o.bindChoice("kernel", &kernel, {{"authors", ScoreKernel::Authors}, {"paper", ScoreKernel::Paper}},
                "authors: sigma = 0.4 (1 + w), bounded in [0, 1]; paper: Eq. 3 with sigma = w clamped at "
                "paper_min_sigma, normalised by its largest value.");
+  o.bindChoice(
+      "normaliser", &normaliser, {{"kept", ScoreNormaliser::Kept}, {"trained", ScoreNormaliser::Trained}},
+      "What a (pair, orientation)'s kernel sum is divided by: kept: the weights of the keypoints agglomeration "
+      "kept for it (scores reach 1 where those match); trained: of all the pair's trained keypoints, the "
+      "paper's N^k (a pair that lost keypoints scores lower). The same for mode single.");
   o.bind("paper_min_sigma", &paperMinSigma, "The paper kernel's lower clamp on sigma = w.").greaterThan(0).atMost(10);
   o.bind("search_radius_scale", &radiusScale,
          "Search region: a ball around the test point of this times the largest query bounding-box diagonal (the "
@@ -191,6 +197,21 @@ PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreO
   }
   m.begin.push_back(std::uint32_t(m.kept.size()));
   orderForScoring(m, float(d.grid.cellSize));
+  if (options.normaliser == ScoreNormaliser::Trained)
+    for (std::size_t p = 0; p < m.pairs.size(); ++p) {
+      if (m.pairs[p].weights.empty())
+        throw Error("pair '" + m.pairs[p].name + "' of the agglomerated descriptor lists no trained weights");
+      double all = 0;
+      for (const float w : m.pairs[p].weights) {
+        float a = 0, b = 0;
+        kernelOf(options, w, a, b);
+        all += a;
+      }
+      for (int o = 0; o < m.pairs[p].orientations; ++o) {
+        const std::uint32_t s = m.slotOffset[p] + std::uint32_t(o);
+        m.divisor[s] = std::max(all, m.normaliser[s]);  // equal, not below, where every keypoint was kept
+      }
+    }
   return m;
 }
 
@@ -223,12 +244,14 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
   const double* allowed = nullptr;
   double* seen = nullptr;
   if (prune) {
-    // A slot is abandoned once its deficit exceeds (1 - threshold) of its normaliser. The 1e-6
-    // keeps that decision safe from the rounding of the sums: an abandoned slot's score, rounded
-    // to float, is below the threshold for certain. Slots that can never score start abandoned.
+    // A slot is abandoned once its deficit exceeds its normaliser less threshold times its divisor.
+    // The 1e-6 keeps that decision safe from the rounding of the sums: an abandoned slot's score,
+    // rounded to float, is below the threshold for certain. Slots that can never score (no weight,
+    // or too little kept against the divisor) start abandoned.
     scratch.allowed.resize(m.slots);
     for (std::uint32_t s = 0; s < m.slots; ++s)
-      scratch.allowed[s] = m.normaliser[s] > 0 ? m.normaliser[s] * (1.0 - double(threshold) * (1.0 - 1e-6)) : -1.0;
+      scratch.allowed[s] =
+          m.normaliser[s] > 0 ? m.normaliser[s] - m.divisor[s] * double(threshold) * (1.0 - 1e-6) : -1.0;
     allowed = scratch.allowed.data();
     scratch.seen.assign(m.slots, 0.0);
     seen = scratch.seen.data();
@@ -287,7 +310,7 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
   }
   for (std::uint32_t s = 0; s < m.slots; ++s)
     scores[s] = prune && m.normaliser[s] - sums[s] > allowed[s] ? -1.f
-                : m.normaliser[s] > 0                           ? float(std::min(1.0, sums[s] / m.normaliser[s]))
+                : m.normaliser[s] > 0                           ? float(std::min(1.0, sums[s] / m.divisor[s]))
                                                                 : 0.f;
 }
 

@@ -3,7 +3,9 @@
 // t, every centroid c gets its test vector v = n - (t + c) from the nearest scene point n in the
 // search region, every keypoint k kept at c compares v with its provenance vector p_k, and every
 // (pair, orientation) slot sums its keypoints' kernel values:
-//   D_k = |v - p_k| / |p_k|,  s = sum_k a_k exp(-b_k D_k^2) / sum_k a_k.
+//   D_k = |v - p_k| / |p_k|,  s = sum_k a_k exp(-b_k D_k^2) / sum_k a_k,
+// the sum in the divisor over the slot's kept keypoints or, with ScoreNormaliser::Trained, over all
+// of the pair's trained keypoints.
 // The authors' kernel: a_k = w_k, b_k = 1 / (2 sigma_k^2), sigma_k = 0.4 (1 + w_k).
 // The paper's printed Eq. 3, s = 1/N sum_k 1/sqrt(2 pi w_k^2) exp(-D_k^2 / (2 w_k^2)): sigma_k =
 // max(w_k, min_sigma) and a_k = 1 / (sqrt(2 pi) sigma_k), each term the Gaussian density of width
@@ -16,8 +18,8 @@
 // "exact" means the same index as a float brute force.
 //
 // With a threshold, slots are abandoned as soon as they cannot reach it: every term is at most a_k,
-// so once a slot's deficit sum_k (a_k - term_k) over the keypoints seen exceeds (1 - threshold) of
-// its normaliser, no remaining keypoint can lift it back, and a centroid whose slots are all
+// so once a slot's deficit sum_k (a_k - term_k) over the keypoints seen exceeds its normaliser less
+// threshold times its divisor, no remaining keypoint can lift it back, and a centroid whose slots are all
 // abandoned is not searched at all. A slot still alive has seen all its keypoints so far, so its
 // deficit is the static sum of a_k through its last keypoint scored less its running sum: the
 // sums are all that is accumulated. The centroids are ordered so that this happens early: the 5 %
@@ -39,10 +41,16 @@
 namespace aff {
 
 enum class ScoreKernel { Authors, Paper };
+/// What a slot's kernel sum is divided by: the coefficients of the keypoints it kept (this
+/// project's default, scores in [0, 1] whatever agglomeration dropped), or of all the pair's trained
+/// keypoints (the paper's N^k: a slot that lost keypoints to agglomeration scores lower, as the
+/// single baseline would see it). The same for the single baseline, which keeps every keypoint.
+enum class ScoreNormaliser { Kept, Trained };
 
 /// How test points are scored. The initialisers are the defaults of predict.affordances' options.
 struct ScoreOptions {
   ScoreKernel kernel = ScoreKernel::Authors;
+  ScoreNormaliser normaliser = ScoreNormaliser::Kept;
   double paperMinSigma = 0.05;  // the paper kernel's clamp on sigma = w (undefined at w = 0)
   double radiusScale = 0.5;     // search region radius = radiusScale * the largest query diagonal
   // Not an option: the single baseline searches a pair's keypoints in Morton order of cells of this
@@ -50,7 +58,7 @@ struct ScoreOptions {
   // searches' warm starts, so it changes speed only, and scores in the last bits of their sums.
   double singleOrderCell = 0.01;
 
-  /// Binds kernel, paper_min_sigma and search_radius_scale to `table`, with the fields' current
+  /// Binds kernel, normaliser, paper_min_sigma and search_radius_scale to `table`, with the fields' current
   /// values as defaults.
   void declare(OptionTable& table);
   /// Throws aff::Error "score options: <option>: <problem> (allowed: ...)" for a field outside what
@@ -78,6 +86,7 @@ struct PredictorModel {
   std::vector<ScoringKeypoint> kept;  // in centroid order
   std::vector<std::uint32_t> slot;    // kept[k].slot again, packed for the scan for live centroids
   std::vector<double> normaliser;     // per slot: sum of a_k (0: the slot can never score)
+  std::vector<double> divisor;        // per slot: what its sum is divided by (ScoreNormaliser), >= normaliser
   float searchRadius = 0;
   std::size_t keypoints() const { return kept.size(); }
 };

@@ -45,6 +45,7 @@ AgglomeratedDescriptor sampleAgglomerated() {
     for (int k = 0; k < 16; ++k) pair.trainingPose(k / 4, k % 4) = k % 5 == 0 ? 1.0 : 0.01 * (k + p);
     pair.queryDiagonal = 0.2 + p;
     pair.normalisers.assign(std::size_t(pair.orientations), 0.0);
+    pair.weights = p ? std::vector<float>{0.3f, 0.45f, 0.75f, 0.5f} : std::vector<float>{0.2f, 0.6f, 0.9f};
     d.pairs.push_back(pair);
   }
   d.grid.cellSize = 0.0075;
@@ -150,6 +151,7 @@ TEST(DescriptorIo, AgglomeratedEveryFieldRoundTrips) {
     EXPECT_EQ(back.pairs[p].trainingPose, d.pairs[p].trainingPose);
     EXPECT_EQ(back.pairs[p].queryDiagonal, d.pairs[p].queryDiagonal);
     EXPECT_EQ(back.pairs[p].normalisers, d.pairs[p].normalisers);
+    EXPECT_EQ(back.pairs[p].weights, d.pairs[p].weights);
   }
   EXPECT_EQ(back.grid.cellSize, d.grid.cellSize);
   EXPECT_EQ(back.grid.origin, d.grid.origin);
@@ -201,6 +203,15 @@ TEST(DescriptorIo, DamagedAgglomeratedDescriptorsAreClearErrors) {
   d.pairs[1].normalisers[0] = -1;
   EXPECT_EQ(error("negative.bin", d), ": pair 1 (Place-cup) has normaliser -1.000000 (allowed: finite, >= 0)");
   d = good;
+  d.pairs[1].weights = {0.9f};
+  EXPECT_EQ(error("trained.bin", d),
+            ": pair 1 (Place-cup) keeps 2 keypoints of weight 1.050000 in orientation 2, more than its 1 trained "
+            "keypoints of weight 0.900000");
+  d = good;
+  d.pairs[0].weights[2] = 2.f;
+  EXPECT_EQ(error("trained_weight.bin", d),
+            ": pair 0 (Fill-glass) has trained weight 2.000000 (allowed: a number in [0, 1])");
+  d = good;
   d.grid.centroids[1].first = 3;
   EXPECT_EQ(error("range.bin", d), ": centroid 1 holds keypoints 3 + 1 (expected 2 + at least 1)");
   d = good;
@@ -228,7 +239,7 @@ TEST(DescriptorIo, DamagedAgglomeratedDescriptorsAreClearErrors) {
   const std::size_t pairsAt = 8 + 4 + 4 + std::string("affordance_orientation").size() + 8 + 12 + 8;
   test::writeText(dir / "pairs.bin", patched(bytes, pairsAt, std::uint32_t(1u << 30)));
   EXPECT_EQ(test::errorOf(readAgglomerated, dir / "pairs.bin"),
-            ": agglomerated descriptor says 1073741824 pairs of 172 bytes each but holds only " +
+            ": agglomerated descriptor says 1073741824 pairs of 176 bytes each but holds only " +
                 std::to_string(bytes.size() - pairsAt - 4) + " more bytes");
   test::writeText(dir / "short.bin", bytes.substr(0, bytes.size() - 3));
   EXPECT_EQ(test::errorOf(readAgglomerated, dir / "short.bin"),

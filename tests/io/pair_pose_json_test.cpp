@@ -53,7 +53,9 @@ TEST(PredictionSummaryJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   s.cellSize = 0.0075;
   s.backend = "delaunay";
   s.kernel = "authors";
+  s.normaliser = "trained";
   s.threshold = 0.7;
+  s.scoresFrom = 0.3;
   s.scenePoints = 123456;
   s.testPoints = 1234;
   s.searchRadius = 0.433;
@@ -71,7 +73,9 @@ TEST(PredictionSummaryJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   EXPECT_EQ(back.cellSize, s.cellSize);
   EXPECT_EQ(back.backend, s.backend);
   EXPECT_EQ(back.kernel, s.kernel);
+  EXPECT_EQ(back.normaliser, s.normaliser);
   EXPECT_EQ(back.threshold, s.threshold);
+  EXPECT_EQ(back.scoresFrom, s.scoresFrom);
   EXPECT_EQ(back.scenePoints, s.scenePoints);
   EXPECT_EQ(back.testPoints, s.testPoints);
   EXPECT_EQ(back.searchRadius, s.searchRadius);
@@ -92,6 +96,11 @@ TEST(PredictionSummaryJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   test::writeText(dir / "bad.json", text);
   EXPECT_EQ(test::errorOf(readPredictionSummary, dir / "bad.json"),
             ": matches: expected a count, got a negative or fractional number");
+  text = readFile(dir / "s.json");
+  text.replace(text.find("\"scores_from\": 0.3"), 18, "\"scores_from\": 0.9");
+  test::writeText(dir / "above.json", text);
+  EXPECT_EQ(test::errorOf(readPredictionSummary, dir / "above.json"),
+            ": scores_from: 0.900000 is not in [0, threshold 0.700000]");
 }
 
 }  // namespace

@@ -197,6 +197,47 @@ TEST(Metrics, AgainstTheBaselineOnHandMadeTables) {
   EXPECT_DOUBLE_EQ(*t.categoryMeanPrecision, 2.0 / 3);  // Hang has no precision
 }
 
+TEST(Metrics, TheCalibrationCurveCountsAgreementAsTheThresholdMoves) {
+  // The tables of the test above: at the threshold 0.7 the curve is compareWithBaseline's pair level.
+  const std::vector<Prediction> single = {row("s", 1, "Place-mug", 0, 0.9), row("s", 2, "Place-mug", 0, 0.8),
+                                          row("s", 3, "Place-mug", 0, 0.75), row("s", 5, "Hang-cap", 2, 0.9),
+                                          row("s", 9, "Place-mug", 0, 0.5)};
+  const std::vector<Prediction> agglomerated = {row("s", 1, "Place-mug", 0, 0.95), row("s", 2, "Place-mug", 3, 0.8),
+                                                row("s", 2, "Place-mug", 5, 0.85), row("s", 4, "Place-mug", 1, 0.71),
+                                                row("s", 3, "Place-mug", 0, 0.69)};
+  BaselineCalibration calibration;
+  calibration.add(agglomerated, single, 0.7);
+  EXPECT_EQ(calibration.categories(), (std::vector<std::string>{"Hang", "Place", "all"}));
+  const auto curve = calibration.curve("all", 0.3);
+  ASSERT_EQ(curve.size(), 71u);  // 0.30, 0.31, ..., 1.00
+  EXPECT_DOUBLE_EQ(curve.front().threshold, 0.3);
+  auto at = [&](double threshold) {
+    for (const auto& p : curve)
+      if (std::abs(p.threshold - threshold) < 1e-9) return p.counts;
+    ADD_FAILURE() << "no point at " << threshold;
+    return Counts{};
+  };
+  // 0.70: test points 1, 2 agree, 4 is extra, 3 (0.69) and Hang-cap missed; as compareWithBaseline.
+  EXPECT_EQ(at(0.7).tp, 2u);
+  EXPECT_EQ(at(0.7).fp, 1u);
+  EXPECT_EQ(at(0.7).fn, 2u);
+  // 0.69 takes test point 3 (a score exactly on the grid counts); 0.72 drops 4; 0.86 keeps only 1.
+  EXPECT_EQ(at(0.69).tp, 3u);
+  EXPECT_EQ(at(0.72).fp, 0u);
+  EXPECT_EQ(at(0.86).tp, 1u);
+  EXPECT_EQ(at(0.86).fn, 3u);
+  EXPECT_EQ(at(1.0).tp + at(1.0).fp, 0u);
+  // Best F1: 0.75 (tp 3, fp 1, fn 1) at every threshold from 0.30 to 0.69; the lowest of a tie wins.
+  const auto best = calibration.best("all", 0.3);
+  ASSERT_TRUE(best.has_value());
+  EXPECT_NEAR(*best->counts.f1(), 0.75, 1e-12);
+  EXPECT_NEAR(best->threshold, 0.3, 1e-12);
+  EXPECT_EQ(calibration.best("Hang", 0.3)->counts.tp, 0u);
+  EXPECT_TRUE(calibration.curve("Ride", 0.3).empty());
+  // From 0.7 up only, the best is 0.72 (F1 2/3 against 0.7's 4/7).
+  EXPECT_NEAR(calibration.best("all", 0.7)->threshold, 0.72, 1e-12);
+}
+
 TEST(Metrics, RocOfScoresThatSortTheVerdictsPerfectly) {
   // Valid predictions all score 0.8 or more, invalid ones 0.6 or less.
   const std::vector<double> scores = {0.95, 0.9, 0.8, 0.6, 0.4, 0.1};
@@ -281,6 +322,16 @@ TEST_F(EvaluateStageTest, AnUnmergedDescriptorAgreesWithTheBaselineAndEveryPredi
   EXPECT_NE(table.find("| Placing |"), std::string::npos);
   const std::string roc = readFile(dir_ / "out/evaluate/roc.csv");
   EXPECT_NE(roc.find("predict,Place,0.70,"), std::string::npos) << roc.substr(0, 400);
+  // The calibration against the baseline is searched from the run's lowest written score (0.1) up.
+  const auto& calibrated = against["calibrated"];
+  EXPECT_DOUBLE_EQ(calibrated["from"].get<double>(), 0.1);
+  const double best = calibrated["categories"]["all"]["threshold"].get<double>();
+  EXPECT_GE(best, 0.1);
+  EXPECT_GE(std::stod(calibrated["categories"]["all"]["f1"].get<std::string>()),
+            std::stod(against["pooled"]["f1"].get<std::string>()) - 1e-9);
+  const std::string calibration = readFile(dir_ / "out/evaluate/calibration.csv");
+  EXPECT_NE(calibration.find("predict,0.0005,all,0.30,"), std::string::npos) << calibration.substr(0, 300);
+  EXPECT_NE(table.find("| All predictions, one threshold |"), std::string::npos);
 }
 
 TEST_F(EvaluateStageTest, InputsItCannotUseAreConfigErrors) {

@@ -180,6 +180,65 @@ TEST(Predictor, AgglomeratingInCellsTooSmallToMergeAnythingScoresAsTheSingleBase
   EXPECT_GT(best, 0.3f);  // the cluttered floor still half affords placing: not a comparison of zeros
 }
 
+// The paper's normaliser: each slot's sum over all of its pair's trained keypoints (authors' kernel:
+// their weights), so a slot that lost keypoints to agglomeration scores its kept-normalised score
+// times kept weight / trained weight; with a threshold, the survivors keep those bits and the others
+// are exactly those below it; where nothing was dropped, both normalisers agree.
+TEST(Predictor, TheTrainedNormaliserDividesByEveryTrainedKeypoint) {
+  const std::vector<Vec3f> points = clutteredScene(7, 300);
+  const std::vector<Descriptor> ds = {planeDescriptor("Place-a", 1, 8, 96), planeDescriptor("Place-b", 2, 8, 96)};
+  const AgglomerationKey key = AgglomerationKey::Affordance;
+  const AgglomeratedDescriptor d = makeAgglomeratedDescriptor(ds, agglomerate(ds, 0.02, key), key);
+  ASSERT_LT(d.grid.kept.size(), d.grid.keypointsBefore);  // agglomeration dropped some
+  ScoreOptions trainedOptions;
+  trainedOptions.normaliser = ScoreNormaliser::Trained;
+  const PredictorModel kept = compileAgglomerated(d, ScoreOptions{});
+  const PredictorModel trained = compileAgglomerated(d, trainedOptions);
+  const auto search = makeTestVectorSearch(SearchBackend::Delaunay, points);
+  ScoreScratch scratch;
+  std::vector<float> a(kept.slots), b(kept.slots), pruned(kept.slots);
+  std::size_t below = 0, above = 0;
+  for (std::uint32_t p = 0; p < 2; ++p)
+    for (std::uint32_t o = 0; o < 8; ++o) {
+      double all = 0;
+      for (std::uint32_t k = 0; k < 96; ++k) all += ds[p].keypoints[o * 96 + k].weight;
+      EXPECT_NEAR(trained.divisor[p * 8 + o], all, 1e-9);
+      EXPECT_LT(trained.normaliser[p * 8 + o], all);
+    }
+  float highest = 0;
+  for (const std::uint32_t self : {20100u, 5u, 40003u, 40234u}) {
+    scoreTestPoint(trained, *search, points[self], self, scratch, b.data());
+    highest = std::max(highest, *std::max_element(b.begin(), b.end()));
+  }
+  const float threshold = 0.9f * highest;
+  for (const std::uint32_t self : {20100u, 5u, 40003u, 40234u}) {
+    scoreTestPoint(kept, *search, points[self], self, scratch, a.data());
+    scoreTestPoint(trained, *search, points[self], self, scratch, b.data());
+    scoreTestPoint(trained, *search, points[self], self, scratch, pruned.data(), threshold);
+    for (std::uint32_t s = 0; s < kept.slots; ++s) {
+      EXPECT_NEAR(b[s], a[s] * kept.normaliser[s] / trained.divisor[s], 1e-6) << "slot " << s;
+      EXPECT_LT(b[s], a[s] + 1e-7f);
+      if (b[s] >= threshold) {
+        EXPECT_EQ(pruned[s], b[s]);
+        ++above;
+      } else {
+        EXPECT_EQ(pruned[s], -1.f);
+        ++below;
+      }
+    }
+  }
+  EXPECT_GT(above, 0u);
+  EXPECT_GT(below, 0u);
+  // At 0.5 mm, keyed by orientation, every keypoint is kept: the two normalisers give the same scores.
+  const AgglomerationKey each = AgglomerationKey::AffordanceOrientation;
+  const AgglomeratedDescriptor full = makeAgglomeratedDescriptor(ds, agglomerate(ds, 0.0005, each), each);
+  ASSERT_EQ(full.grid.kept.size(), full.grid.keypointsBefore);
+  const PredictorModel k2 = compileAgglomerated(full, ScoreOptions{}), t2 = compileAgglomerated(full, trainedOptions);
+  scoreTestPoint(k2, *search, points[20100], 20100, scratch, a.data());
+  scoreTestPoint(t2, *search, points[20100], 20100, scratch, b.data());
+  for (std::uint32_t s = 0; s < k2.slots; ++s) EXPECT_NEAR(a[s], b[s], 1e-6) << "slot " << s;
+}
+
 // A centroid holding more keypoints than one scoring block (2048), between two small ones: the
 // blocked, vectorised kernel must still give every slot its terms, as a direct sum does.
 TEST(Predictor, CentroidsLargerThanAScoringBlockScoreAsADirectSum) {
@@ -202,6 +261,7 @@ TEST(Predictor, CentroidsLargerThanAScoringBlockScoreAsADirectSum) {
     }
   }
   m.begin.push_back(std::uint32_t(m.kept.size()));
+  m.divisor = m.normaliser;
   m.searchRadius = 1;
   const std::vector<Vec3f> points = clutteredScene(4, 400);
   const auto search = makeTestVectorSearch(SearchBackend::BruteForce, points);
