@@ -29,7 +29,8 @@ target_link_libraries(aff_stage_agglomerate ${aff_stage_deps})
 add_library(aff_stage_predict predict/predict_stage.cpp predict/predictor.cpp predict/test_vectors.cpp)
 target_link_libraries(aff_stage_predict ${aff_stage_deps})
 
-add_library(aff_stage_evaluate evaluate/evaluate_stage.cpp evaluate/metrics.cpp evaluate/oracle.cpp evaluate/report.cpp)
+add_library(aff_stage_evaluate evaluate/evaluate_stage.cpp evaluate/metrics.cpp evaluate/oracle.cpp evaluate/oracle_library.cpp
+                               evaluate/report.cpp)
 target_link_libraries(aff_stage_evaluate ${aff_stage_deps})
 
 add_library(aff_stages builtin.cpp)

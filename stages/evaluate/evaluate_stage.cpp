@@ -17,12 +17,11 @@
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/groundtruth_json.h"
-#include "pipeline/io/pair_pose_json.h"
-#include "pipeline/io/ply.h"
 #include "pipeline/io/prediction_summary_json.h"
 #include "pipeline/io/predictions_csv.h"
 #include "pipeline/io/vdb_store.h"
 #include "stages/evaluate/metrics.h"
+#include "stages/evaluate/oracle_library.h"
 #include "stages/evaluate/report.h"
 
 namespace aff {
@@ -36,11 +35,6 @@ const char* kPredictStage = "predict.affordances";
 const char* kObjectStage = "assets.objects";
 const char* kPairStage = "assets.pairs";
 const std::vector<std::string> kCategories = {"Fill", "Hang", "Place", "Ride", "Sit"};
-
-// The query object of a pair: pair files are named <category>-<query> (assets.pairs checks it).
-std::string queryOf(const Prediction& p) {
-  return p.pair.size() > p.category.size() + 1 ? p.pair.substr(p.category.size() + 1) : p.pair;
-}
 
 // Where a category's predictions count as landing on an afforded place of the ground truth: the
 // tops of its surfaces, and the boxes of the library objects that afford it (a sink, a rack, a stool).
@@ -116,84 +110,6 @@ struct EvaluateStage::Run {
 };
 
 namespace {
-
-// The query objects (mesh and distance field) and, with the training poses, the pairs' near fields,
-// built the first time a scene's predictions need them, side by side.
-class OracleLibrary {
- public:
-  OracleLibrary(const StageContext& ctx, const StageResult& objects, const StageResult* pairs,
-                const OracleOptions& options)
-      : ctx_(ctx), objects_(objects), pairs_(pairs), options_(options) {}
-
-  /// The hashes of everything the library may read, for the stage's key.
-  void hash(Hasher& key) const {
-    for (const auto& item : objects_.items)
-      if (item.ok() && item.file("mesh")) key.text(item.name).text(item.file("mesh")->hash);
-    if (pairs_)
-      for (const auto& item : pairs_->items)
-        if (item.ok() && item.file("pose")) key.text(item.name).text(item.file("pose")->hash);
-  }
-  /// Builds what `rows` need and has not been built.
-  void prepare(const std::vector<Prediction>& rows) {
-    std::vector<std::string> queries, pairs;
-    for (const auto& p : rows) {
-      if (!objects.count(queryOf(p)) && std::find(queries.begin(), queries.end(), queryOf(p)) == queries.end())
-        queries.push_back(queryOf(p));
-      if (pairs_ && !fields.count(p.pair) && std::find(pairs.begin(), pairs.end(), p.pair) == pairs.end())
-        pairs.push_back(p.pair);
-    }
-    std::vector<std::unique_ptr<OracleObject>> built(queries.size());
-    tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t i) {
-      built[i] = std::make_unique<OracleObject>(readPly(ctx_.resolve(meshFile(queries[i]))), options_);
-    });
-    for (std::size_t i = 0; i < queries.size(); ++i) objects[queries[i]] = std::move(built[i]);
-    std::vector<PairPose> poses;
-    for (const auto& pair : pairs) {
-      const ItemRecord* item = pairs_->item(pair);
-      if (!item || !item->ok() || !item->file("pose"))
-        throw Error("pair '" + pair + "' has no training pose in the output of stage '" + pairs_->tag + "'");
-      poses.push_back(readPairPose(ctx_.resolve(*item->file("pose"))));
-      if (!objects.count(poses.back().query))
-        objects[poses.back().query] =
-            std::make_unique<OracleObject>(readPly(ctx_.resolve(meshFile(poses.back().query))), options_);
-    }
-    // The training scene objects' fields (a handful: the table, the stool, the sink, ...), each once.
-    std::vector<std::string> scenes;
-    for (const auto& pose : poses)
-      if (!sceneFields_.count(pose.scene) && std::find(scenes.begin(), scenes.end(), pose.scene) == scenes.end())
-        scenes.push_back(pose.scene);
-    std::vector<std::unique_ptr<SignedDistanceField>> builtFields(scenes.size());
-    tbb::parallel_for(std::size_t(0), scenes.size(), [&](std::size_t i) {
-      builtFields[i] = contactField(readPly(ctx_.resolve(meshFile(scenes[i]))), options_);
-    });
-    for (std::size_t i = 0; i < scenes.size(); ++i) sceneFields_[scenes[i]] = std::move(builtFields[i]);
-    std::vector<NearField> near(pairs.size());
-    tbb::parallel_for(std::size_t(0), pairs.size(), [&](std::size_t i) {
-      near[i] =
-          nearFieldOf(objects.at(poses[i].query)->mesh(), poses[i].pose, *sceneFields_.at(poses[i].scene), options_);
-    });
-    for (std::size_t i = 0; i < pairs.size(); ++i) fields[pairs[i]] = std::move(near[i]);
-  }
-  Verdict judge(const SceneOracle& oracle, const Prediction& p) const {
-    const auto field = fields.find(p.pair);
-    return oracle.judge(*objects.at(queryOf(p)), p.pose, p.category, field == fields.end() ? nullptr : &field->second);
-  }
-
- private:
-  const FileRecord& meshFile(const std::string& name) const {
-    const ItemRecord* item = objects_.item(name);
-    if (!item || !item->ok() || !item->file("mesh"))
-      throw Error("object '" + name + "' is not in the output of stage '" + objects_.tag + "'");
-    return *item->file("mesh");
-  }
-  const StageContext& ctx_;
-  const StageResult& objects_;
-  const StageResult* pairs_;
-  const OracleOptions& options_;
-  std::map<std::string, std::unique_ptr<OracleObject>> objects;
-  std::map<std::string, NearField> fields;
-  std::map<std::string, std::unique_ptr<SignedDistanceField>> sceneFields_;
-};
 
 // Per run: the verdicts' tallies by category, Place above the floor, the afforded places that
 // received a valid prediction, and the ROC's (score, valid) pairs by category.

@@ -1,0 +1,78 @@
+#include "stages/evaluate/oracle_library.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+
+#include "pipeline/core/error.h"
+#include "pipeline/io/pair_pose_json.h"
+#include "pipeline/io/ply.h"
+
+namespace aff {
+
+std::string queryOf(const Prediction& p) {
+  return p.pair.size() > p.category.size() + 1 ? p.pair.substr(p.category.size() + 1) : p.pair;
+}
+
+void OracleLibrary::hash(Hasher& key) const {
+  for (const auto& item : objects_.items)
+    if (item.ok() && item.file("mesh")) key.text(item.name).text(item.file("mesh")->hash);
+  if (pairs_)
+    for (const auto& item : pairs_->items)
+      if (item.ok() && item.file("pose")) key.text(item.name).text(item.file("pose")->hash);
+}
+
+void OracleLibrary::prepare(const std::vector<Prediction>& rows) {
+  std::vector<std::string> queries, pairs;
+  for (const auto& p : rows) {
+    if (!queries_.count(queryOf(p)) && std::find(queries.begin(), queries.end(), queryOf(p)) == queries.end())
+      queries.push_back(queryOf(p));
+    if (pairs_ && !fields_.count(p.pair) && std::find(pairs.begin(), pairs.end(), p.pair) == pairs.end())
+      pairs.push_back(p.pair);
+  }
+  std::vector<std::unique_ptr<OracleObject>> built(queries.size());
+  tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t i) {
+    built[i] = std::make_unique<OracleObject>(readPly(ctx_.resolve(meshFile(queries[i]))), options_);
+  });
+  for (std::size_t i = 0; i < queries.size(); ++i) queries_[queries[i]] = std::move(built[i]);
+  std::vector<PairPose> poses;
+  for (const auto& pair : pairs) {
+    const ItemRecord* item = pairs_->item(pair);
+    if (!item || !item->ok() || !item->file("pose"))
+      throw Error("pair '" + pair + "' has no training pose in the output of stage '" + pairs_->tag + "'");
+    poses.push_back(readPairPose(ctx_.resolve(*item->file("pose"))));
+    if (!queries_.count(poses.back().query))
+      queries_[poses.back().query] =
+          std::make_unique<OracleObject>(readPly(ctx_.resolve(meshFile(poses.back().query))), options_);
+  }
+  // The training scene objects' fields (a handful: the table, the stool, the sink, ...), each once.
+  std::vector<std::string> scenes;
+  for (const auto& pose : poses)
+    if (!sceneFields_.count(pose.scene) && std::find(scenes.begin(), scenes.end(), pose.scene) == scenes.end())
+      scenes.push_back(pose.scene);
+  std::vector<std::unique_ptr<SignedDistanceField>> builtFields(scenes.size());
+  tbb::parallel_for(std::size_t(0), scenes.size(), [&](std::size_t i) {
+    builtFields[i] = contactField(readPly(ctx_.resolve(meshFile(scenes[i]))), options_);
+  });
+  for (std::size_t i = 0; i < scenes.size(); ++i) sceneFields_[scenes[i]] = std::move(builtFields[i]);
+  std::vector<NearField> near(pairs.size());
+  tbb::parallel_for(std::size_t(0), pairs.size(), [&](std::size_t i) {
+    near[i] =
+        nearFieldOf(queries_.at(poses[i].query)->mesh(), poses[i].pose, *sceneFields_.at(poses[i].scene), options_);
+  });
+  for (std::size_t i = 0; i < pairs.size(); ++i) fields_[pairs[i]] = std::move(near[i]);
+}
+
+Verdict OracleLibrary::judge(const SceneOracle& oracle, const Prediction& p) const {
+  const auto field = fields_.find(p.pair);
+  return oracle.judge(*queries_.at(queryOf(p)), p.pose, p.category, field == fields_.end() ? nullptr : &field->second);
+}
+
+const FileRecord& OracleLibrary::meshFile(const std::string& name) const {
+  const ItemRecord* item = objects_.item(name);
+  if (!item || !item->ok() || !item->file("mesh"))
+    throw Error("object '" + name + "' is not in the output of stage '" + objects_.tag + "'");
+  return *item->file("mesh");
+}
+
+}  // namespace aff
