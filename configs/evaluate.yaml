@@ -1,6 +1,7 @@
 # The evaluation of the paper's section IV on the 20-scene benchmark set: all 85 pairs trained and
 # agglomerated at 0.5, 0.75 and 1 cm, predictions with every score from 0.3 up written (for the ROC) with each
-# agglomerated descriptor and with the single-pair baseline on the same test points, then the
+# agglomerated descriptor (normalised by the kept keypoints, by every trained keypoint as the paper's
+# N^k, and with the printed Eq. 3 kernel) and with the single-pair baseline on the same test points, then the
 # evaluation (oracle verdicts, ground-truth surfaces, Table I against the baseline, ROC).
 #   scripts/run.sh configs/evaluate.yaml
 # Long on a 2-core machine (the single baseline is the slow part); a quicker look:
@@ -45,6 +46,18 @@ stages:
     type: predict.affordances
     inputs: [read, agglomerate]
     options: {cell_size: 0.01, write_scores_from: 0.3}
+  - tag: predict_05_trained
+    type: predict.affordances        # normalised by every trained keypoint (the paper's N^k), to compare
+    inputs: [read, agglomerate]
+    options: {cell_size: 0.005, normaliser: trained, write_scores_from: 0.3}
+  - tag: predict_075_trained
+    type: predict.affordances
+    inputs: [read, agglomerate]
+    options: {cell_size: 0.0075, normaliser: trained, write_scores_from: 0.3}
+  - tag: predict_1_trained
+    type: predict.affordances
+    inputs: [read, agglomerate]
+    options: {cell_size: 0.01, normaliser: trained, write_scores_from: 0.3}
   - tag: predict_1_paper
     type: predict.affordances        # the printed Eq. 3 instead of the authors' kernel, to compare
     inputs: [read, agglomerate]
@@ -55,4 +68,5 @@ stages:
     options: {mode: single, write_scores_from: 0.3}
   - tag: evaluate
     type: evaluate.affordances
-    inputs: [read, predict_05, predict_075, predict_1, predict_1_paper, single, objects, pairs]
+    inputs: [read, predict_05, predict_075, predict_1, predict_05_trained, predict_075_trained, predict_1_trained,
+             predict_1_paper, single, objects, pairs]

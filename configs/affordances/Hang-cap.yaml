@@ -1,4 +1,4 @@
-# Hang-cap: cap crown resting on the bar.
+# Hang-cap: cap resting on the bar by the rim of its crown.
 pair: Hang-cap
 category: Hang
 query: cap
@@ -9,3 +9,7 @@ pose:
   drop: true
   gap: 0.001
 tolerance: 0.005
+# A cap hangs on the clothes rail as on any rail: resting on it by the rim of its crown, the rail
+# under the crown, so it touches only in its lowest tenth (the Hang rule, contact in the upper half,
+# is for hooks and handles).
+contact_heights: [0, 0.1]

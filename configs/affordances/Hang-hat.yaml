@@ -9,3 +9,6 @@ pose:
   drop: true
   gap: 0.001
 tolerance: 0.005
+# A hat hangs on the clothes rail by its brim, the rail under the crown: it touches only in its
+# lowest tenth (the Hang rule, contact in the upper half, is for hooks and handles).
+contact_heights: [0, 0.1]

@@ -12,6 +12,9 @@ real:
   archive: /usr/share/sweethome3d/furniture/Reallusion.sh3f
   path: reallusion/sitMale02/sitMale02.obj
   up: y
+  # Turned 180 degrees about its up axis: the catalogue's model faces -Y once +Z is up, the procedural
+  # model (and the Sit pair's anchor under the buttocks) faces +Y.
+  rotation: [-1, 0, 0, 0, 1, 0, 0, 0, -1]
   size: [0.6260, 0.9510, 1.4450]
   licence: CC-BY-3.0
   creator: "Reallusion (Sitting male, Sweet Home 3D catalogue Reallusion.sh3f)"

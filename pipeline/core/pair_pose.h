@@ -16,8 +16,11 @@ struct PairPose {
   double clearance = 0;                      // the objects' smallest distance at the pose, metres
   double penetration = 0;                    // max(0, -clearance)
   double tolerance = 0;                      // the largest clearance the pair allows
-  std::string sourceFile;                    // the pair YAML
-  std::optional<Vec3d> reference;            // the pair's reference point, when its YAML sets one
+  // Where the query touches the scene object, as fractions of the query's height at the pose (0:
+  // its lowest point, 1: its highest): the lowest and highest query vertex within the contact band.
+  double contactLow = 0, contactHigh = 0;
+  std::string sourceFile;          // the pair YAML
+  std::optional<Vec3d> reference;  // the pair's reference point, when its YAML sets one
 };
 
 }  // namespace aff

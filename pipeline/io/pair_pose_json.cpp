@@ -12,12 +12,17 @@ std::string formatPairPose(const PairPose& p) {
   std::vector<double> rowMajor;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) rowMajor.push_back(p.pose(r, c));
-  nlohmann::json j = {
-      {"pair", p.pair},           {"category", p.category},
-      {"query", p.query},         {"scene", p.scene},
-      {"pose", rowMajor},         {"pose_frame", "query object frame -> scene object frame, row-major 4x4"},
-      {"clearance", p.clearance}, {"penetration", p.penetration},
-      {"tolerance", p.tolerance}, {"source_file", p.sourceFile}};
+  nlohmann::json j = {{"pair", p.pair},
+                      {"category", p.category},
+                      {"query", p.query},
+                      {"scene", p.scene},
+                      {"pose", rowMajor},
+                      {"pose_frame", "query object frame -> scene object frame, row-major 4x4"},
+                      {"clearance", p.clearance},
+                      {"penetration", p.penetration},
+                      {"tolerance", p.tolerance},
+                      {"contact_heights", {p.contactLow, p.contactHigh}},
+                      {"source_file", p.sourceFile}};
   if (p.reference) j["reference"] = {p.reference->x(), p.reference->y(), p.reference->z()};
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
@@ -39,6 +44,13 @@ PairPose readPairPose(const std::filesystem::path& path) {
   p.clearance = top.at("clearance").number();
   p.penetration = top.at("penetration").number();
   p.tolerance = top.at("tolerance").number();
+  const JsonField contact = top.at("contact_heights");
+  if (contact.size() != 2) contact.fail("expected 2 numbers (lowest, highest), got " + std::to_string(contact.size()));
+  p.contactLow = contact.at(0).number();
+  p.contactHigh = contact.at(1).number();
+  if (!(p.contactLow >= 0 && p.contactLow <= p.contactHigh && p.contactHigh <= 1))
+    contact.fail("expected 0 <= lowest <= highest <= 1, got " + std::to_string(p.contactLow) + ", " +
+                 std::to_string(p.contactHigh));
   p.sourceFile = top.at("source_file").text();
   if (top.has("reference")) p.reference = top.at("reference").vector<3>();
   return p;

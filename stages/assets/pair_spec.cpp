@@ -58,7 +58,7 @@ PairSpec loadPairSpec(const fs::path& file) {
   const std::string stem = file.stem().string();
   const std::string context = "pair '" + stem + "'";
   ConfigNode pose;
-  std::vector<double> reference;
+  std::vector<double> reference, contact;
   OptionTable t;
   t.add("pair", &spec.pair, "", "The pair's name: <category>-<query>, the file's name.").required().nonEmpty();
   t.add("category", &spec.category, "", "The affordance.").required().oneOf(kCategories);
@@ -77,6 +77,12 @@ PairSpec loadPairSpec(const fs::path& file) {
       .sizeBetween(3, 3)
       .atLeast(-10)
       .atMost(10);
+  t.add("contact_heights", &contact, {},
+        "Where the query may touch the scene object, [lowest, highest] as fractions of its height, in place of "
+        "the category's rule (say why in the YAML).")
+      .sizeBetween(2, 2)
+      .atLeast(0)
+      .atMost(1);
   t.apply(root, root.loc, context, diag, "", "key");
   if (!spec.pair.empty() && spec.pair != stem)
     diag.error(t.locationOf("pair"),
@@ -86,6 +92,13 @@ PairSpec loadPairSpec(const fs::path& file) {
                                          "' is not named after its category and query object (allowed: '" +
                                          spec.category + "-" + spec.query + "')");
   if (reference.size() == 3) spec.reference = vec(reference);
+  if (contact.size() == 2) {
+    if (contact[0] > contact[1])
+      diag.error(t.locationOf("contact_heights"), context + ": contact_heights: [" + std::to_string(contact[0]) + ", " +
+                                                      std::to_string(contact[1]) +
+                                                      "] is not [lowest, highest] (allowed: lowest <= highest)");
+    spec.contactHeights = std::make_pair(contact[0], contact[1]);
+  }
   if (pose.isMap())
     readPose(pose, context, diag, spec.pose);
   else if (t.given("pose"))

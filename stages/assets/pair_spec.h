@@ -34,6 +34,9 @@ struct PairSpec {
   double tolerance = 0.005;  // the posed objects must come within this distance of each other
   double maxPenetration = 0.002;
   std::optional<Vec3d> reference;  // optional reference point in the scene object frame
+  // Where the query may touch the scene object (fractions of its height), in place of the category's
+  // rule (relationProblem); for a pair whose relation the rule does not describe.
+  std::optional<std::pair<double, double>> contactHeights;
 };
 
 /// Loads and checks a pair YAML. Throws ConfigError listing every problem with file:line:col.

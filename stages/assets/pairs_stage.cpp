@@ -130,6 +130,8 @@ std::vector<std::pair<std::string, fs::path>> writePairOutputs(const fs::path& d
   record.clearance = posed.clearance;
   record.penetration = posed.penetration;
   record.tolerance = spec.tolerance;
+  record.contactLow = posed.contactLow;
+  record.contactHigh = posed.contactHigh;
   record.sourceFile = w.file.generic_string();
   record.reference = spec.reference;
   const fs::path jsonPath = dir / (w.name + ".json"), plyPath = dir / (w.name + ".ply");
@@ -150,7 +152,7 @@ std::vector<std::pair<std::string, fs::path>> writePairOutputs(const fs::path& d
 
 StageInfo PairPosesStage::registration() {
   return {"assets.pairs",
-          "Poses each affordance-object pair's query object against its scene object and checks contact", false, 1,
+          "Poses each affordance-object pair's query object against its scene object and checks contact", false, 2,
           [] { return std::make_unique<PairPosesStage>(); }};
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "pipeline/core/error.h"
 
@@ -55,7 +56,53 @@ double sceneToQuery(const PairSpec& spec, const Mesh& posedQuery, const Mesh& sc
   return querySdf.inBand(d) ? d : std::numeric_limits<double>::infinity();
 }
 
+// The lowest and highest of the posed query's vertices within `band` of the scene object, as
+// fractions of the query's height; nothing when none is (the contact is a thin scene part between
+// the query's vertices, seen only from the query's side).
+std::optional<std::pair<double, double>> contactHeights(const std::vector<Vec3f>& posed,
+                                                        const SignedDistanceField& sceneSdf, double band) {
+  float lowest = std::numeric_limits<float>::max(), highest = -lowest;
+  for (const auto& p : posed) lowest = std::min(lowest, p.z()), highest = std::max(highest, p.z());
+  const double height = std::max(double(highest - lowest), 1e-9);
+  std::optional<std::pair<double, double>> out;
+  for (const auto& p : posed) {
+    const double d = sceneSdf.distance(p.cast<double>());
+    if (!sceneSdf.inBand(d) || d > band) continue;
+    const double f = std::clamp(double(p.z() - lowest) / height, 0.0, 1.0);
+    if (!out) out.emplace(f, f);
+    out->first = std::min(out->first, f);
+    out->second = std::max(out->second, f);
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string relationProblem(const std::string& category, double low, double high,
+                            const std::optional<std::pair<double, double>>& allowed) {
+  char where[96];
+  std::snprintf(where, sizeof where, "touches the scene object from %.0f %% to %.0f %% of its height", 100 * low,
+                100 * high);
+  if (allowed) {
+    if (low >= allowed->first - 1e-9 && high <= allowed->second + 1e-9) return "";
+    char range[96];
+    std::snprintf(range, sizeof range, " (the pair's contact_heights allow %.0f %% to %.0f %%)", 100 * allowed->first,
+                  100 * allowed->second);
+    return std::string("touches outside its contact heights: it ") + where + range;
+  }
+  if ((category == "Place" || category == "Fill") && low > 0.1)
+    return std::string("does not rest on its base: it ") + where + " (a " + category +
+           " pose needs a contact in its lowest 10 %)";
+  if ((category == "Sit" || category == "Ride") && high <= 0.25)
+    return std::string("is not seated: it ") + where + " (a " + category +
+           " pose needs a contact above its lowest 25 %)";
+  if (category == "Sit" && low < 0.1)
+    return std::string("stands on the seat: it ") + where +
+           " (a Sit pose has no contact in its lowest 10 %: the feet are off the seat)";
+  if (category == "Hang" && low < 0.5)
+    return std::string("does not hang: it ") + where + " (a Hang pose touches only in its upper half)";
+  return "";
+}
 
 double contactReach(const PairSpec& spec, double voxel) {
   return std::max({spec.tolerance, 2 * spec.pose.gap, spec.maxPenetration}) + 2 * voxel;
@@ -88,6 +135,14 @@ TrainingPose findTrainingPose(const PairSpec& spec, const Mesh& query, const Mes
   if (out.clearance > spec.tolerance)
     throw Error(spec.file + ": the objects do not touch at the training pose (" + measured + ", tolerance " +
                 std::to_string(spec.tolerance * 1000).substr(0, 4) + " mm)");
+  if (const auto heights = contactHeights(out.posedQuery.positions, sceneSdf, spec.tolerance + sceneSdf.voxel())) {
+    out.contactLow = heights->first;
+    out.contactHigh = heights->second;
+    const std::string problem = relationProblem(spec.category, out.contactLow, out.contactHigh, spec.contactHeights);
+    if (!problem.empty())
+      throw Error(spec.file + ": the training pose does not show the " + spec.category + " relation: the query " +
+                  problem + "; check pose.anchor and pose.target, and the query model's orientation");
+  }
   out.pose.topLeftCorner<3, 3>() = rotation;
   out.pose.topRightCorner<3, 1>() = offset;
   return out;

@@ -22,6 +22,8 @@ TEST(PairPoseJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   p.clearance = 0.00093;
   p.penetration = 0;
   p.tolerance = 0.005;
+  p.contactLow = 0.375;
+  p.contactHigh = 0.5;
   p.sourceFile = "configs/affordances/Hang-cap.yaml";
   p.reference = Vec3d(0.1, -0.2, 1.5);
   writePairPose(dir / "p.json", p);
@@ -33,6 +35,8 @@ TEST(PairPoseJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   EXPECT_EQ(back.pose, p.pose);
   EXPECT_EQ(back.clearance, p.clearance);
   EXPECT_EQ(back.tolerance, p.tolerance);
+  EXPECT_EQ(back.contactLow, p.contactLow);
+  EXPECT_EQ(back.contactHigh, p.contactHigh);
   EXPECT_EQ(back.sourceFile, p.sourceFile);
   ASSERT_TRUE(back.reference.has_value());
   EXPECT_EQ(*back.reference, *p.reference);
@@ -41,6 +45,11 @@ TEST(PairPoseJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   text.replace(text.find("\"scene\""), 7, "\"scen\"");
   test::writeText(dir / "bad.json", text);
   EXPECT_EQ(test::errorOf(readPairPose, dir / "bad.json"), ": scene: missing");
+  text = readFile(dir / "p.json");
+  text.replace(text.find("0.375"), 5, "0.875");
+  test::writeText(dir / "contact.json", text);
+  EXPECT_EQ(test::errorOf(readPairPose, dir / "contact.json"),
+            ": contact_heights: expected 0 <= lowest <= highest <= 1, got 0.875000, 0.500000");
   test::writeText(dir / "pose.json", "{\"pose\": [1, 2]}");
   EXPECT_EQ(test::errorOf(readPairPose, dir / "pose.json"), ": pair: missing");
 }

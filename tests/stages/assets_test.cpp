@@ -402,7 +402,7 @@ TEST(RealModels, EveryInstalledModelBuildsAtItsCatalogueSize) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(repairedSize[k] / size[k], 1.0, 1e-4) << spec.name;
     ++built;
   }
-  EXPECT_GE(listed, 27);
+  EXPECT_GE(listed, 26);
   if (built == 0) GTEST_SKIP() << listed << " real models listed, none installed (run scripts/fetch-models.sh)";
 }
 

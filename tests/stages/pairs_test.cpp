@@ -15,6 +15,7 @@
 #include "stages/assets/contact.h"
 #include "stages/assets/csg.h"
 #include "stages/assets/pair_spec.h"
+#include "stages/assets/training_pose.h"
 #include "stages/builtin.h"
 #include "stages/train/interaction_tensor.h"
 #include "tests/csg_util.h"
@@ -101,6 +102,39 @@ TEST(PairSpec, ErrorsNameTheKeyAndWhatIsAllowed) {
   EXPECT_EQ(ok.pose.rotateDegrees, Vec3d(0, 0, 90));
   EXPECT_EQ(ok.pose.gap, 0.002);
   EXPECT_EQ(ok.tolerance, 0.005);
+}
+
+// Where the query touches says whether the pose shows its category's relation.
+TEST(PairPoses, TheRelationCheckNamesWhatIsWrong) {
+  EXPECT_EQ(relationProblem("Place", 0.0, 0.02), "");
+  EXPECT_EQ(relationProblem("Place", 0.4, 0.6),
+            "does not rest on its base: it touches the scene object from 40 % to 60 % of its height (a Place pose "
+            "needs a contact in its lowest 10 %)");
+  EXPECT_EQ(relationProblem("Sit", 0.32, 0.33), "");
+  // The human with the feet on the stool top (the pose this check was made for).
+  EXPECT_EQ(relationProblem("Sit", 0.0, 0.0),
+            "is not seated: it touches the scene object from 0 % to 0 % of its height (a Sit pose needs a contact "
+            "above its lowest 25 %)");
+  EXPECT_EQ(relationProblem("Sit", 0.02, 0.33),
+            "stands on the seat: it touches the scene object from 2 % to 33 % of its height (a Sit pose has no contact "
+            "in its lowest 10 %: the feet are off the seat)");
+  EXPECT_EQ(relationProblem("Ride", 0.01, 0.09),
+            "is not seated: it touches the scene object from 1 % to 9 % of its height (a Ride pose needs a contact "
+            "above its lowest 25 %)");
+  EXPECT_EQ(relationProblem("Hang", 0.9, 0.99), "");
+  EXPECT_EQ(relationProblem("Hang", 0.0, 0.07),
+            "does not hang: it touches the scene object from 0 % to 7 % of its height (a Hang pose touches only in its "
+            "upper half)");
+  // A pair's own contact heights replace the category's rule, both ways.
+  EXPECT_EQ(relationProblem("Hang", 0.0, 0.07, std::make_pair(0.0, 0.1)), "");
+  EXPECT_EQ(relationProblem("Hang", 0.9, 0.99, std::make_pair(0.0, 0.1)),
+            "touches outside its contact heights: it touches the scene object from 90 % to 99 % of its height (the "
+            "pair's contact_heights allow 0 % to 10 %)");
+  EXPECT_EQ(pairError("Hang-cap",
+                      "pair: Hang-cap\ncategory: Hang\nquery: cap\nscene: hanging-rack\npose: {anchor: [0, 0]}\n"
+                      "contact_heights: [0.5, 0.2]\n"),
+            "F:6:18: error: pair 'Hang-cap': contact_heights: [0.500000, 0.200000] is not [lowest, highest] (allowed: "
+            "lowest <= highest)");
 }
 
 // Objects and poses are byte-identical at any thread count.
@@ -200,6 +234,8 @@ TEST(PairPoses, EveryShippedPairPosesWithTheRealModels) {
     EXPECT_LE(j["clearance"].get<double>(), j["tolerance"].get<double>()) << f;
     const auto q = nlohmann::json::parse(readFile(dir / ("out/objects/" + j["query"].get<std::string>() + ".json")));
     real += q["source"] == "real";
+    if (j["category"] == "Sit" || j["category"] == "Ride")  // seated: on the buttocks, not the feet
+      EXPECT_GT(j["contact_heights"][0].get<double>(), 0.25) << f;
   }
   if (real == 0) GTEST_SKIP() << "no real model installed (scripts/setup.sh extracts them)";
 }
@@ -225,6 +261,8 @@ TEST(PairPoses, EveryShippedPairTouchesItsSceneObject) {
     Mat4d pose;
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) pose(r, c) = j["pose"][r * 4 + c];
+    if (j["category"] == "Sit" || j["category"] == "Ride")  // seated: on the buttocks, not the feet
+      EXPECT_GT(j["contact_heights"][0].get<double>(), 0.25) << f;
     const Eigen::Matrix3d rotation = pose.topLeftCorner<3, 3>();
     EXPECT_NEAR((rotation * rotation.transpose() - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-9) << f;
     if (j["category"] == "Place") {
