@@ -1,7 +1,7 @@
 # The demo: the object library, the training poses and Interaction Tensors of one pair per category,
 # two small synthetic ScanNet-format scenes read back like real ScanNet folders and stored as
-# OpenVDB points grids, the agglomerated descriptor, predictions on both scenes (agglomerated and
-# the one-pair-at-a-time baseline), and their evaluation (geometric oracle, ground truth, Table I).
+# OpenVDB points grids, the agglomerated descriptor, predictions on both scenes (agglomerated, with
+# either normaliser, and the one-pair-at-a-time baseline), and their evaluation (geometric oracle, ground truth, Table I).
 # Runs in well under a minute once built: `scripts/run.sh configs/demo.yaml`.
 version: 1
 run:
@@ -34,14 +34,21 @@ stages:
     inputs: [train]
     options:
       cell_sizes: [0.01]
+  # Threshold 0.5 (the authors' code's; the paper's is 0.7): the demo's five pairs are few and its
+  # scenes small, and at 0.7 the single baseline matches nothing here, leaving nothing to compare.
   - tag: predict
     type: predict.affordances     # every pair and orientation at 1 % of each scene's points
-    inputs: [read, agglomerate]
+    inputs: [read, agglomerate, objects]   # objects: the query meshes of the collision test
+    options: {threshold: 0.5, write_scores_from: 0.3}
+  - tag: predict_trained
+    type: predict.affordances     # the same, normalised by every trained keypoint (the paper's N^k)
+    inputs: [read, agglomerate, objects]
+    options: {threshold: 0.5, normaliser: trained, write_scores_from: 0.3}
   - tag: predict_single
     type: predict.affordances     # the baseline on the same test points: one pair after another
-    inputs: [read, train]
-    options:
-      mode: single
+    inputs: [read, train, objects]
+    options: {mode: single, threshold: 0.5}
   - tag: evaluate
     type: evaluate.affordances    # oracle verdicts, ground-truth surfaces, agglomerated against the baseline
-    inputs: [read, predict, predict_single, objects, pairs]
+    inputs: [read, predict, predict_trained, predict_single, objects, pairs]
+    options: {threshold: 0.5}

@@ -36,35 +36,35 @@ stages:
       voxel_size: 0.01
   - tag: predict_05
     type: predict.affordances
-    inputs: [read, agglomerate]
+    inputs: [read, agglomerate, objects]
     options: {cell_size: 0.005, write_scores_from: 0.3}
   - tag: predict_075
     type: predict.affordances
-    inputs: [read, agglomerate]
+    inputs: [read, agglomerate, objects]
     options: {cell_size: 0.0075, write_scores_from: 0.3}
   - tag: predict_1
     type: predict.affordances
-    inputs: [read, agglomerate]
+    inputs: [read, agglomerate, objects]
     options: {cell_size: 0.01, write_scores_from: 0.3}
   - tag: predict_05_trained
     type: predict.affordances        # normalised by every trained keypoint (the paper's N^k), to compare
-    inputs: [read, agglomerate]
+    inputs: [read, agglomerate, objects]
     options: {cell_size: 0.005, normaliser: trained, write_scores_from: 0.3}
   - tag: predict_075_trained
     type: predict.affordances
-    inputs: [read, agglomerate]
+    inputs: [read, agglomerate, objects]
     options: {cell_size: 0.0075, normaliser: trained, write_scores_from: 0.3}
   - tag: predict_1_trained
     type: predict.affordances
-    inputs: [read, agglomerate]
+    inputs: [read, agglomerate, objects]
     options: {cell_size: 0.01, normaliser: trained, write_scores_from: 0.3}
   - tag: predict_1_paper
     type: predict.affordances        # the printed Eq. 3 instead of the authors' kernel, to compare
-    inputs: [read, agglomerate]
+    inputs: [read, agglomerate, objects]
     options: {cell_size: 0.01, kernel: paper, write_scores_from: 0.3}
   - tag: single
     type: predict.affordances
-    inputs: [read, train]
+    inputs: [read, train, objects]
     options: {mode: single, write_scores_from: 0.3}
   - tag: evaluate
     type: evaluate.affordances

@@ -26,7 +26,8 @@ target_link_libraries(aff_stage_train ${aff_stage_deps} CGAL::CGAL)
 add_library(aff_stage_agglomerate agglomerate/agglomerate_stage.cpp agglomerate/agglomeration.cpp)
 target_link_libraries(aff_stage_agglomerate ${aff_stage_deps})
 
-add_library(aff_stage_predict predict/predict_stage.cpp predict/predictor.cpp predict/test_vectors.cpp)
+add_library(aff_stage_predict predict/collision_filter.cpp predict/predict_stage.cpp predict/predictor.cpp
+                              predict/test_vectors.cpp)
 target_link_libraries(aff_stage_predict ${aff_stage_deps})
 
 add_library(aff_stage_evaluate evaluate/evaluate_stage.cpp evaluate/metrics.cpp evaluate/oracle.cpp evaluate/oracle_library.cpp

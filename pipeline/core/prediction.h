@@ -39,6 +39,9 @@ struct PredictionSummary {
   std::size_t pairs = 0, centroids = 0, keypoints = 0;
   std::size_t matches = 0, testPointsWithAMatch = 0;
   std::map<std::string, std::size_t> matchesPerCategory, matchesPerPair;
+  bool collisionTest = false;           // whether matches were tested for collision with the scene
+  std::size_t rejectedByCollision = 0;  // matches rejected by it (not in the table, not in `matches`)
+  std::map<std::string, std::size_t> rejectedPerCategory;
 };
 
 }  // namespace aff

@@ -68,6 +68,10 @@ struct JsonField {
     for (const auto& [k, v] : value.items()) out[k] = JsonField{v, path + "." + k, file}.count();
     return out;
   }
+  bool boolean() const {
+    if (!value.is_boolean()) fail("expected true or false, got " + kind());
+    return value.get<bool>();
+  }
   bool has(const std::string& key) const { return value.is_object() && value.contains(key); }
   double number() const {
     if (!value.is_number()) fail("expected a number, got " + kind());

@@ -26,7 +26,10 @@ std::string formatPredictionSummary(const PredictionSummary& s) {
                             {"matches", s.matches},
                             {"test_points_with_a_match", s.testPointsWithAMatch},
                             {"matches_per_category", s.matchesPerCategory},
-                            {"matches_per_pair", s.matchesPerPair}};
+                            {"matches_per_pair", s.matchesPerPair},
+                            {"collision_test", s.collisionTest},
+                            {"rejected_by_collision", s.rejectedByCollision},
+                            {"rejected_per_category", s.rejectedPerCategory}};
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
@@ -64,6 +67,9 @@ PredictionSummary readPredictionSummary(const std::filesystem::path& path) {
   s.testPointsWithAMatch = top.at("test_points_with_a_match").count();
   s.matchesPerCategory = top.at("matches_per_category").counts();
   s.matchesPerPair = top.at("matches_per_pair").counts();
+  s.collisionTest = top.at("collision_test").boolean();
+  s.rejectedByCollision = top.at("rejected_by_collision").count();
+  s.rejectedPerCategory = top.at("rejected_per_category").counts();
   return s;
 }
 

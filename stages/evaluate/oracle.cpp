@@ -5,6 +5,7 @@
 #include <array>
 
 #include "pipeline/core/error.h"
+#include "pipeline/spatial/collision.h"
 #include "pipeline/spatial/surface_sampling.h"
 
 namespace aff {
@@ -100,14 +101,6 @@ SceneOracle::SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& 
 }
 
 namespace {
-
-Aabb transformedBox(const Aabb& box, const Eigen::Affine3d& t) {
-  Aabb out;
-  for (int c = 0; c < 8; ++c)
-    out.extend(t * Vec3d(c & 1 ? box.max.x() : box.min.x(), c & 2 ? box.max.y() : box.min.y(),
-                         c & 4 ? box.max.z() : box.min.z()));
-  return out;
-}
 
 // The box's footprint grown (or shrunk, for a negative margin) by `margin` on every side, between
 // heights z0 and z1; a shrunk side keeps at least `minimum` of its width.

@@ -28,6 +28,7 @@ namespace {
 const char* kSceneStage = "readers.scannet";
 const char* kAgglomerateStage = "agglomerate.descriptors";
 const char* kTrainStage = "train.interaction";
+const char* kObjectStage = "assets.objects";
 
 // Colours of the predictions PLY, by category; grey for test points with no match.
 Rgba8 categoryColour(const std::string& category) {
@@ -49,8 +50,10 @@ struct PredictStage::Model {
   std::vector<std::uint32_t> slotOffset;
   std::uint32_t slots = 0;
   float searchRadius = 0;
-  std::string descriptorKey;                 // hashes of the descriptor files
-  std::size_t centroids = 0, keypoints = 0;  // over all models, for reports
+  std::string descriptorKey;                   // hashes of the descriptor files (and query meshes)
+  std::vector<Mesh> queryMeshes;               // the collision test's, by distinct query
+  std::unique_ptr<CollisionFilter> collision;  // null: no collision test
+  std::size_t centroids = 0, keypoints = 0;    // over all models, for reports
 };
 
 StageInfo PredictStage::registration() {
@@ -82,6 +85,7 @@ void PredictStage::declareOptions(OptionTable& o) {
       .atLeast(0)
       .atMost(1);
   score_.declare(o);
+  collision_.declare(o);
   o.add("backend", &backend_, "delaunay",
         "Nearest-neighbour search for the test vectors, all exact: delaunay (a walk on the scene's Delaunay graph "
         "from the previous answer, Embree point queries where the answer lies outside the search region; the "
@@ -101,17 +105,19 @@ void PredictStage::declareOptions(OptionTable& o) {
 }
 
 void PredictStage::checkOptions(StageCheck& check) {
-  int scenes = 0, agglomerated = 0, trained = 0;
+  int scenes = 0, agglomerated = 0, trained = 0, objects = 0;
   for (const auto& t : check.inputTypes()) {
     if (t == kSceneStage)
       ++scenes;
+    else if (t == kObjectStage)
+      ++objects;
     else if (t == kAgglomerateStage)
       ++agglomerated;
     else if (t == kTrainStage)
       ++trained;
     else
       check.inputError("a " + t + " stage is not an input of predict.affordances (allowed: " + kSceneStage + ", " +
-                       kAgglomerateStage + ", " + kTrainStage + ")");
+                       kAgglomerateStage + ", " + kTrainStage + ", " + kObjectStage + ")");
   }
   if (scenes != 1)
     check.inputError(std::string("needs exactly one ") + kSceneStage + " input (got " + std::to_string(scenes) + ")");
@@ -121,9 +127,41 @@ void PredictStage::checkOptions(StageCheck& check) {
   if (mode_ == "single" && trained != 1)
     check.error("mode", std::string("'single' needs exactly one ") + kTrainStage + " input (got " +
                             std::to_string(trained) + ")");
+  if (collision_.enabled && objects != 1)
+    check.error("collision", std::string("true needs exactly one ") + kObjectStage +
+                                 " input, the query objects' meshes (got " + std::to_string(objects) +
+                                 "); add it to inputs, or set collision: false for the paper's method");
   if (mode_ == "agglomerated" && check.given("pairs"))
     check.error("pairs", "applies to mode 'single' only; choose the agglomerated pairs in the agglomerate stage");
 }
+
+namespace {
+
+// The collision test's query meshes (one per distinct query object of the pairs), from the
+// assets.objects input, their hashes added to the scenes' key.
+void loadCollisionTest(StageContext& ctx, PredictStage::Model& model, Hasher& key, const CollisionOptions& options) {
+  const StageResult* objects = nullptr;
+  for (const auto& in : ctx.inputs())
+    if (in.type == kObjectStage) objects = &in;
+  if (!objects) throw Error("collision: no assets.objects input");
+  std::vector<std::string> names;
+  for (const auto& p : model.pairs)
+    if (std::find(names.begin(), names.end(), p.query) == names.end()) names.push_back(p.query);
+  model.queryMeshes.resize(names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const ItemRecord* item = objects->item(names[i]);
+    if (!item || !item->ok() || !item->file("mesh"))
+      throw Error("collision: query object '" + names[i] + "' is not in the output of stage '" + objects->tag + "'");
+    key.text(names[i]).text(item->file("mesh")->hash);
+    model.queryMeshes[i] = readPly(ctx.resolve(*item->file("mesh")));
+  }
+  std::vector<const Mesh*> perPair;
+  for (const auto& p : model.pairs)
+    perPair.push_back(&model.queryMeshes[std::size_t(std::find(names.begin(), names.end(), p.query) - names.begin())]);
+  model.collision = std::make_unique<CollisionFilter>(model.pairs, perPair, options);
+}
+
+}  // namespace
 
 PredictStage::Model PredictStage::loadModel(StageContext& ctx) const {
   const ScoreOptions& score = score_;
@@ -172,6 +210,7 @@ PredictStage::Model PredictStage::loadModel(StageContext& ctx) const {
     model.slotOffset.push_back(model.slots);
     model.slots += std::uint32_t(p.orientations);
   }
+  if (collision_.enabled) loadCollisionTest(ctx, model, descriptors, collision_);
   model.descriptorKey = descriptors.hex();
   for (const auto& m : model.models) model.centroids += m.centroids.size(), model.keypoints += m.keypoints();
   return model;
@@ -268,12 +307,14 @@ PredictStage::SceneCounts PredictStage::writeSceneOutputs(StageContext& ctx, con
                                                           const std::string& scene, const std::vector<Vec3f>& points,
                                                           const std::vector<std::uint32_t>& tests,
                                                           const std::vector<float>& scores,
+                                                          const CollisionCounts& collisions,
                                                           std::vector<std::pair<std::string, fs::path>>& files) const {
   // The CSV rows in (test point, pair, orientation) order.
   std::string csv = predictionsCsvHeader();
   Prediction row;
   row.scene = scene;
   SceneCounts counts;
+  counts.collisions = collisions;
   std::map<std::string, std::size_t> perCategory, perPair;
   Mesh ply;
   for (std::size_t i = 0; i < tests.size(); ++i) {
@@ -284,6 +325,7 @@ PredictStage::SceneCounts PredictStage::writeSceneOutputs(StageContext& ctx, con
       const AgglomeratedPair& pair = model.pairs[p];
       for (int o = 0; o < pair.orientations; ++o) {
         const float s = scores[i * model.slots + model.slotOffset[p] + std::uint32_t(o)];
+        if (s == kCollides) continue;  // rejected by the collision test: not written, counted
         const bool match = s >= float(threshold_);
         if (match) {
           ++counts.matches;
@@ -331,6 +373,9 @@ PredictStage::SceneCounts PredictStage::writeSceneOutputs(StageContext& ctx, con
   summary.testPointsWithAMatch = counts.pointsWithMatch;
   summary.matchesPerCategory = perCategory;
   summary.matchesPerPair = perPair;
+  summary.collisionTest = bool(model.collision);
+  summary.rejectedByCollision = collisions.rejected;
+  summary.rejectedPerCategory = collisions.perCategory;
   writePredictionSummary(jsonPath, summary);
   files = {{"predictions", csvPath}, {"points", plyPath}, {"summary", jsonPath}};
   return counts;
@@ -355,14 +400,24 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
   std::vector<float> scores;
   const std::vector<double> secondsPerModel = scoreScene(model, *search, points, tests, scores, scene);
   const auto t2 = Clock::now();
+  // The rows that would be written (matches, and write_scores_from's) are tested; write_all_scores'
+  // rows below those are written as scored.
+  CollisionCounts collisions;
+  if (model.collision)
+    collisions = model.collision->apply(points, tests, model.slotOffset, model.slots,
+                                        float(std::min(threshold_, writeFrom_)), float(threshold_), scores);
+  const auto t3 = Clock::now();
 
   std::vector<std::pair<std::string, fs::path>> files;
-  const SceneCounts counts = writeSceneOutputs(ctx, model, scene, points, tests, scores, files);
+  const SceneCounts counts = writeSceneOutputs(ctx, model, scene, points, tests, scores, collisions, files);
   const double scoring = std::chrono::duration<double>(t2 - t1).count();
+  const double colliding = std::chrono::duration<double>(t3 - t2).count();
   nlohmann::json timing = {{"scene", scene},
                            {"threads", ctx.threads()},
                            {"load_and_index_seconds", std::chrono::duration<double>(t1 - t0).count()},
                            {"scoring_seconds", scoring},
+                           {"collision_seconds", colliding},
+                           {"collision_rows_tested", collisions.tested},
                            {"ms_per_test_point", tests.empty() ? 0.0 : 1e3 * scoring / double(tests.size())},
                            {"test_points_per_second", scoring > 0 ? double(tests.size()) / scoring : 0.0}};
   if (mode_ == "single") {
@@ -377,9 +432,11 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
          std::to_string(threshold_).substr(0, 4) + " at any of " + std::to_string(tests.size()) + " test points");
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
-                "%s: %zu points, %zu test points, %zu matches at %zu of them, %.2f ms per test point", scene.c_str(),
-                points.size(), tests.size(), counts.matches, counts.pointsWithMatch,
-                tests.empty() ? 0.0 : 1e3 * scoring / double(tests.size()));
+                "%s: %zu points, %zu test points, %zu matches at %zu of them, %.2f ms per test point; %zu matches "
+                "rejected by the collision test (%.2f ms per test point)",
+                scene.c_str(), points.size(), tests.size(), counts.matches, counts.pointsWithMatch,
+                tests.empty() ? 0.0 : 1e3 * scoring / double(tests.size()), collisions.rejected,
+                tests.empty() ? 0.0 : 1e3 * colliding / double(tests.size()));
   info(buffer);
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "pipeline/engine/stage.h"
+#include "stages/predict/collision_filter.h"
 #include "stages/predict/predictor.h"
 
 namespace aff {
@@ -20,14 +21,15 @@ namespace aff {
 class PredictStage : public Stage {
  public:
   static StageInfo registration();
+  struct Model;  // what every scene is scored with (predict_stage.cpp)
 
  private:
-  struct Model;
   void declareOptions(OptionTable& options) override;
   void checkOptions(StageCheck& check) override;
   void process(StageContext& ctx) override;
   struct SceneCounts {
     std::size_t matches = 0, pointsWithMatch = 0;
+    CollisionCounts collisions;
   };
   /// The descriptor(s) of the inputs, compiled for scoring.
   Model loadModel(StageContext& ctx) const;
@@ -42,7 +44,7 @@ class PredictStage : public Stage {
   /// `<scene>.csv`, `<scene>_predictions.ply` and `<scene>.json`; `files` gets their roles.
   SceneCounts writeSceneOutputs(StageContext& ctx, const Model& model, const std::string& scene,
                                 const std::vector<Vec3f>& points, const std::vector<std::uint32_t>& tests,
-                                const std::vector<float>& scores,
+                                const std::vector<float>& scores, const CollisionCounts& collisions,
                                 std::vector<std::pair<std::string, std::filesystem::path>>& files) const;
 
   std::string mode_;                // agglomerated | single
@@ -51,10 +53,11 @@ class PredictStage : public Stage {
   double testFraction_ = 0.01;      // of the scene points
   std::int64_t testPoints_ = 0;     // > 0: this many instead
   double threshold_ = 0.7;
-  ScoreOptions score_;   // kernel, paper_min_sigma, search_radius_scale
+  ScoreOptions score_;  // kernel, normaliser, paper_min_sigma, search_radius_scale
+  CollisionOptions collision_;
   std::string backend_;  // delaunay | embree | brute_force | kdtree
   bool writeAllScores_ = false;
-  double writeFrom_ = 1.0;  // also write scores at or above this below the threshold
+  double writeFrom_ = 1.0;           // also write scores at or above this below the threshold
   std::vector<std::string> scenes_;  // names or globs
 };
 

@@ -75,6 +75,9 @@ TEST(PredictionSummaryJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   s.testPointsWithAMatch = 40;
   s.matchesPerCategory = {{"Place", 70}, {"Sit", 7}};
   s.matchesPerPair = {{"Place-mug", 70}, {"Sit-human-sitting", 7}};
+  s.collisionTest = true;
+  s.rejectedByCollision = 3;
+  s.rejectedPerCategory = {{"Place", 3}};
   writePredictionSummary(dir / "s.json", s);
   const PredictionSummary back = readPredictionSummary(dir / "s.json");
   EXPECT_EQ(back.scene, s.scene);
@@ -95,6 +98,9 @@ TEST(PredictionSummaryJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   EXPECT_EQ(back.testPointsWithAMatch, s.testPointsWithAMatch);
   EXPECT_EQ(back.matchesPerCategory, s.matchesPerCategory);
   EXPECT_EQ(back.matchesPerPair, s.matchesPerPair);
+  EXPECT_EQ(back.collisionTest, s.collisionTest);
+  EXPECT_EQ(back.rejectedByCollision, s.rejectedByCollision);
+  EXPECT_EQ(back.rejectedPerCategory, s.rejectedPerCategory);
   EXPECT_EQ(formatPredictionSummary(back), readFile(dir / "s.json"));
   s.mode = "single";
   s.cellSize.reset();

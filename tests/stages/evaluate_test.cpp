@@ -289,9 +289,9 @@ class EvaluateStageTest : public ::testing::Test {
            "  - tag: scenes\n    type: synthesize.scenes\n    inputs: []\n"
            "    options: {count: 2, room_size: [3, 4], resolution: 0.05}\n"
            "  - tag: read\n    type: readers.scannet\n    options: {voxel_size: 0.05}\n"
-           "  - tag: predict\n    type: predict.affordances\n    inputs: [read, agglomerate]\n"
+           "  - tag: predict\n    type: predict.affordances\n    inputs: [read, agglomerate, objects]\n"
            "    options: {cell_size: 0.0005, test_points: 40, threshold: 0.3, write_scores_from: 0.1}\n"
-           "  - tag: single\n    type: predict.affordances\n    inputs: [read, train]\n"
+           "  - tag: single\n    type: predict.affordances\n    inputs: [read, train, objects]\n"
            "    options: {mode: single, test_points: 40, threshold: 0.3}\n"
            "  - tag: evaluate\n    type: evaluate.affordances\n    inputs: " +
            evaluateInputs + "\n    options: {threshold: 0.3, roc_min_score: 0.1}\n";

@@ -38,11 +38,11 @@ class PredictStageTest : public ::testing::Test {
            "  - tag: scenes\n    type: synthesize.scenes\n    inputs: []\n"
            "    options: {count: 3, room_size: [3, 4], resolution: 0.05}\n"
            "  - tag: read\n    type: readers.scannet\n    options: {voxel_size: 0.05}\n"
-           "  - tag: predict\n    type: predict.affordances\n    inputs: [read, agglomerate]\n"
+           "  - tag: predict\n    type: predict.affordances\n    inputs: [read, agglomerate, objects]\n"
            "    options: {test_points: 40, threshold: 0.3" +
            predictOptions +
            "}\n"
-           "  - tag: single\n    type: predict.affordances\n    inputs: [read, train]\n"
+           "  - tag: single\n    type: predict.affordances\n    inputs: [read, train, objects]\n"
            "    options: {mode: single, test_points: 40, threshold: 0.3}\n";
   }
   int run(const std::string& out, int threads, Shard shard = {}, const std::string& predictOptions = "") {
@@ -97,8 +97,9 @@ TEST_F(PredictStageTest, SameBytesAtAnyThreadCountAndShardSplit) {
 }
 
 TEST_F(PredictStageTest, AllScoresAndEveryBackendAgree) {
-  ASSERT_EQ(run("embree", 0, {}, ", write_all_scores: true, backend: embree"), kExitOk);
-  ASSERT_EQ(run("brute", 0, {}, ", write_all_scores: true, backend: brute_force"), kExitOk);
+  // Without the collision test, which would drop the rows it rejects.
+  ASSERT_EQ(run("embree", 0, {}, ", write_all_scores: true, backend: embree, collision: false"), kExitOk);
+  ASSERT_EQ(run("brute", 0, {}, ", write_all_scores: true, backend: brute_force, collision: false"), kExitOk);
   const std::string csv = readFile(dir_ / "embree/predict/scene9000_00.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 40 * 8);  // every orientation of the one pair
   EXPECT_EQ(csv, readFile(dir_ / "brute/predict/scene9000_00.csv"));
@@ -121,6 +122,14 @@ TEST_F(PredictStageTest, ConfigErrorsNameTheOption) {
   bad = base;
   bad.replace(bad.find("mode: single"), 12, "mode: agglomerated");
   EXPECT_NE(errors(bad).find("'agglomerated' needs exactly one agglomerate.descriptors input (got 0)"),
+            std::string::npos)
+      << errors(bad);
+  // The collision test (on by default) needs the query objects' meshes.
+  bad = base;
+  bad.replace(bad.find("inputs: [read, agglomerate, objects]"), 36, "inputs: [read, agglomerate]");
+  EXPECT_NE(errors(bad).find("stage 'predict' (predict.affordances): options.collision: true needs exactly one "
+                             "assets.objects input, the query objects' meshes (got 0); add it to inputs, or set "
+                             "collision: false for the paper's method"),
             std::string::npos)
       << errors(bad);
 }
