@@ -100,8 +100,10 @@ struct EvaluateStage::Run {
   std::string tag;
   std::string mode;  // agglomerated or single
   std::optional<double> cellSize;
-  bool allScores = false;  // the tables hold scores below the run's threshold (write_all_scores)
-  double scoresFrom = 0;   // the lowest score every table of the run holds (the highest of the scenes')
+  bool allScores = false;      // the tables hold scores below the run's threshold (write_all_scores)
+  double scoresFrom = 0;       // the lowest score every table of the run holds (the highest of the scenes')
+  bool collisionTest = false;  // its matches were tested for collision (every scene)
+  std::map<std::string, std::size_t> rejected;  // matches the collision test removed, by category and "all"
   struct Table {
     fs::path path;     // the scene's predictions table
     double threshold;  // the threshold its prediction stage used
@@ -174,7 +176,8 @@ std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const st
 
 // A run's part of summary.json; its ROC curves go to `rocs`.
 json runSummary(const std::string& tag, const std::string& mode, const std::optional<double>& cellSize, bool allScores,
-                const RunTally& t, double threshold, std::vector<RocResult>& rocs) {
+                const RunTally& t, double threshold, bool collisionTest,
+                const std::map<std::string, std::size_t>& rejected, std::vector<RocResult>& rocs) {
   json oracleJson = json::object(), surfaces = json::object(), rocJson = json::object();
   for (const auto& [cat, tally] : t.byCategory) oracleJson[cat] = tally.toJson();
   for (const auto& [cat, counts] : t.surfaces)
@@ -193,9 +196,15 @@ json runSummary(const std::string& tag, const std::string& mode, const std::opti
                                                                    {"recall", formatMeasure(at->recall())}})}};
     rocs.push_back(std::move(roc));
   }
-  return {{"mode", mode},         {"cell_size", cellSize ? json(*cellSize) : json()}, {"all_scores", allScores},
-          {"oracle", oracleJson}, {"place_above_floor", t.placeAboveFloor.toJson()},  {"surface_recall", surfaces},
-          {"roc", rocJson}};
+  return {{"mode", mode},
+          {"cell_size", cellSize ? json(*cellSize) : json()},
+          {"all_scores", allScores},
+          {"oracle", oracleJson},
+          {"place_above_floor", t.placeAboveFloor.toJson()},
+          {"surface_recall", surfaces},
+          {"roc", rocJson},
+          {"collision_test", collisionTest},
+          {"rejected_by_collision", rejected}};
 }
 
 // Per category and "all": the calibrated threshold (best F1 against the baseline) and its measures.
@@ -288,6 +297,9 @@ std::vector<EvaluateStage::Run> EvaluateStage::loadRuns(StageContext& ctx, Hashe
       run.cellSize = summary.cellSize;
       run.tables[item.name] = {ctx.resolve(*table), summary.threshold};
       run.scoresFrom = std::max(run.scoresFrom, summary.scoresFrom);
+      run.collisionTest = run.tables.size() == 1 ? summary.collisionTest : run.collisionTest && summary.collisionTest;
+      run.rejected["all"] += summary.rejectedByCollision;
+      for (const auto& [cat, n] : summary.rejectedPerCategory) run.rejected[cat] += n;
     }
     runs.push_back(std::move(run));
   }
@@ -401,8 +413,8 @@ void EvaluateStage::process(StageContext& ctx) {
   std::vector<RocResult> rocs;
   json summary = {{"threshold", threshold_}, {"scenes", scenes.size()}, {"runs", json::object()}};
   for (std::size_t r = 0; r < runs.size(); ++r)
-    summary["runs"][runs[r].tag] =
-        runSummary(runs[r].tag, runs[r].mode, runs[r].cellSize, runs[r].allScores, tallies[r], threshold_, rocs);
+    summary["runs"][runs[r].tag] = runSummary(runs[r].tag, runs[r].mode, runs[r].cellSize, runs[r].allScores,
+                                              tallies[r], threshold_, runs[r].collisionTest, runs[r].rejected, rocs);
   for (const auto& b : baseline) {
     const CategoryTable t = categoryTable(b.pairs, false);
     json cats = json::object();
@@ -447,9 +459,14 @@ void EvaluateStage::process(StageContext& ctx) {
     for (const auto& [cat, tally] : tallies[r].byCategory)
       if (cat != "all")
         line += cat + " " + std::to_string(tally.valid) + "/" + std::to_string(tally.judged) + " valid, ";
-    info(line + (all == tallies[r].byCategory.end()
-                     ? std::string("no predictions")
-                     : std::to_string(all->second.valid) + "/" + std::to_string(all->second.judged) + " in all"));
+    const auto rejected = runs[r].rejected.find("all");
+    info(line +
+         (all == tallies[r].byCategory.end()
+              ? std::string("no predictions")
+              : std::to_string(all->second.valid) + "/" + std::to_string(all->second.judged) + " in all") +
+         (runs[r].collisionTest ? "; " + std::to_string(rejected == runs[r].rejected.end() ? 0 : rejected->second) +
+                                      " matches rejected by the collision test"
+                                : std::string()));
   }
 }
 

@@ -309,6 +309,8 @@ TEST_F(EvaluateStageTest, AnUnmergedDescriptorAgreesWithTheBaselineAndEveryPredi
   EXPECT_GE(std::stod(against["pooled"]["precision"].get<std::string>()), 0.95) << against.dump();
   EXPECT_GE(std::stod(against["pooled"]["recall"].get<std::string>()), 0.95) << against.dump();
   EXPECT_EQ(summary["runs"]["predict"]["all_scores"], true);  // scores from 0.1 up were written
+  EXPECT_EQ(summary["runs"]["predict"]["collision_test"], true);
+  EXPECT_TRUE(summary["runs"]["predict"]["rejected_by_collision"].contains("all"));
   // Every prediction at or above the lower threshold has a verdict, in the same order.
   for (const std::string scene : {"scene9000_00", "scene9001_00"}) {
     const auto rows = readPredictionsCsv(dir_ / ("out/predict/" + scene + ".csv"));
