@@ -28,15 +28,14 @@ std::size_t pointsInside(const PointBoxIndex& index, const std::vector<Vec3f>& p
   if ((inner.max.array() < inner.min.array()).any()) return 0;  // too thin to hold anything that deep
   const Eigen::Affine3d toScene(pose);
   const Eigen::Affine3d toObject = toScene.inverse();
-  std::size_t inside = 0;
-  index.forEachInBoxWhile(transformedBox(inner, toScene), [&](std::uint32_t i) {
-    if (inside > stopAfter) return false;
+  // The candidates first (in the inner box, in the object frame), then one pass over the field.
+  thread_local std::vector<Vec3d> candidates;
+  candidates.clear();
+  index.forEachInBox(transformedBox(inner, toScene), [&](std::uint32_t i) {
     const Vec3d q = toObject * points[i].cast<double>();
-    if ((q.array() < inner.min.array()).any() || (q.array() > inner.max.array()).any()) return true;
-    if (object.sdf().distance(q) < -depth) ++inside;
-    return inside <= stopAfter;
+    if ((q.array() >= inner.min.array()).all() && (q.array() <= inner.max.array()).all()) candidates.push_back(q);
   });
-  return inside;
+  return object.sdf().countBelow(candidates, -depth, stopAfter);
 }
 
 }  // namespace aff

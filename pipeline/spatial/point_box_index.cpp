@@ -36,13 +36,6 @@ PointBoxIndex::PointBoxIndex(const std::vector<Vec3f>& points, double cell)
 PointBoxIndex::~PointBoxIndex() = default;
 
 void PointBoxIndex::forEachInBox(const Aabb& box, const std::function<void(std::uint32_t)>& visit) const {
-  forEachInBoxWhile(box, [&](std::uint32_t i) {
-    visit(i);
-    return true;
-  });
-}
-
-void PointBoxIndex::forEachInBoxWhile(const Aabb& box, const std::function<bool(std::uint32_t)>& visit) const {
   if (box.empty() || points_.empty()) return;
   const openvdb::BBoxd world(openvdb::Vec3d(box.min.x(), box.min.y(), box.min.z()),
                              openvdb::Vec3d(box.max.x(), box.max.y(), box.max.z()));
@@ -50,8 +43,7 @@ void PointBoxIndex::forEachInBoxWhile(const Aabb& box, const std::function<bool(
   auto accessor = grid_->grid->getConstAccessor();  // a cache per call: thread-safe
   const PointList list{points_};
   it.worldSpaceSearchAndUpdate(world, accessor, list, *grid_->transform);
-  for (; it; ++it)
-    if (!visit(std::uint32_t(*it))) return;
+  for (; it; ++it) visit(std::uint32_t(*it));
 }
 
 }  // namespace aff

@@ -22,8 +22,6 @@ class PointBoxIndex {
   /// Calls `visit(i)` for every point i inside `box` (bounds included), in no fixed order.
   /// Thread-safe.
   void forEachInBox(const Aabb& box, const std::function<void(std::uint32_t)>& visit) const;
-  /// As forEachInBox, stopping at the first point for which `visit` returns false.
-  void forEachInBoxWhile(const Aabb& box, const std::function<bool(std::uint32_t)>& visit) const;
 
  private:
   struct Grid;

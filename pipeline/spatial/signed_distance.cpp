@@ -49,4 +49,17 @@ double SignedDistanceField::minDistance(const std::vector<Vec3f>& points, const 
   return best;
 }
 
+std::size_t SignedDistanceField::countBelow(const std::vector<Vec3d>& points, double level,
+                                            std::size_t stopAfter) const {
+  const auto accessor = grid_->grid->getConstAccessor();
+  const openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler> sampler(
+      accessor, grid_->grid->transform());
+  std::size_t below = 0;
+  for (const auto& q : points) {
+    if (double(sampler.wsSample(openvdb::Vec3d(q.x(), q.y(), q.z()))) < level) ++below;
+    if (below > stopAfter) break;
+  }
+  return below;
+}
+
 }  // namespace aff

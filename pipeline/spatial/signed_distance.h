@@ -27,6 +27,10 @@ class SignedDistanceField {
   bool inBand(double d) const { return std::abs(d) < band_ * (1 - 1e-6); }
   /// The smallest distance over `points` shifted by `offset`.
   double minDistance(const std::vector<Vec3f>& points, const Vec3d& offset = Vec3d::Zero()) const;
+  /// How many of `points` read a distance below `level`, counting no further than `stopAfter` + 1.
+  /// One cached accessor for all of them: far faster than distance() per point when they are near
+  /// each other. Thread-safe.
+  std::size_t countBelow(const std::vector<Vec3d>& points, double level, std::size_t stopAfter) const;
   double voxel() const { return voxel_; }
   double band() const { return band_; }
   const Aabb& bounds() const { return bounds_; }
