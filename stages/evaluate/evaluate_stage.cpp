@@ -176,7 +176,7 @@ std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const st
 
 // A run's part of summary.json; its ROC curves go to `rocs`.
 json runSummary(const std::string& tag, const std::string& mode, const std::optional<double>& cellSize, bool allScores,
-                const RunTally& t, double threshold, bool collisionTest,
+                const RunTally& t, double threshold, double rocFrom, bool collisionTest,
                 const std::map<std::string, std::size_t>& rejected, std::vector<RocResult>& rocs) {
   json oracleJson = json::object(), surfaces = json::object(), rocJson = json::object();
   for (const auto& [cat, tally] : t.byCategory) oracleJson[cat] = tally.toJson();
@@ -185,7 +185,7 @@ json runSummary(const std::string& tag, const std::string& mode, const std::opti
                      {"afforded", counts.second},
                      {"recall", counts.second ? json(double(counts.first) / double(counts.second)) : json()}};
   for (const auto& [cat, data] : t.roc) {
-    RocResult roc{tag, cat, rocCurve(data.first, data.second)};
+    RocResult roc{tag, cat, rocCurve(data.first, data.second, 20, rocFrom)};
     const auto best = bestByF1(roc.curve);
     const auto at = std::find_if(roc.curve.begin(), roc.curve.end(),
                                  [&](const RocPoint& p) { return std::abs(p.threshold - threshold) < 1e-9; });
@@ -413,8 +413,9 @@ void EvaluateStage::process(StageContext& ctx) {
   std::vector<RocResult> rocs;
   json summary = {{"threshold", threshold_}, {"scenes", scenes.size()}, {"runs", json::object()}};
   for (std::size_t r = 0; r < runs.size(); ++r)
-    summary["runs"][runs[r].tag] = runSummary(runs[r].tag, runs[r].mode, runs[r].cellSize, runs[r].allScores,
-                                              tallies[r], threshold_, runs[r].collisionTest, runs[r].rejected, rocs);
+    summary["runs"][runs[r].tag] =
+        runSummary(runs[r].tag, runs[r].mode, runs[r].cellSize, runs[r].allScores, tallies[r], threshold_,
+                   std::max(runs[r].scoresFrom, keepFrom), runs[r].collisionTest, runs[r].rejected, rocs);
   for (const auto& b : baseline) {
     const CategoryTable t = categoryTable(b.pairs, false);
     json cats = json::object();

@@ -187,7 +187,8 @@ std::optional<double> RocPoint::precision() const { return ratio(validPredicted,
 std::optional<double> RocPoint::recall() const { return ratio(validPredicted, valid); }
 std::optional<double> RocPoint::f1() const { return harmonic(precision(), recall()); }
 
-std::vector<RocPoint> rocCurve(const std::vector<double>& scores, const std::vector<bool>& valid, int steps) {
+std::vector<RocPoint> rocCurve(const std::vector<double>& scores, const std::vector<bool>& valid, int steps,
+                               double from) {
   std::vector<RocPoint> curve;
   std::size_t validCount = 0;
   for (bool v : valid) validCount += v;
@@ -195,6 +196,7 @@ std::vector<RocPoint> rocCurve(const std::vector<double>& scores, const std::vec
     RocPoint p;
     // Thresholds on a decimal grid (0, 0.05, ...), exact enough that 0.7 is the stage's 0.7.
     p.threshold = std::round(1e6 * double(s) / steps) / 1e6;
+    if (p.threshold < from - 1e-9) continue;
     p.valid = validCount;
     p.total = scores.size();
     for (std::size_t i = 0; i < scores.size(); ++i)

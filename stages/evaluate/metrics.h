@@ -96,8 +96,10 @@ struct RocPoint {
   std::optional<double> recall() const;
   std::optional<double> f1() const;
 };
-/// `scores` and `valid` side by side; thresholds from 0 to 1 in `steps` steps.
-std::vector<RocPoint> rocCurve(const std::vector<double>& scores, const std::vector<bool>& valid, int steps = 20);
+/// `scores` and `valid` side by side; thresholds from 0 to 1 in `steps` steps, those below `from`
+/// left out (below the lowest score judged, the counts are not known).
+std::vector<RocPoint> rocCurve(const std::vector<double>& scores, const std::vector<bool>& valid, int steps = 20,
+                               double from = 0);
 /// The point of best F1 (the lowest threshold among ties), or nothing for an empty curve.
 std::optional<RocPoint> bestByF1(const std::vector<RocPoint>& curve);
 

@@ -258,6 +258,11 @@ TEST(Metrics, RocOfScoresThatSortTheVerdictsPerfectly) {
   EXPECT_DOUBLE_EQ(*best->f1(), 1.0);
   EXPECT_NEAR(best->threshold, 0.65, 1e-9);            // the lowest threshold that separates them
   EXPECT_FALSE(curve.back().precision().has_value());  // nothing scores 1
+  // Judged from 0.3 up only, the curve starts there (0.30 on the grid), and its best is 0.65 still.
+  const auto from = rocCurve(scores, valid, 20, 0.3);
+  ASSERT_EQ(from.size(), 15u);
+  EXPECT_NEAR(from.front().threshold, 0.3, 1e-9);
+  EXPECT_NEAR(bestByF1(from)->threshold, 0.65, 1e-9);
 }
 
 }  // namespace
