@@ -58,7 +58,7 @@ class CollisionFilter {
                         std::vector<float>& scores) const;
 
  private:
-  const std::vector<AgglomeratedPair>& pairs_;
+  std::vector<AgglomeratedPair> pairs_;                          // a copy: the filter outlives no one it refers to
   std::vector<std::shared_ptr<const CollisionObject>> objects_;  // by pair; pairs of one query share one
   CollisionOptions options_;
 };

@@ -51,7 +51,6 @@ struct PredictStage::Model {
   std::uint32_t slots = 0;
   float searchRadius = 0;
   std::string descriptorKey;                   // hashes of the descriptor files (and query meshes)
-  std::vector<Mesh> queryMeshes;               // the collision test's, by distinct query
   std::unique_ptr<CollisionFilter> collision;  // null: no collision test
   std::size_t centroids = 0, keypoints = 0;    // over all models, for reports
 };
@@ -147,17 +146,17 @@ void loadCollisionTest(StageContext& ctx, PredictStage::Model& model, Hasher& ke
   std::vector<std::string> names;
   for (const auto& p : model.pairs)
     if (std::find(names.begin(), names.end(), p.query) == names.end()) names.push_back(p.query);
-  model.queryMeshes.resize(names.size());
+  std::vector<Mesh> meshes(names.size());
   for (std::size_t i = 0; i < names.size(); ++i) {
     const ItemRecord* item = objects->item(names[i]);
     if (!item || !item->ok() || !item->file("mesh"))
       throw Error("collision: query object '" + names[i] + "' is not in the output of stage '" + objects->tag + "'");
     key.text(names[i]).text(item->file("mesh")->hash);
-    model.queryMeshes[i] = readPly(ctx.resolve(*item->file("mesh")));
+    meshes[i] = readPly(ctx.resolve(*item->file("mesh")));
   }
   std::vector<const Mesh*> perPair;
   for (const auto& p : model.pairs)
-    perPair.push_back(&model.queryMeshes[std::size_t(std::find(names.begin(), names.end(), p.query) - names.begin())]);
+    perPair.push_back(&meshes[std::size_t(std::find(names.begin(), names.end(), p.query) - names.begin())]);
   model.collision = std::make_unique<CollisionFilter>(model.pairs, perPair, options);
 }
 
