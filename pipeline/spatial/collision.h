@@ -1,7 +1,8 @@
 // Whether a closed object placed at a pose collides with a scene's points: the scene points that
 // lie inside it deeper than a tolerance, found through the object's OpenVDB signed distance field
-// (built once) and an index of the scene's points in boxes (PointBoxIndex). What prediction's
-// collision test and the evaluation's penetration check share.
+// (built once) and an index of the scene's points in boxes (PointBoxIndex). Prediction's collision
+// test uses pointsInside; the evaluation's oracle builds its objects as CollisionObjects too, and
+// counts penetration in its own pass over the box, with its other measures.
 #pragma once
 
 #include <Eigen/Geometry>

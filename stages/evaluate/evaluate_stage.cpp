@@ -297,7 +297,7 @@ std::vector<EvaluateStage::Run> EvaluateStage::loadRuns(StageContext& ctx, Hashe
       run.cellSize = summary.cellSize;
       run.tables[item.name] = {ctx.resolve(*table), summary.threshold};
       run.scoresFrom = std::max(run.scoresFrom, summary.scoresFrom);
-      run.collisionTest = run.tables.size() == 1 ? summary.collisionTest : run.collisionTest && summary.collisionTest;
+      run.collisionTest = (run.tables.size() == 1 || run.collisionTest) && summary.collisionTest;  // every scene's
       run.rejected["all"] += summary.rejectedByCollision;
       for (const auto& [cat, n] : summary.rejectedPerCategory) run.rejected[cat] += n;
     }

@@ -59,11 +59,11 @@ void OracleOptions::declare(OptionTable& o) {
 
 void OracleOptions::check() const { checkBoundOptions(*this, "oracle options"); }
 
-OracleObject::OracleObject(Mesh mesh, const OracleOptions& options) : mesh_(std::move(mesh)), box_(boundsOf(mesh_)) {
+OracleObject::OracleObject(Mesh mesh, const OracleOptions& options) : mesh_(std::move(mesh)) {
   if (mesh_.faces.empty()) throw Error("the query object's mesh has no faces");
   // The field must see the penetration depth and the seat gap without saturating.
   const double reach = std::max(options.penetrationDepth, options.seatGap) + 2 * options.sdfVoxel;
-  sdf_ = std::make_unique<SignedDistanceField>(mesh_, std::min(options.sdfVoxel, box_.size().minCoeff() / 4), reach);
+  object_ = std::make_unique<CollisionObject>(mesh_, options.sdfVoxel, reach);
 }
 
 std::unique_ptr<SignedDistanceField> contactField(const Mesh& scene, const OracleOptions& options) {

@@ -15,6 +15,7 @@
 #include "pipeline/core/prediction.h"
 #include "pipeline/core/types.h"
 #include "pipeline/engine/options.h"
+#include "pipeline/spatial/collision.h"
 #include "pipeline/spatial/nn_index.h"
 #include "pipeline/spatial/point_box_index.h"
 #include "pipeline/spatial/signed_distance.h"
@@ -58,13 +59,12 @@ class OracleObject {
  public:
   OracleObject(Mesh mesh, const OracleOptions& options);
   const Mesh& mesh() const { return mesh_; }
-  const Aabb& box() const { return box_; }  // in the object frame
-  const SignedDistanceField& sdf() const { return *sdf_; }
+  const Aabb& box() const { return object_->box(); }  // in the object frame
+  const SignedDistanceField& sdf() const { return object_->sdf(); }
 
  private:
   Mesh mesh_;
-  Aabb box_;
-  std::unique_ptr<SignedDistanceField> sdf_;
+  std::unique_ptr<CollisionObject> object_;  // the box and field, built as prediction's collision test builds them
 };
 
 /// The training relation of a pair: points of the query's surface (object frame) that lay within

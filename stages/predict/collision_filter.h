@@ -51,7 +51,8 @@ class CollisionFilter {
   CollisionFilter& operator=(const CollisionFilter&) = delete;
 
   /// Tests every row of `scores` (test point-major, `slots` wide, pairs from `slotOffset`) scored at
-  /// or above `from` at its pose, and sets those that collide with the scene's `points` to kCollides.
+  /// or above `from` at its pose, and sets those that collide with the scene's `points` to kCollides;
+  /// the counts' `rejected` are those of them scored at or above `threshold`, the matches.
   /// Parallel over test points; the result does not depend on the thread count.
   CollisionCounts apply(const std::vector<Vec3f>& points, const std::vector<std::uint32_t>& tests,
                         const std::vector<std::uint32_t>& slotOffset, std::uint32_t slots, float from, float threshold,
