@@ -7,6 +7,7 @@ add_executable(unit_tests
   io/atomic_file_test.cpp
   io/descriptor_io_test.cpp
   io/groundtruth_json_test.cpp
+  io/image_test.cpp
   io/pair_pose_json_test.cpp
   io/predictions_csv_test.cpp
   io/ply_test.cpp
@@ -15,6 +16,7 @@ add_executable(unit_tests
   spatial/collision_test.cpp
   spatial/delaunay_walk_test.cpp
   spatial/nn_index_test.cpp
+  spatial/renderer_test.cpp
   spatial/surface_sampling_test.cpp
   spatial/voxel_downsample_test.cpp
   spatial/watertight_test.cpp

@@ -4,6 +4,7 @@ add_library(aff_io
   atomic_file.cpp
   descriptor_io.cpp
   groundtruth_json.cpp
+  image.cpp
   obj.cpp
   pair_pose_json.cpp
   ply.cpp
@@ -11,4 +12,4 @@ add_library(aff_io
   predictions_csv.cpp
   scannet.cpp
   vdb_store.cpp)
-target_link_libraries(aff_io PUBLIC aff_core PRIVATE OpenVDB::openvdb CGAL::CGAL nlohmann_json::nlohmann_json)
+target_link_libraries(aff_io PUBLIC aff_core PRIVATE OpenVDB::openvdb CGAL::CGAL nlohmann_json::nlohmann_json PkgConfig::OIIO)

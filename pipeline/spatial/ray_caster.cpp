@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <cmath>
 #include <string>
 
 #include "pipeline/core/error.h"
@@ -88,6 +89,27 @@ RayCaster::Hit RayCaster::cast(const Vec3f& origin, const Vec3f& direction, floa
   if (n.dot(direction) > 0) n = -n;
   hit.normal = n;
   return hit;
+}
+
+bool RayCaster::occluded(const Vec3f& origin, const Vec3f& direction, float near, float far) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay ray;
+  ray.org_x = origin.x();
+  ray.org_y = origin.y();
+  ray.org_z = origin.z();
+  ray.dir_x = direction.x();
+  ray.dir_y = direction.y();
+  ray.dir_z = direction.z();
+  ray.tnear = near;
+  ray.tfar = far;
+  ray.time = 0.f;
+  ray.mask = 0xFFFFFFFFu;
+  ray.id = 0;
+  ray.flags = 0;
+  rtcOccluded1(embree_->scene, &context, &ray);
+  // Embree sets tfar to -inf when the ray is blocked.
+  return ray.tfar < 0 && std::isinf(ray.tfar);
 }
 
 }  // namespace aff

@@ -1,6 +1,6 @@
 // Ray casting against a triangle mesh with Embree: the first hit of each ray, with the triangle,
 // its barycentric coordinates and the geometric normal. Used to scan synthetic scenes like an RGB-D
-// camera (and later to render results). RAII over the Embree device and scene; errors reported by
+// camera and to render results. RAII over the Embree device and scene; errors reported by
 // Embree's error callback become aff::Error.
 #pragma once
 
@@ -33,6 +33,10 @@ class RayCaster {
   /// The first hit along origin + s * direction for s in [near, far]. Thread-safe.
   Hit cast(const Vec3f& origin, const Vec3f& direction, float near = 0.f,
            float far = std::numeric_limits<float>::infinity()) const;
+  /// Whether anything lies along origin + s * direction for s in [near, far] (cheaper than cast()).
+  /// Thread-safe.
+  bool occluded(const Vec3f& origin, const Vec3f& direction, float near = 0.f,
+                float far = std::numeric_limits<float>::infinity()) const;
 
  private:
   struct Embree;
