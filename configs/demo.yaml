@@ -52,3 +52,10 @@ stages:
     type: evaluate.affordances    # oracle verdicts, ground-truth surfaces, agglomerated against the baseline
     inputs: [read, predict, predict_trained, predict_single, objects, pairs]
     options: {threshold: 0.5}
+  - tag: assign
+    type: scene.assign            # the predictions that can all happen at once, objects placed
+    inputs: [read, predict, objects]
+  - tag: render
+    type: render.scenes           # offline renders of the assigned scenes (Embree, OpenImageIO)
+    inputs: [read, assign, objects]
+    options: {width: 800, height: 600}

@@ -34,9 +34,16 @@ add_library(aff_stage_evaluate evaluate/evaluate_stage.cpp evaluate/metrics.cpp 
                                evaluate/report.cpp)
 target_link_libraries(aff_stage_evaluate ${aff_stage_deps})
 
+add_library(aff_stage_scene scene/assign_stage.cpp scene/assignment.cpp)
+target_link_libraries(aff_stage_scene ${aff_stage_deps})
+
+add_library(aff_stage_render render/render_scenes_stage.cpp render/render_settings.cpp)
+target_link_libraries(aff_stage_render ${aff_stage_deps})
+
 add_library(aff_stages builtin.cpp)
 target_link_libraries(aff_stages PUBLIC aff_engine aff_stage_assets aff_stage_readers aff_stage_synthesize
-                                        aff_stage_train aff_stage_agglomerate aff_stage_predict aff_stage_evaluate)
+                                        aff_stage_train aff_stage_agglomerate aff_stage_predict aff_stage_evaluate
+                                        aff_stage_scene aff_stage_render)
 
 # The include rules, checked at every build (cheap: it greps the sources).
 add_custom_target(aff_layering ALL

@@ -6,6 +6,8 @@
 #include "stages/evaluate/evaluate_stage.h"
 #include "stages/predict/predict_stage.h"
 #include "stages/readers/scannet_reader.h"
+#include "stages/render/render_scenes_stage.h"
+#include "stages/scene/assign_stage.h"
 #include "stages/synthesize/scenes.h"
 #include "stages/train/train_stage.h"
 
@@ -13,10 +15,12 @@ namespace aff {
 
 void registerBuiltinStages(StageRegistry& registry) {
   registry.add(AgglomerateStage::registration());
+  registry.add(AssignStage::registration());
   registry.add(EvaluateStage::registration());
   registry.add(ObjectLibraryStage::registration());
   registry.add(PairPosesStage::registration());
   registry.add(PredictStage::registration());
+  registry.add(RenderScenesStage::registration());
   registry.add(ScanNetReader::registration());
   registry.add(SyntheticScenes::registration());
   registry.add(TrainStage::registration());

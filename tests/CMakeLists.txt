@@ -24,6 +24,7 @@ add_executable(unit_tests
   engine/options_test.cpp
   engine/runner_test.cpp
   stages/agglomeration_test.cpp
+  stages/assignment_test.cpp
   stages/assets_test.cpp
   stages/ibs_test.cpp
   stages/evaluate_test.cpp

@@ -4,6 +4,7 @@ add_library(aff_core
   hash.cpp
   mesh_measures.cpp
   names.cpp
+  prediction.cpp
   types.cpp)
 target_include_directories(aff_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(aff_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::XXHASH)

@@ -44,4 +44,11 @@ struct PredictionSummary {
   std::map<std::string, std::size_t> rejectedPerCategory;
 };
 
+/// The query object of a pair: pair names are <category>-<query object> (assets.pairs checks it).
+std::string queryObjectOf(const std::string& pair, const std::string& category);
+
+/// The colour every output shows a category in: Place green (the paper's Fig. 6), Hang orange, Fill
+/// blue, Sit red, Ride purple; yellow for any other.
+Rgba8 categoryColour(const std::string& category);
+
 }  // namespace aff

@@ -348,7 +348,21 @@ std::uint8_t toColorByte(double v, Scalar type) {
   return static_cast<std::uint8_t>(std::lround(scaled));
 }
 
-void readVertices(const Element& e, BodyReader& in, Mesh& mesh, const std::string& name) {
+// `scalars`, when given, receives the listed float properties (by name) of every vertex.
+void readVertices(const Element& e, BodyReader& in, Mesh& mesh, const std::string& name,
+                  std::vector<PlyScalar>* scalars = nullptr) {
+  std::vector<int> scalarOf(e.properties.size(), -1);  // index into *scalars
+  if (scalars)
+    for (std::size_t s = 0; s < scalars->size(); ++s) {
+      bool found = false;
+      for (std::size_t k = 0; k < e.properties.size(); ++k)
+        if (!e.properties[k].isList && e.properties[k].name == (*scalars)[s].name) {
+          scalarOf[k] = int(s);
+          found = true;
+        }
+      if (!found) throw Error(name + ": the vertex element has no '" + (*scalars)[s].name + "' property");
+      (*scalars)[s].values.reserve(std::size_t(std::min<std::uint64_t>(e.count, 1u << 24)));
+    }
   std::vector<Role> roles;
   bool has[11] = {};
   for (const auto& p : e.properties) {
@@ -383,6 +397,7 @@ void readVertices(const Element& e, BodyReader& in, Mesh& mesh, const std::strin
         continue;
       }
       const double v = in.read(p.type, what);
+      if (scalarOf[k] >= 0) (*scalars)[std::size_t(scalarOf[k])].values.push_back(float(v));
       switch (roles[k]) {
         case Role::X:
           pos.x() = float(v);
@@ -486,7 +501,8 @@ void skipElement(const Element& e, BodyReader& in) {
 
 }  // namespace
 
-Mesh parsePly(const std::string& bytes, const std::string& name) {
+namespace {
+Mesh parse(const std::string& bytes, const std::string& name, std::vector<PlyScalar>* scalars) {
   const Header header = parseHeader(bytes, name);
   BodyReader in(bytes, header, name);
   Mesh mesh;
@@ -497,7 +513,7 @@ Mesh parsePly(const std::string& bytes, const std::string& name) {
       if (sawVertices) throw Error(name + ": more than one 'vertex' element");
       if (e.count > std::numeric_limits<std::uint32_t>::max())
         throw Error(name + ": too many vertices (" + std::to_string(e.count) + ")");
-      readVertices(e, in, mesh, name);
+      readVertices(e, in, mesh, name, scalars);
       vertexCount = e.count;
       sawVertices = true;
     } else if (e.name == "face") {
@@ -512,7 +528,16 @@ Mesh parsePly(const std::string& bytes, const std::string& name) {
   return mesh;
 }
 
+}  // namespace
+
+Mesh parsePly(const std::string& bytes, const std::string& name) { return parse(bytes, name, nullptr); }
+
 Mesh readPly(const std::filesystem::path& path) { return parsePly(readFile(path), path.string()); }
+
+Mesh readPly(const std::filesystem::path& path, std::vector<PlyScalar>& scalars) {
+  for (auto& s : scalars) s.values.clear();
+  return parse(readFile(path), path.string(), &scalars);
+}
 
 std::string encodePly(const Mesh& mesh, const PlyWriteOptions& options) {
   const bool normals = mesh.normals.size() == mesh.positions.size() && !mesh.normals.empty();

@@ -37,6 +37,11 @@ struct PlyScalar {
   std::vector<float> values;  // one per point
 };
 
+/// Reads a PLY file and the float value of each vertex property named in `scalars` (as
+/// writePointsPly writes them: weights, provenance). Throws aff::Error naming the file and a
+/// property the vertices lack.
+Mesh readPly(const std::filesystem::path& path, std::vector<PlyScalar>& scalars);
+
 /// Writes a point set (no faces) as binary little-endian PLY with float x y z and the given float
 /// properties, which viewers such as CloudCompare show as scalar fields. Atomic.
 void writePointsPly(const std::filesystem::path& path, const std::vector<Vec3f>& positions,

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <unordered_map>
 
 #include "pipeline/core/error.h"
 #include "pipeline/spatial/ray_caster.h"
@@ -59,7 +60,13 @@ struct Combined {
   std::vector<std::uint32_t> faceMesh;  // which RenderMesh a face came from
 };
 
-Combined combine(const std::vector<RenderMesh>& meshes, const Vec3d& eye) {
+// The key of the cell of `p`.
+std::uint64_t cellKey(const Vec3d& p, double cell) {
+  const auto q = [&](double v) { return std::uint64_t(std::int64_t(std::floor(v / cell)) & 0x1FFFFF); };
+  return q(p.x()) | (q(p.y()) << 21) | (q(p.z()) << 42);
+}
+
+Combined combine(const std::vector<RenderMesh>& meshes, const Vec3d& eye, double cutCell) {
   Combined out;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const Mesh& mesh = meshes[m].mesh;
@@ -67,13 +74,29 @@ Combined combine(const std::vector<RenderMesh>& meshes, const Vec3d& eye) {
     out.mesh.positions.insert(out.mesh.positions.end(), mesh.positions.begin(), mesh.positions.end());
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
       out.mesh.colors.push_back(mesh.hasColors() ? mesh.colors[i] : Rgba8{170, 170, 170, 255});
-    for (const auto& f : mesh.faces) {
+    for (const auto& f : mesh.faces)
       if (f[0] >= mesh.positions.size() || f[1] >= mesh.positions.size() || f[2] >= mesh.positions.size())
         throw Error("render: mesh " + std::to_string(m) + " has a face with a vertex index out of range");
-      if (meshes[m].cutAway) {
+    // Per face: its area-weighted normal and centroid; per cell, the normals' sum.
+    std::vector<Vec3d> normal, centre;
+    std::unordered_map<std::uint64_t, Vec3d> cellNormal;
+    if (meshes[m].cutAway) {
+      for (const auto& f : mesh.faces) {
         const Vec3d a = mesh.positions[f[0]].cast<double>(), b = mesh.positions[f[1]].cast<double>(),
                     c = mesh.positions[f[2]].cast<double>();
-        if ((b - a).cross(c - a).dot((a + b + c) / 3 - eye) >= 0) continue;  // turned away (or edge-on)
+        normal.push_back((b - a).cross(c - a));
+        centre.push_back((a + b + c) / 3);
+        if (cutCell > 0) {
+          auto [it, fresh] = cellNormal.try_emplace(cellKey(centre.back(), cutCell), Vec3d::Zero());
+          it->second += normal.back();
+        }
+      }
+    }
+    for (std::size_t i = 0; i < mesh.faces.size(); ++i) {
+      const auto& f = mesh.faces[i];
+      if (meshes[m].cutAway) {
+        const Vec3d n = cutCell > 0 ? cellNormal.at(cellKey(centre[i], cutCell)) : normal[i];
+        if (n.dot(centre[i] - eye) >= 0) continue;  // turned away (or edge-on)
       }
       out.mesh.faces.push_back({base + f[0], base + f[1], base + f[2]});
       out.faceMesh.push_back(std::uint32_t(m));
@@ -166,6 +189,11 @@ void RenderOptions::check() const {
     throw Error("render: supersampling must be 1 to 8 (got " + std::to_string(supersampling) + ")");
   if (aoSamples < 0 || aoSamples > 256)
     throw Error("render: ao_samples must be 0 to 256 (got " + std::to_string(aoSamples) + ")");
+  if (!(rayOffset >= 0 && rayOffset < 1))
+    throw Error("render: ray_offset must be in [0, 1) metres (got " + std::to_string(rayOffset) + ")");
+  if (!(shadowReach > 0))
+    throw Error("render: shadow_reach must be > 0 metres (got " + std::to_string(shadowReach) + ")");
+  if (!(cutCell >= 0)) throw Error("render: cut_cell must be >= 0 metres (got " + std::to_string(cutCell) + ")");
   if (!(aoRadius > 0)) throw Error("render: ao_radius must be > 0 (got " + std::to_string(aoRadius) + ")");
   if (!lightDirection.allFinite() || lightDirection.norm() < 1e-9)
     throw Error("render: the light direction must be finite and non-zero");
@@ -175,7 +203,7 @@ Image render(const std::vector<RenderMesh>& meshes, const Camera& camera, const 
              const std::vector<PointMarks>& points, const std::vector<LineMarks>& lines) {
   camera.check();
   options.check();
-  const Combined all = combine(meshes, camera.eye);
+  const Combined all = combine(meshes, camera.eye, options.cutCell);
   Image image(camera.width, camera.height, options.background);
   std::vector<float> depth(std::size_t(camera.width) * camera.height, std::numeric_limits<float>::infinity());
   if (!all.mesh.faces.empty()) {
@@ -213,9 +241,11 @@ Image render(const std::vector<RenderMesh>& meshes, const Camera& camera, const 
               }
               const Vec3d n = hit.normal.cast<double>();
               const Vec3d p = camera.eye + dir * double(hit.distance);
-              const Vec3d origin = p + n * (1e-4 + 1e-4 * double(hit.distance));
+              const Vec3d origin = p + n * (options.rayOffset + 1e-4 * double(hit.distance));
               double key = std::max(0.0, n.dot(light));
-              if (key > 0 && options.shadows && caster.occluded(origin.cast<float>(), light.cast<float>())) key = 0;
+              if (key > 0 && options.shadows &&
+                  caster.occluded(origin.cast<float>(), light.cast<float>(), 0.f, float(options.shadowReach)))
+                key = 0;
               double open = 1;
               if (options.aoSamples > 0) {
                 int blocked = 0;

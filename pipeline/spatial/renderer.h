@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -59,15 +60,24 @@ struct LineMarks {
 struct RenderOptions {
   Rgb background = {1, 1, 1};
   /// Towards the key light (normalised when used).
-  Vec3d lightDirection = Vec3d(-0.35, -0.5, 1.0);
+  Vec3d lightDirection = Vec3d(-0.25, -0.35, 1.0);
   /// How much of a surface's colour ambient light gives (scaled by ambient occlusion) and the key
   /// light adds (scaled by the cosine to the light, zero in shadow).
   double ambient = 0.5, diffuse = 0.55;
-  /// Shadow rays towards the key light.
+  /// Shadow rays towards the key light, and how far they look, metres: a room with its ceiling cut
+  /// away would otherwise have its walls shade the floor beside them.
   bool shadows = true;
+  double shadowReach = std::numeric_limits<double>::infinity();
   /// Ambient occlusion rays per sample (0: none) and how far they look, metres.
   int aoSamples = 4;
   double aoRadius = 0.25;
+  /// How far, metres, shadow and occlusion rays start off the surface along its normal: above the
+  /// surface's roughness (a scan's noise), or its bumps shadow themselves in speckles.
+  double rayOffset = 0.001;
+  /// The cut-away judges a face by the summed normal of the faces in its cell of this size, metres,
+  /// so that a noisy scanned wall goes as a whole rather than leaving the facets its noise turns
+  /// towards the camera (0: each face by its own normal).
+  double cutCell = 0.1;
   /// Samples per pixel along each axis (2: 4 rays per pixel).
   int supersampling = 2;
   /// How much nearer than the surface a mark must be to show, relative to its distance (marks on a

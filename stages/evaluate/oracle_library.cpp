@@ -10,9 +10,7 @@
 
 namespace aff {
 
-std::string queryOf(const Prediction& p) {
-  return p.pair.size() > p.category.size() + 1 ? p.pair.substr(p.category.size() + 1) : p.pair;
-}
+std::string queryOf(const Prediction& p) { return queryObjectOf(p.pair, p.category); }
 
 void OracleLibrary::hash(Hasher& key) const {
   for (const auto& item : objects_.items)

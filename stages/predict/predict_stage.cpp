@@ -30,17 +30,6 @@ const char* kAgglomerateStage = "agglomerate.descriptors";
 const char* kTrainStage = "train.interaction";
 const char* kObjectStage = "assets.objects";
 
-// Colours of the predictions PLY, by category; grey for test points with no match.
-Rgba8 categoryColour(const std::string& category) {
-  static const std::map<std::string, Rgba8> colours = {{"Place", {40, 170, 60, 255}},
-                                                       {"Hang", {240, 140, 20, 255}},
-                                                       {"Fill", {30, 110, 230, 255}},
-                                                       {"Sit", {210, 40, 40, 255}},
-                                                       {"Ride", {150, 60, 200, 255}}};
-  const auto it = colours.find(category);
-  return it == colours.end() ? Rgba8{255, 255, 0, 255} : it->second;
-}
-
 }  // namespace
 
 // What every scene is scored with: one compiled model (agglomerated) or one per pair (single).

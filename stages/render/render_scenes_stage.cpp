@@ -1,0 +1,173 @@
+#include "stages/render/render_scenes_stage.h"
+
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "pipeline/core/error.h"
+#include "pipeline/core/names.h"
+#include "pipeline/core/prediction.h"
+#include "pipeline/io/atomic_file.h"
+#include "pipeline/io/ply.h"
+#include "pipeline/io/predictions_csv.h"
+
+namespace aff {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const char* kSceneStage = "readers.scannet";
+const char* kAssignStage = "scene.assign";
+const char* kObjectStage = "assets.objects";
+
+const StageResult& inputOfType(const StageContext& ctx, const char* type) {
+  for (const auto& in : ctx.inputs())
+    if (in.type == type) return in;
+  throw Error(std::string("no ") + type + " input");
+}
+
+json cameraJson(const Camera& c) {
+  return {{"eye", {c.eye.x(), c.eye.y(), c.eye.z()}},
+          {"target", {c.target.x(), c.target.y(), c.target.z()}},
+          {"up", {c.up.x(), c.up.y(), c.up.z()}},
+          {"fov", c.fovDegrees},
+          {"width", c.width},
+          {"height", c.height}};
+}
+
+std::string scoreText(double s) {
+  char b[16];
+  std::snprintf(b, sizeof b, "%.3f", s);
+  return b;
+}
+
+}  // namespace
+
+StageInfo RenderScenesStage::registration() {
+  return {"render.scenes",
+          "Renders every assigned scene (Embree, OpenImageIO): overview and top views with the placed objects in "
+          "their categories' colours, and a close-up per category",
+          true, 1, [] { return std::make_unique<RenderScenesStage>(); }};
+}
+
+void RenderScenesStage::declareOptions(OptionTable& o) {
+  settings_.declare(o);
+  o.add("top_view", &topView_, true, "Also render the scene from straight above.");
+  o.add("close_ups", &closeUps_, true, "Also render a close-up of each category's best assigned prediction.");
+  o.add("scenes", &scenes_, {}, "Scene names or shell globs; empty: every assigned scene.");
+}
+
+void RenderScenesStage::checkOptions(StageCheck& check) {
+  std::map<std::string, int> count;
+  for (const auto& t : check.inputTypes()) {
+    if (t != kSceneStage && t != kAssignStage && t != kObjectStage)
+      check.inputError("a " + t + " stage is not an input of render.scenes (allowed: " + kSceneStage + ", " +
+                       kAssignStage + ", " + kObjectStage + ")");
+    ++count[t];
+  }
+  for (const char* t : {kSceneStage, kAssignStage, kObjectStage})
+    if (count[t] != 1)
+      check.inputError(std::string("needs exactly one ") + t + " input (got " + std::to_string(count[t]) + ")");
+}
+
+void RenderScenesStage::process(StageContext& ctx) {
+  const StageResult& scenes = inputOfType(ctx, kSceneStage);
+  const StageResult& assigned = inputOfType(ctx, kAssignStage);
+  const StageResult& objects = inputOfType(ctx, kObjectStage);
+  std::map<std::string, Mesh> meshes;  // query objects, read once
+  auto objectMesh = [&](const std::string& name, Hasher* key) -> const Mesh& {
+    const ItemRecord* item = objects.item(name);
+    if (!item || !item->ok() || !item->file("mesh"))
+      throw Error("query object '" + name + "' is not in the output of stage '" + objects.tag + "'");
+    if (key) key->text(name).text(item->file("mesh")->hash);
+    auto it = meshes.find(name);
+    if (it == meshes.end()) it = meshes.emplace(name, readPly(ctx.resolve(*item->file("mesh")))).first;
+    return it->second;
+  };
+  const std::string ext = "." + settings_.format;
+  std::vector<const ItemRecord*> items;
+  for (const auto& item : assigned.items)
+    if (item.ok() && item.file("assigned") && matchesAny(item.name, scenes_)) items.push_back(&item);
+  for (const ItemRecord* item : ctx.shardOf(items)) {
+    const std::string& scene = item->name;
+    const ItemRecord* read = scenes.item(scene);
+    if (!read || !read->ok() || !read->file("mesh")) {
+      ctx.fail(scene, "stage '" + scenes.tag + "' has no mesh for this scene");
+      continue;
+    }
+    ctx.guard(scene, [&] {
+      const std::vector<Prediction> rows = readPredictionsCsv(ctx.resolve(*item->file("assigned")));
+      Hasher key = ctx.keyFor(scene);
+      key.text(item->file("assigned")->hash).text(read->file("mesh")->hash);
+      for (const auto& p : rows) objectMesh(queryObjectOf(p.pair, p.category), &key);
+      const std::string itemKey = key.hex();
+      if (ctx.reuse(scene, itemKey)) return;
+      const Mesh sceneMesh = readPly(ctx.resolve(*read->file("mesh")));
+      if (sceneMesh.faces.empty()) throw Error("the scene mesh has no faces");
+      std::vector<RenderMesh> layers{{sceneMesh, std::nullopt, true}};
+      std::map<std::string, std::map<std::string, int>> placed;  // category -> pair -> count
+      for (const auto& p : rows) {
+        Mesh m = objectMesh(queryObjectOf(p.pair, p.category), nullptr);
+        transform(m, p.pose);
+        layers.push_back({std::move(m), rgbOf(categoryColour(p.category)), false});
+        ++placed[p.category][p.pair];
+      }
+      std::vector<CaptionLine> legend{{{}, scene + ": " + std::to_string(rows.size()) + " assigned predictions"}};
+      for (const auto& [category, pairs] : placed) {
+        std::string text = category + ":";
+        for (const auto& [pair, n] : pairs) text += " " + queryObjectOf(pair, category) + " x" + std::to_string(n);
+        legend.push_back({{rgbOf(categoryColour(category))}, text});
+      }
+      const Aabb box = robustBox(sceneMesh.positions, 0.002);
+      const RenderOptions options = settings_.renderOptions();
+      std::vector<std::pair<std::string, fs::path>> files;
+      json images = json::array();
+      auto shoot = [&](const std::string& name, const Camera& camera, const std::vector<CaptionLine>& caption,
+                       const std::string& what) {
+        const fs::path path = ctx.dir() / (scene + "_" + name + ext);
+        writeImage(path, withCaption(render(layers, camera, options), caption));
+        files.push_back({name, path});
+        images.push_back(
+            {{"file", path.filename().string()}, {"view", name}, {"caption", what}, {"camera", cameraJson(camera)}});
+      };
+      shoot(
+          "overview",
+          framingCamera(box, settings_.azimuth, settings_.elevation, settings_.fov, settings_.width, settings_.height),
+          legend,
+          "Scene " + scene + " from above at three quarters, near walls and ceiling cut away; " +
+              "assigned query objects in their categories' colours.");
+      if (topView_)
+        shoot("top", framingCamera(box, 0, 90, settings_.fov, settings_.width, settings_.height), legend,
+              "Scene " + scene + " from straight above, ceiling cut away.");
+      if (closeUps_) {
+        std::map<std::string, bool> done;
+        for (std::size_t i = 0; i < rows.size(); ++i) {  // best first: the first row of a category is its best
+          const Prediction& p = rows[i];
+          if (done[p.category]) continue;
+          done[p.category] = true;
+          Aabb around;
+          for (const auto& v : layers[i + 1].mesh.positions) around.extend(v.cast<double>());
+          const double margin = std::max(0.3, 0.8 * around.size().maxCoeff());
+          around.extend(around.min - Vec3d::Constant(margin));
+          around.extend(around.max + Vec3d::Constant(margin));
+          around.min.z() = std::max(around.min.z(), box.min.z());
+          const std::string caption = p.category + ": " + p.pair + " at test point " + std::to_string(p.testPoint) +
+                                      ", orientation " + std::to_string(p.orientation) + ", score " +
+                                      scoreText(p.score);
+          shoot("closeup_" + p.category,
+                framingCamera(around, settings_.azimuth, 35, settings_.fov, settings_.width, settings_.height),
+                {{{rgbOf(categoryColour(p.category))}, caption}},
+                "Close-up of the best assigned " + p.category + " prediction in " + scene + ": " + caption + ".");
+        }
+      }
+      const fs::path meta = ctx.dir() / (scene + ".json");
+      writeFileAtomic(meta, json({{"scene", scene}, {"images", images}}).dump(2) + "\n");
+      files.push_back({"summary", meta});
+      ctx.done(scene, itemKey, files);
+      info(scene + ": " + std::to_string(images.size()) + " images");
+    });
+  }
+}
+
+}  // namespace aff
