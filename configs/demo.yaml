@@ -59,3 +59,7 @@ stages:
     type: render.scenes           # offline renders of the assigned scenes (Embree, OpenImageIO)
     inputs: [read, assign, objects]
     options: {width: 800, height: 600}
+  - tag: render_pairs
+    type: render.pairs            # each pair's Interaction Tensor (paper Figs. 2-3) and a montage
+    inputs: [pairs, train]
+    options: {width: 640, height: 480}

@@ -76,6 +76,18 @@ Image readImage(const fs::path& path) {
   return image;
 }
 
+Image resized(const Image& image, int width, int height) {
+  if (width < 1 || height < 1 || image.width < 1 || image.height < 1)
+    throw Error("resize: sizes must be positive (" + std::to_string(image.width) + " x " +
+                std::to_string(image.height) + " to " + std::to_string(width) + " x " + std::to_string(height) + ")");
+  OIIO::ImageBuf src(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT),
+                     const_cast<float*>(image.pixels.data()));
+  Image out(width, height, {0, 0, 0});
+  OIIO::ImageBuf dst(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT), out.pixels.data());
+  if (!OIIO::ImageBufAlgo::resize(dst, src, "", 0, {}, 1)) throw Error("resize failed: " + dst.geterror());
+  return out;
+}
+
 bool drawText(Image& image, int x, int y, const std::string& text, int size, const Rgb& color) {
   if (!OIIO::ImageBufAlgo::text_size(text, size, kFont).defined()) return false;
   OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);

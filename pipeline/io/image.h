@@ -32,6 +32,9 @@ void writeImage(const std::filesystem::path& path, const Image& image);
 /// channels, alpha is dropped. Throws aff::Error naming the file.
 Image readImage(const std::filesystem::path& path);
 
+/// `image` resampled to `width` x `height` (OpenImageIO's filtered resize).
+Image resized(const Image& image, int width, int height);
+
 /// Draws `text` with its baseline's left end at (x, y), `size` pixels high, in DejaVu Sans (Debian's
 /// fonts-dejavu-core). Returns false, drawing nothing, when no font can be found.
 bool drawText(Image& image, int x, int y, const std::string& text, int size, const Rgb& color);

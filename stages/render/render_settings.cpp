@@ -40,23 +40,65 @@ RenderOptions RenderSettings::renderOptions() const {
   return o;
 }
 
+namespace {
+// `text` broken at spaces into lines no wider than `width` pixels (a word wider than that keeps a
+// line of its own).
+std::vector<std::string> wrap(const std::string& text, int size, int width) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  auto flush = [&] {
+    if (word.empty()) return;
+    const std::string joined = line.empty() ? word : line + " " + word;
+    if (!line.empty() && textSize(joined, size)[0] > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = joined;
+    }
+    word.clear();
+  };
+  for (char c : text) {
+    if (c == ' ')
+      flush();
+    else
+      word += c;
+  }
+  flush();
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+}  // namespace
+
 Image withCaption(const Image& image, const std::vector<CaptionLine>& lines) {
   const int size = std::clamp(image.width / 48, 12, 28), row = size * 3 / 2;
-  Image out(image.width, image.height + int(lines.size()) * row + (lines.empty() ? 0 : size / 2), {1, 1, 1});
+  struct Row {
+    const std::vector<Rgb>* swatch;  // null on a wrapped line's continuation
+    int indent;                      // where the text starts, pixels
+    std::string text;
+  };
+  std::vector<Row> rows;
+  for (const auto& l : lines) {
+    const int indent = size / 2 + int(l.swatch.size()) * (size + size / 3) + (l.swatch.empty() ? 0 : size / 4);
+    auto parts = wrap(l.text, size, image.width - indent - size / 2);
+    if (parts.empty()) parts.push_back("");
+    for (std::size_t i = 0; i < parts.size(); ++i) rows.push_back({i == 0 ? &l.swatch : nullptr, indent, parts[i]});
+  }
+  Image out(image.width, image.height + int(rows.size()) * row + (rows.empty() ? 0 : size / 2), {1, 1, 1});
   std::copy(image.pixels.begin(), image.pixels.end(), out.pixels.begin());
-  for (std::size_t i = 0; i < lines.size(); ++i) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
     const int baseline = image.height + int(i + 1) * row - size / 4;
     int x = size / 2;
-    for (const Rgb& c : lines[i].swatch) {
-      for (int y = baseline - size * 3 / 4; y <= baseline; ++y)
-        for (int dx = 0; dx < size; ++dx)
-          if (x + dx < out.width && y >= 0 && y < out.height) {
-            float* p = out.at(x + dx, y);
-            for (int k = 0; k < 3; ++k) p[k] = c[std::size_t(k)];
-          }
-      x += size + size / 3;
-    }
-    drawText(out, x + (lines[i].swatch.empty() ? 0 : size / 4), baseline, lines[i].text, size, {0.1f, 0.1f, 0.1f});
+    if (rows[i].swatch)
+      for (const Rgb& c : *rows[i].swatch) {
+        for (int y = baseline - size * 3 / 4; y <= baseline; ++y)
+          for (int dx = 0; dx < size; ++dx)
+            if (x + dx < out.width && y >= 0 && y < out.height) {
+              float* p = out.at(x + dx, y);
+              for (int k = 0; k < 3; ++k) p[k] = c[std::size_t(k)];
+            }
+        x += size + size / 3;
+      }
+    drawText(out, rows[i].indent, baseline, rows[i].text, size, {0.1f, 0.1f, 0.1f});
   }
   return out;
 }
