@@ -48,6 +48,23 @@ stages:
     type: predict.affordances     # the baseline on the same test points: one pair after another
     inputs: [read, train, objects]
     options: {mode: single, threshold: 0.5}
+  # Fig. 8: the agglomerated descriptor of 1 and 3 of the pairs, timed on the same test points.
+  - tag: agglomerate_1
+    type: agglomerate.descriptors
+    inputs: [train]
+    options: {cell_sizes: [0.01], pairs: [Sit-human-sitting]}
+  - tag: agglomerate_3
+    type: agglomerate.descriptors
+    inputs: [train]
+    options: {cell_sizes: [0.01], pairs: [Sit-human-sitting, Place-mug, Fill-glass]}
+  - tag: predict_1_pair
+    type: predict.affordances
+    inputs: [read, agglomerate_1, objects]
+    options: {threshold: 0.5}
+  - tag: predict_3_pairs
+    type: predict.affordances
+    inputs: [read, agglomerate_3, objects]
+    options: {threshold: 0.5}
   - tag: evaluate
     type: evaluate.affordances    # oracle verdicts, ground-truth surfaces, agglomerated against the baseline
     inputs: [read, predict, predict_trained, predict_single, objects, pairs]
@@ -63,3 +80,7 @@ stages:
     type: render.pairs            # each pair's Interaction Tensor (paper Figs. 2-3) and a montage
     inputs: [pairs, train]
     options: {width: 640, height: 480}
+  - tag: report
+    type: report.figures          # Figs. 7-10, Table I and report.html (matplotlib), from the recorded outputs
+    inputs: [agglomerate, predict, predict_trained, predict_single, predict_1_pair, predict_3_pairs, evaluate, render,
+             render_pairs]

@@ -40,10 +40,18 @@ target_link_libraries(aff_stage_scene ${aff_stage_deps})
 add_library(aff_stage_render render/render_pairs_stage.cpp render/render_scenes_stage.cpp render/render_settings.cpp)
 target_link_libraries(aff_stage_render ${aff_stage_deps})
 
+# The plotting script is compiled in (a raw string), so the program needs no file beside it; CMake
+# regenerates the .cpp when the script changes.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS report/figures.py)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/report/figures.py AFF_FIGURES_PY)
+configure_file(report/figures_script.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/figures_script.cpp @ONLY)
+add_library(aff_stage_report report/report_stage.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/figures_script.cpp)
+target_link_libraries(aff_stage_report ${aff_stage_deps})
+
 add_library(aff_stages builtin.cpp)
 target_link_libraries(aff_stages PUBLIC aff_engine aff_stage_assets aff_stage_readers aff_stage_synthesize
                                         aff_stage_train aff_stage_agglomerate aff_stage_predict aff_stage_evaluate
-                                        aff_stage_scene aff_stage_render)
+                                        aff_stage_scene aff_stage_render aff_stage_report)
 
 # The include rules, checked at every build (cheap: it greps the sources).
 add_custom_target(aff_layering ALL

@@ -319,7 +319,21 @@ int runPlan(Plan& plan, const RunOptions& options) {
   }
   const auto started = std::chrono::steady_clock::now();
   const std::string startedIso = isoNow();
-  for (auto& p : plan.stages) runStage(plan, p, options, manifest, state);
+  for (auto& p : plan.stages) {
+    // run.json as far as the run has come, so a stage that reports on the run (report.figures) reads
+    // its provenance and the stages before it; the final record replaces it at the end.
+    json sofar = runRecord(plan, options, state, startedIso,
+                           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    sofar["exit_status"] = nullptr;
+    sofar["finished"] = nullptr;
+    try {
+      writeFileAtomic(state.runDir / ("run" + suffix + ".json"),
+                      sofar.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
+    } catch (const Error& e) {
+      log::warn(e.what());
+    }
+    runStage(plan, p, options, manifest, state);
+  }
   const json record = runRecord(plan, options, state, startedIso,
                                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   int exitStatus = state.exitStatus;

@@ -10,6 +10,7 @@ add_library(aff_io
   ply.cpp
   prediction_summary_json.cpp
   predictions_csv.cpp
+  process.cpp
   scannet.cpp
   vdb_store.cpp)
 target_link_libraries(aff_io PUBLIC aff_core PRIVATE OpenVDB::openvdb CGAL::CGAL nlohmann_json::nlohmann_json PkgConfig::OIIO)

@@ -128,9 +128,10 @@ void RenderPairsStage::process(StageContext& ctx) {
       writeImage(image, withCaption(picture, {{{}, caption}}));
       writeFileAtomic(meta, json({{"pair", item.name},
                                   {"caption", caption},
-                                  {"camera", {{"eye", {camera.eye.x(), camera.eye.y(), camera.eye.z()}},
-                                              {"target", {camera.target.x(), camera.target.y(), camera.target.z()}},
-                                              {"fov", camera.fovDegrees}}}})
+                                  {"camera",
+                                   {{"eye", {camera.eye.x(), camera.eye.y(), camera.eye.z()}},
+                                    {"target", {camera.target.x(), camera.target.y(), camera.target.z()}},
+                                    {"fov", camera.fovDegrees}}}})
                                     .dump(2) +
                                 "\n");
       ctx.done(item.name, key, {{"image", image}, {"summary", meta}});
@@ -154,8 +155,7 @@ void RenderPairsStage::process(StageContext& ctx) {
       full.pixels.resize(3 * std::size_t(full.width) * std::size_t(full.height));
       const Image thumb = resized(full, tw, th);
       const int x0 = int(i) % columns * tw, y0 = int(i) / columns * (th + label);
-      for (int y = 0; y < th; ++y)
-        std::copy(thumb.at(0, y), thumb.at(0, y) + 3 * tw, montage.at(x0, y0 + y));
+      for (int y = 0; y < th; ++y) std::copy(thumb.at(0, y), thumb.at(0, y) + 3 * tw, montage.at(x0, y0 + y));
       drawText(montage, x0 + 4, y0 + th + label - 6, present[i].first, label - 8, {0.1f, 0.1f, 0.1f});
     }
     const fs::path path = ctx.dir() / ("montage" + std::string(".") + settings_.format);
