@@ -9,7 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git ccache ca-certificates
   libembree-dev libopenvdb-dev libboost-iostreams-dev libeigen3-dev libtbb-dev libcgal-dev
   libopenimageio-dev openimageio-tools libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
-  nlohmann-json3-dev libxxhash-dev libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev python3-matplotlib fonts-dejavu-core
+  nlohmann-json3-dev libxxhash-dev libgtest-dev libgmock-dev libbenchmark-dev libnanoflann-dev python3-matplotlib fonts-dejavu-core chromium
 )
 
 # shellcheck source=lib/packages.sh

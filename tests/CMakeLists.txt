@@ -10,6 +10,7 @@ add_executable(unit_tests
   io/image_test.cpp
   io/pair_pose_json_test.cpp
   io/predictions_csv_test.cpp
+  io/process_test.cpp
   io/ply_test.cpp
   io/scannet_test.cpp
   io/vdb_store_test.cpp
@@ -63,6 +64,11 @@ endif()
 add_test(NAME demo COMMAND run_pipeline ${CMAKE_SOURCE_DIR}/configs/demo.yaml
                            --set run.output=${CMAKE_BINARY_DIR}/test-demo-out --force
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(demo PROPERTIES FIXTURES_SETUP demo_output)
+
+# The demo's report.html: its references exist, and a headless Chromium loads every image.
+add_test(NAME report_html COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/report_test.sh ${CMAKE_BINARY_DIR}/test-demo-out)
+set_tests_properties(report_html PROPERTIES FIXTURES_REQUIRED demo_output SKIP_RETURN_CODE 77)
 
 # docs/stages.md is generated from the option declarations; this fails when it is out of date
 # (regenerate: build/bin/run_pipeline --stage-reference > docs/stages.md).

@@ -55,10 +55,22 @@ void RenderScenesStage::declareOptions(OptionTable& o) {
   settings_.declare(o);
   o.add("top_view", &topView_, true, "Also render the scene from straight above.");
   o.add("close_ups", &closeUps_, true, "Also render a close-up of each category's best assigned prediction.");
+  o.add("eye", &eye_, {},
+        "A camera of your own, for a view named 'camera' in every scene: its position [x, y, z] in the aligned "
+        "scene frame, metres (with target); empty: none.")
+      .sizeBetween(0, 3);
+  o.add("target", &target_, {}, "The point that camera looks at [x, y, z] (with eye).").sizeBetween(0, 3);
   o.add("scenes", &scenes_, {}, "Scene names or shell globs; empty: every assigned scene.");
 }
 
 void RenderScenesStage::checkOptions(StageCheck& check) {
+  if ((eye_.size() == 3) != (target_.size() == 3) || (!eye_.empty() && eye_.size() != 3) ||
+      (!target_.empty() && target_.size() != 3))
+    check.error(eye_.size() == 3 ? "target" : "eye",
+                "eye and target go together, 3 numbers each (got " + std::to_string(eye_.size()) + " and " +
+                    std::to_string(target_.size()) + ")");
+  else if (eye_.size() == 3 && Vec3d(eye_[0], eye_[1], eye_[2]) == Vec3d(target_[0], target_[1], target_[2]))
+    check.error("target", "is the same point as eye");
   std::map<std::string, int> count;
   for (const auto& t : check.inputTypes()) {
     if (t != kSceneStage && t != kAssignStage && t != kObjectStage)
@@ -140,6 +152,16 @@ void RenderScenesStage::process(StageContext& ctx) {
       if (topView_)
         shoot("top", framingCamera(box, 0, 90, settings_.fov, settings_.width, settings_.height), legend,
               "Scene " + scene + " from straight above, ceiling cut away.");
+      if (eye_.size() == 3) {
+        Camera c;
+        c.eye = Vec3d(eye_[0], eye_[1], eye_[2]);
+        c.target = Vec3d(target_[0], target_[1], target_[2]);
+        c.up = std::abs((c.target - c.eye).normalized().z()) > 0.999 ? Vec3d::UnitY() : Vec3d::UnitZ();
+        c.fovDegrees = settings_.fov;
+        c.width = settings_.width;
+        c.height = settings_.height;
+        shoot("camera", c, legend, "Scene " + scene + " from the configured camera.");
+      }
       if (closeUps_) {
         std::map<std::string, bool> done;
         for (std::size_t i = 0; i < rows.size(); ++i) {  // best first: the first row of a category is its best

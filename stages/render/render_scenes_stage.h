@@ -2,7 +2,8 @@
 // written by OpenImageIO): a three-quarter view from above and a top view of the scene mesh in its
 // colours with the near walls and ceiling cut away and the assigned query objects at their poses in
 // their categories' colours (Place green, as the paper's Fig. 6), and a close-up of each category's
-// best assigned prediction; each image has a caption strip naming what it shows. Writes
+// best assigned prediction (and a view from a camera given in the config); each image has a caption
+// strip naming what it shows. Writes
 // `<scene>_overview.png`, `<scene>_top.png`, `<scene>_closeup_<category>.png` and `<scene>.json`
 // (the images with their captions and cameras).
 #pragma once
@@ -27,6 +28,7 @@ class RenderScenesStage : public Stage {
   RenderSettings settings_;
   bool topView_ = true;
   bool closeUps_ = true;
+  std::vector<double> eye_, target_;  // a camera of the user's (scene frame, metres); empty: none
   std::vector<std::string> scenes_;
 };
 

@@ -36,6 +36,11 @@ def number(text):
         return None
 
 
+def standard(p):
+    """A run with the default kernel and normaliser (the ones timed against each other)."""
+    return p.get("kernel", "authors") != "paper" and p.get("normaliser", "kept") == "kept"
+
+
 def save(fig, path):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     fig.savefig(path, **PNG)
@@ -53,10 +58,15 @@ def fig7(inputs, out):
     if not rows:
         return None
     rows.sort()
-    ms = {}
+    # Per cell size, the time of the agglomerated run with the most pairs, the default kernel and normaliser.
+    ms, best = {}, {}
     for p in inputs["predictions"]:
-        if p["mode"] == "agglomerated" and p["cell_size"] is not None and p["ms_per_test_point"] is not None:
-            ms.setdefault(round(p["cell_size"], 6), p["ms_per_test_point"])
+        if (standard(p) and p["mode"] == "agglomerated" and p["cell_size"] is not None
+                and p["ms_per_test_point"] is not None):
+            cell = round(p["cell_size"], 6)
+            if p["pairs"] > best.get(cell, -1):
+                best[cell] = p["pairs"]
+                ms[cell] = p["ms_per_test_point"]
     labels = ["all (%d pairs)" % rows[0][4]] + ["%.2g cm" % (100 * r[0]) for r in rows]
     kept = [rows[0][1]] + [r[2] for r in rows]
     centroids = [None] + [r[3] for r in rows]
@@ -89,10 +99,15 @@ def fig7(inputs, out):
 
 def fig8(inputs, out):
     """ms per test point against the number of pairs, agglomerated and one by one."""
-    points = {"agglomerated": [], "single": []}
+    points = {"single": []}  # and "agglomerated <cell size>" for each cell size
     for p in inputs["predictions"]:
-        if p["ms_per_test_point"] is not None and p["mode"] in points:
-            points[p["mode"]].append((p["pairs"], p["ms_per_test_point"], p["tag"]))
+        if p["ms_per_test_point"] is None or not standard(p):
+            continue
+        if p["mode"] == "single":
+            points["single"].append((p["pairs"], p["ms_per_test_point"], p["tag"]))
+        elif p["cell_size"] is not None:
+            points.setdefault("%.2g cm" % (100 * p["cell_size"]), []).append(
+                (p["pairs"], p["ms_per_test_point"], p["tag"]))
     if not any(points.values()):
         return None
     # A single run's time per pair gives the one-by-one time of its first k pairs for every k.
@@ -105,11 +120,15 @@ def fig8(inputs, out):
                 total += per_pair[pair]
                 points["single"].append((k, 1e3 * total / p["test_points"], p["tag"]))
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    for mode, colour in (("agglomerated", "#28aa3c"), ("single", "#1e6ee6")):
+    greens = ["#28aa3c", "#7cc47f", "#0b6623"]
+    for k, mode in enumerate(sorted(m for m in points if m != "single")):
         pts = sorted(points[mode])
-        if pts:
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", color=colour,
-                    label=("agglomerated descriptor" if mode == "agglomerated" else "one pair after another"))
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", color=greens[k % 3],
+                label="agglomerated descriptor, %s cells" % mode)
+    if points["single"]:
+        pts = sorted(points["single"])
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", color="#1e6ee6", markersize=3,
+                label="one pair after another")
     ax.plot([1, 84], [PAPER_SINGLE_MS_84 / 84, PAPER_SINGLE_MS_84], "--", color="#1e6ee6", alpha=0.45,
             label="paper, one after another (644 ms at 84, linear)")
     ax.set_xlabel("affordance-object pairs predicted")
