@@ -66,9 +66,9 @@ void RenderScenesStage::declareOptions(OptionTable& o) {
 void RenderScenesStage::checkOptions(StageCheck& check) {
   if ((eye_.size() == 3) != (target_.size() == 3) || (!eye_.empty() && eye_.size() != 3) ||
       (!target_.empty() && target_.size() != 3))
-    check.error(eye_.size() == 3 ? "target" : "eye",
-                "eye and target go together, 3 numbers each (got " + std::to_string(eye_.size()) + " and " +
-                    std::to_string(target_.size()) + ")");
+    check.error(eye_.size() == 3 ? "target" : "eye", "eye and target go together, 3 numbers each (got " +
+                                                         std::to_string(eye_.size()) + " and " +
+                                                         std::to_string(target_.size()) + ")");
   else if (eye_.size() == 3 && Vec3d(eye_[0], eye_[1], eye_[2]) == Vec3d(target_[0], target_[1], target_[2]))
     check.error("target", "is the same point as eye");
   std::map<std::string, int> count;
