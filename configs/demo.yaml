@@ -1,8 +1,10 @@
 # The demo: the object library, the training poses and Interaction Tensors of one pair per category,
 # two small synthetic ScanNet-format scenes read back like real ScanNet folders and stored as
 # OpenVDB points grids, the agglomerated descriptor, predictions on both scenes (agglomerated, with
-# either normaliser, and the one-pair-at-a-time baseline), and their evaluation (geometric oracle, ground truth, Table I).
-# Runs in well under a minute once built: `scripts/run.sh configs/demo.yaml`.
+# either normaliser, and the one-pair-at-a-time baseline), their evaluation (geometric oracle,
+# ground truth, Table I), the assignment of what can happen at once, renders of the scenes and the
+# pairs, and the report (out/demo/report/report.html): a small version of configs/paper.yaml.
+# About a minute and a half on 2 cores once built: `scripts/run.sh configs/demo.yaml`.
 version: 1
 run:
   output: out/demo
@@ -75,7 +77,7 @@ stages:
   - tag: render
     type: render.scenes           # offline renders of the assigned scenes (Embree, OpenImageIO)
     inputs: [read, assign, objects]
-    options: {width: 800, height: 600}
+    options: {width: 640, height: 480}
   - tag: render_pairs
     type: render.pairs            # each pair's Interaction Tensor (paper Figs. 2-3) and a montage
     inputs: [pairs, train]
