@@ -1,5 +1,8 @@
 #include "pipeline/engine/stage.h"
 
+#include <algorithm>
+#include <map>
+
 #include "pipeline/engine/log.h"
 
 namespace aff {
@@ -13,7 +16,29 @@ void StageCheck::error(const std::string& option, const std::string& message) {
 
 void StageCheck::inputError(const std::string& message) { diag_.error(stageLoc_, context_ + ": inputs: " + message); }
 
+void StageCheck::requireInputs(const std::string& stageType, const std::vector<std::string>& exactlyOne,
+                               const std::vector<std::string>& optional) {
+  std::map<std::string, int> count;
+  std::string allowed;
+  for (const auto* list : {&exactlyOne, &optional})
+    for (const auto& t : *list) allowed += (allowed.empty() ? "" : ", ") + t;
+  for (const auto& t : inputTypes_) {
+    if (std::find(exactlyOne.begin(), exactlyOne.end(), t) == exactlyOne.end() &&
+        std::find(optional.begin(), optional.end(), t) == optional.end())
+      inputError("a " + t + " stage is not an input of " + stageType + " (allowed: " + allowed + ")");
+    ++count[t];
+  }
+  for (const auto& t : exactlyOne)
+    if (count[t] != 1) inputError("needs exactly one " + t + " input (got " + std::to_string(count[t]) + ")");
+}
+
 StageContext::StageContext(Settings settings, Manifest& manifest) : s_(std::move(settings)), manifest_(manifest) {}
+
+const StageResult& StageContext::inputOfType(const std::string& type) const {
+  for (const auto& in : s_.inputs)
+    if (in.type == type) return in;
+  throw Error("no " + type + " input");
+}
 
 Hasher StageContext::keyFor(const std::string& item) const {
   Hasher h;

@@ -40,6 +40,11 @@ class StageCheck {
   void inputError(const std::string& message);
   /// The types of the stages this one reads from, in order.
   const std::vector<std::string>& inputTypes() const { return inputTypes_; }
+  /// Checks the inputs against `exactlyOne` (types that must each be given once) and `optional`
+  /// (types that may be given any number of times): reports "a T stage is not an input of
+  /// `stageType` (allowed: ...)" and "needs exactly one T input (got n)".
+  void requireInputs(const std::string& stageType, const std::vector<std::string>& exactlyOne,
+                     const std::vector<std::string>& optional = {});
   bool given(const std::string& option) const { return options_.given(option); }
 
  private:
@@ -77,6 +82,9 @@ class StageContext {
   int threads() const { return s_.threads; }
   const Shard& shard() const { return s_.shard; }
   const std::vector<StageResult>& inputs() const { return s_.inputs; }
+  /// The first input of stage type `type`. Throws aff::Error when there is none (checkOptions
+  /// should have said so before the run).
+  const StageResult& inputOfType(const std::string& type) const;
   /// The absolute (or working-directory relative) path of a file recorded by an upstream stage.
   std::filesystem::path resolve(const FileRecord& file) const { return s_.runDir / file.path; }
 

@@ -20,12 +20,6 @@ const char* kPairStage = "assets.pairs";
 const char* kTrainStage = "train.interaction";
 const Rgb kProvenance = {0.75f, 0.1f, 0.1f};
 
-const StageResult& inputOfType(const StageContext& ctx, const char* type) {
-  for (const auto& in : ctx.inputs())
-    if (in.type == type) return in;
-  throw Error(std::string("no ") + type + " input");
-}
-
 }  // namespace
 
 StageInfo RenderPairsStage::registration() {
@@ -54,21 +48,12 @@ void RenderPairsStage::declareOptions(OptionTable& o) {
 }
 
 void RenderPairsStage::checkOptions(StageCheck& check) {
-  std::map<std::string, int> count;
-  for (const auto& t : check.inputTypes()) {
-    if (t != kPairStage && t != kTrainStage)
-      check.inputError("a " + t + " stage is not an input of render.pairs (allowed: " + kPairStage + ", " +
-                       kTrainStage + ")");
-    ++count[t];
-  }
-  for (const char* t : {kPairStage, kTrainStage})
-    if (count[t] != 1)
-      check.inputError(std::string("needs exactly one ") + t + " input (got " + std::to_string(count[t]) + ")");
+  check.requireInputs("render.pairs", {kPairStage, kTrainStage});
 }
 
 void RenderPairsStage::process(StageContext& ctx) {
-  const StageResult& poses = inputOfType(ctx, kPairStage);
-  const StageResult& trained = inputOfType(ctx, kTrainStage);
+  const StageResult& poses = ctx.inputOfType(kPairStage);
+  const StageResult& trained = ctx.inputOfType(kTrainStage);
   const std::string ext = "." + settings_.format;
   std::vector<std::pair<std::string, fs::path>> rendered;  // pair -> image, for the montage
   Hasher montageKey = ctx.keyFor("montage");

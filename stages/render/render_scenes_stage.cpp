@@ -21,12 +21,6 @@ const char* kSceneStage = "readers.scannet";
 const char* kAssignStage = "scene.assign";
 const char* kObjectStage = "assets.objects";
 
-const StageResult& inputOfType(const StageContext& ctx, const char* type) {
-  for (const auto& in : ctx.inputs())
-    if (in.type == type) return in;
-  throw Error(std::string("no ") + type + " input");
-}
-
 json cameraJson(const Camera& c) {
   return {{"eye", {c.eye.x(), c.eye.y(), c.eye.z()}},
           {"target", {c.target.x(), c.target.y(), c.target.z()}},
@@ -71,22 +65,13 @@ void RenderScenesStage::checkOptions(StageCheck& check) {
                                                          std::to_string(target_.size()) + ")");
   else if (eye_.size() == 3 && Vec3d(eye_[0], eye_[1], eye_[2]) == Vec3d(target_[0], target_[1], target_[2]))
     check.error("target", "is the same point as eye");
-  std::map<std::string, int> count;
-  for (const auto& t : check.inputTypes()) {
-    if (t != kSceneStage && t != kAssignStage && t != kObjectStage)
-      check.inputError("a " + t + " stage is not an input of render.scenes (allowed: " + kSceneStage + ", " +
-                       kAssignStage + ", " + kObjectStage + ")");
-    ++count[t];
-  }
-  for (const char* t : {kSceneStage, kAssignStage, kObjectStage})
-    if (count[t] != 1)
-      check.inputError(std::string("needs exactly one ") + t + " input (got " + std::to_string(count[t]) + ")");
+  check.requireInputs("render.scenes", {kSceneStage, kAssignStage, kObjectStage});
 }
 
 void RenderScenesStage::process(StageContext& ctx) {
-  const StageResult& scenes = inputOfType(ctx, kSceneStage);
-  const StageResult& assigned = inputOfType(ctx, kAssignStage);
-  const StageResult& objects = inputOfType(ctx, kObjectStage);
+  const StageResult& scenes = ctx.inputOfType(kSceneStage);
+  const StageResult& assigned = ctx.inputOfType(kAssignStage);
+  const StageResult& objects = ctx.inputOfType(kObjectStage);
   std::map<std::string, Mesh> meshes;  // query objects, read once
   auto objectMesh = [&](const std::string& name, Hasher* key) -> const Mesh& {
     const ItemRecord* item = objects.item(name);

@@ -110,12 +110,8 @@ void ReportStage::checkOptions(StageCheck& check) {
   if (check.inputTypes().empty())
     check.inputError(std::string("needs at least one input (") + kEvaluateStage + ", " + kAgglomerateStage + ", " +
                      kPredictStage + ", " + kRenderScenesStage + " or " + kRenderPairsStage + ")");
-  for (const auto& t : check.inputTypes())
-    if (t != kEvaluateStage && t != kAgglomerateStage && t != kPredictStage && t != kRenderScenesStage &&
-        t != kRenderPairsStage)
-      check.inputError("a " + t + " stage is not an input of report.figures (allowed: " + kEvaluateStage + ", " +
-                       kAgglomerateStage + ", " + kPredictStage + ", " + kRenderScenesStage + ", " + kRenderPairsStage +
-                       ")");
+  check.requireInputs("report.figures", {},
+                      {kEvaluateStage, kAgglomerateStage, kPredictStage, kRenderScenesStage, kRenderPairsStage});
 }
 
 void ReportStage::process(StageContext& ctx) {

@@ -28,12 +28,6 @@ const char* kSceneStage = "readers.scannet";
 const char* kPredictStage = "predict.affordances";
 const char* kObjectStage = "assets.objects";
 
-const StageResult& inputOfType(const StageContext& ctx, const char* type) {
-  for (const auto& in : ctx.inputs())
-    if (in.type == type) return in;
-  throw Error(std::string("no ") + type + " input");
-}
-
 // The query objects the scenes need, built once per stage run (in parallel) and shared by them.
 class ObjectCache {
  public:
@@ -111,22 +105,13 @@ void AssignStage::declareOptions(OptionTable& o) {
 }
 
 void AssignStage::checkOptions(StageCheck& check) {
-  std::map<std::string, int> count;
-  for (const auto& t : check.inputTypes()) {
-    if (t != kSceneStage && t != kPredictStage && t != kObjectStage)
-      check.inputError("a " + t + " stage is not an input of scene.assign (allowed: " + kSceneStage + ", " +
-                       kPredictStage + ", " + kObjectStage + ")");
-    ++count[t];
-  }
-  for (const char* t : {kSceneStage, kPredictStage, kObjectStage})
-    if (count[t] != 1)
-      check.inputError(std::string("needs exactly one ") + t + " input (got " + std::to_string(count[t]) + ")");
+  check.requireInputs("scene.assign", {kSceneStage, kPredictStage, kObjectStage});
 }
 
 void AssignStage::process(StageContext& ctx) {
-  const StageResult& scenes = inputOfType(ctx, kSceneStage);
-  const StageResult& predictions = inputOfType(ctx, kPredictStage);
-  const StageResult& objects = inputOfType(ctx, kObjectStage);
+  const StageResult& scenes = ctx.inputOfType(kSceneStage);
+  const StageResult& predictions = ctx.inputOfType(kPredictStage);
+  const StageResult& objects = ctx.inputOfType(kObjectStage);
   Hasher objectsKey = ctx.keyFor("objects");
   for (const auto& item : objects.items)
     if (item.ok() && item.file("mesh")) objectsKey.text(item.name).text(item.file("mesh")->hash);

@@ -10,21 +10,12 @@
 
 #include "pipeline/core/error.h"
 #include "stages/predict/collision_filter.h"
+#include "tests/mesh_util.h"
 
 namespace aff {
 namespace {
 
-// A closed box [-h, h]^2 x [0, 2h], outward faces.
-Mesh box(float h) {
-  Mesh m;
-  for (int i = 0; i < 8; ++i) m.positions.emplace_back(i & 1 ? h : -h, i & 2 ? h : -h, i & 4 ? 2 * h : 0.f);
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    m.faces.push_back({std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])});
-    m.faces.push_back({std::uint32_t(q[0]), std::uint32_t(q[2]), std::uint32_t(q[3])});
-  }
-  return m;
-}
+Mesh box(float h) { return test::standingBox(h); }
 
 // A floor of points 1 cm apart, offset half a centimetre so that none lies on a test's boundary.
 std::vector<Vec3f> floorPoints() {

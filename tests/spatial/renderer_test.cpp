@@ -9,23 +9,13 @@
 #include <cmath>
 
 #include "pipeline/core/error.h"
+#include "tests/mesh_util.h"
 
 namespace aff {
 namespace {
 
-// The closed cube [-h, h]^3 with outward faces; `inward` turns every face around (a room).
-Mesh cube(float h, bool inward = false) {
-  Mesh m;
-  for (int i = 0; i < 8; ++i) m.positions.emplace_back(i & 1 ? h : -h, i & 2 ? h : -h, i & 4 ? h : -h);
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    m.faces.push_back({std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])});
-    m.faces.push_back({std::uint32_t(q[0]), std::uint32_t(q[2]), std::uint32_t(q[3])});
-  }
-  if (inward)
-    for (auto& f : m.faces) std::swap(f[1], f[2]);
-  return m;
-}
+// The cube [-h, h]^3; `inward`: a room.
+Mesh cube(float h, bool inward = false) { return test::boxMesh(Vec3f::Constant(-h), Vec3f::Constant(h), inward); }
 
 Camera straightOn() {
   Camera c;
