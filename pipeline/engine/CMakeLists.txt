@@ -6,6 +6,7 @@ add_library(aff_engine
   options.cpp
   progress.cpp
   registry.cpp
+  run_lock.cpp
   runner.cpp
   stage.cpp)
 target_link_libraries(aff_engine

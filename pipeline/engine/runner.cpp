@@ -1,4 +1,5 @@
 #include "pipeline/engine/runner.h"
+#include "pipeline/engine/run_lock.h"
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>
@@ -217,7 +218,8 @@ void runStage(const Plan& plan, PlannedStage& p, const RunOptions& options, Mani
   std::error_code ec;
   fs::create_directories(ctx.dir(), ec);
   if (const int stale = removeStaleTemporaries(ctx.dir()))
-    log::info("[" + stage.tag() + "] removed " + std::to_string(stale) + " temporary files left by an interrupted run");
+    log::info("[" + stage.tag() + "] removed " + std::to_string(stale) +
+              (stale == 1 ? " temporary file" : " temporary files") + " left by an interrupted run");
   log::info("[" + stage.tag() + "] " + stage.type() + " starting");
   const auto t0 = std::chrono::steady_clock::now();
   bool ok = true;
@@ -305,6 +307,13 @@ int runPlan(Plan& plan, const RunOptions& options) {
     return kExitStageFailed;
   }
   const std::string suffix = shardSuffix(options.shard);
+  // Before anything is written there: a second run on this folder (and shard) stops here.
+  std::string busy;
+  const auto lock = RunLock::acquire(state.runDir / (".run" + suffix + ".lock"), busy);
+  if (!lock) {
+    log::error(busy);
+    return kExitConfigError;
+  }
   try {
     log::openFile((state.runDir / ("run" + suffix + ".log")).string());
   } catch (const Error& e) {

@@ -81,15 +81,23 @@ int removeStaleTemporaries(const fs::path& folder) {
   int removed = 0;
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return 0;
-  for (const auto& entry : fs::directory_iterator(folder, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (!entry.is_regular_file() || !isAtomicTempName(name)) continue;
-    // Another process (a parallel shard) may be writing it right now: keep files of live processes.
+  // Collected first, removed after: removing while iterating would invalidate the iterator.
+  std::vector<fs::path> stale;
+  for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (it->is_symlink(ec) || !isAtomicTempName(name)) continue;
+    // Another process (a parallel shard) may be writing it right now: keep those of live processes.
     const pid_t owner = ownerOf(name);
-    if (owner > 0 && owner != ::getpid() && ::kill(owner, 0) == 0) continue;
-    if (owner == ::getpid()) continue;
-    if (fs::remove(entry.path(), ec)) ++removed;
+    if (owner == ::getpid() || (owner > 0 && ::kill(owner, 0) == 0)) {
+      if (it->is_directory(ec)) it.disable_recursion_pending();
+      continue;
+    }
+    if (it->is_directory(ec)) it.disable_recursion_pending();  // a scratch folder: removed whole
+    stale.push_back(it->path());
   }
+  for (const auto& path : stale)
+    if (fs::remove_all(path, ec) > 0) ++removed;
   return removed;
 }
 

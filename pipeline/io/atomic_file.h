@@ -40,8 +40,9 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view content
 
 /// True for the temporary names AtomicFile uses (left behind only by a killed process).
 bool isAtomicTempName(const std::string& filename);
-/// Removes temporaries in `folder` (not recursive) left by processes that no longer run (a live
-/// process, such as a parallel shard, may still commit its own); returns how many were removed.
+/// Removes temporaries in `folder` and every folder below it (files, and scratch folders named like
+/// them, whole) left by processes that no longer run (a live process, such as a parallel shard, may
+/// still commit its own); returns how many were removed.
 int removeStaleTemporaries(const std::filesystem::path& folder);
 
 /// The regular files in `folder` whose names end in `extension` (".yaml"), sorted. Throws aff::Error

@@ -86,6 +86,18 @@ for f in run1/manifest.json run1/run.json run1/read/scene9000_00.vdb run1/read/s
 done
 grep -q '"git_revision"' run1/run.json || { echo "FAIL run.json lacks git_revision"; failures=$((failures + 1)); }
 
+# A second run on a folder in use (flock holds run1's lock while the second run starts) stops before
+# writing anything, saying who holds it; a stale lock file of a finished run is no obstacle.
+cp run1/manifest.json manifest-before.json
+check locked 1 "error run1 is in use by another run (host $(hostname), pid" -- flock run1/.run.lock "$bin" good.yaml --force
+cmp -s run1/manifest.json manifest-before.json || { echo "FAIL a locked-out run changed the manifest"; failures=$((failures + 1)); }
+check lock-released 0 "[read] scene9001_00: unchanged, skipped" -- "$bin" good.yaml
+# Stale temporaries anywhere below a stage's folder (a killed run's) are removed on the next run.
+echo partial > run1/scenes/scene9000_00/.scene9000_00_vh_clean_2.ply.partial-999999999-0
+check stale-removed 0 "[scenes] removed 1 temporary file left by an interrupted run" -- "$bin" good.yaml
+[ -e run1/scenes/scene9000_00/.scene9000_00_vh_clean_2.ply.partial-999999999-0 ] &&
+  { echo "FAIL a stale temporary in a scene folder survived"; failures=$((failures + 1)); }
+
 # Flags before the config path.
 check only-before-config 0 "[read] finished in" -- "$bin" --only read good.yaml
 check set-before-config 0 "       voxel_size = 0.07" -- "$bin" --set stages.read.options.voxel_size=0.07 --dry-run good.yaml

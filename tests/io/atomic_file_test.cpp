@@ -66,6 +66,25 @@ TEST(AtomicFile, TemporariesOfDeadProcessesAreRemovedOthersKept) {
   EXPECT_TRUE(std::filesystem::exists(dir / "keep.json"));
 }
 
+TEST(AtomicFile, StaleTemporariesBelowTheFolderAndScratchFoldersGoToo) {
+  test::TempDir dir;
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  const std::string pid = std::to_string(child);
+  test::writeText(dir / "scene0001_00" / (".mesh.ply.partial-" + pid + "-3"), "a 16 MB PLY, cut short");
+  test::writeText(dir / "a" / "b" / (".x.csv.partial-" + pid + "-0"), "partial");
+  test::writeText(dir / (".report.partial-" + pid) / "fig7.png", "a scratch folder's file");
+  test::writeText(dir / ".report.partial-1" / "fig7.png", "a live process's scratch folder");
+  test::writeText(dir / "scene0001_00" / "keep.ply", "ply");
+  EXPECT_EQ(removeStaleTemporaries(dir.path()), 3);
+  EXPECT_FALSE(std::filesystem::exists(dir / (".report.partial-" + pid)));
+  EXPECT_FALSE(std::filesystem::exists(dir / "scene0001_00" / (".mesh.ply.partial-" + pid + "-3")));
+  EXPECT_FALSE(std::filesystem::exists(dir / "a" / "b" / (".x.csv.partial-" + pid + "-0")));
+  EXPECT_TRUE(std::filesystem::exists(dir / ".report.partial-1" / "fig7.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "scene0001_00" / "keep.ply"));
+}
+
 TEST(AtomicFile, ReportsUnwritableDestinations) {
   test::TempDir dir;
   test::writeText(dir / "file", "x");
