@@ -39,7 +39,6 @@ struct PredictStage::Model {
   std::vector<std::uint32_t> slotOffset;
   std::uint32_t slots = 0;
   float searchRadius = 0;
-  std::string descriptorKey;                   // hashes of the descriptor files (and query meshes)
   std::unique_ptr<CollisionFilter> collision;  // null: no collision test
   std::size_t centroids = 0, keypoints = 0;    // over all models, for reports
 };
@@ -126,8 +125,8 @@ void PredictStage::checkOptions(StageCheck& check) {
 namespace {
 
 // The collision test's query meshes (one per distinct query object of the pairs), from the
-// assets.objects input, their hashes added to the scenes' key.
-void loadCollisionTest(StageContext& ctx, PredictStage::Model& model, Hasher& key, const CollisionOptions& options) {
+// assets.objects input.
+void loadCollisionTest(StageContext& ctx, PredictStage::Model& model, const CollisionOptions& options) {
   const StageResult* objects = nullptr;
   for (const auto& in : ctx.inputs())
     if (in.type == kObjectStage) objects = &in;
@@ -140,7 +139,6 @@ void loadCollisionTest(StageContext& ctx, PredictStage::Model& model, Hasher& ke
     const ItemRecord* item = objects->item(names[i]);
     if (!item || !item->ok() || !item->file("mesh"))
       throw Error("collision: query object '" + names[i] + "' is not in the output of stage '" + objects->tag + "'");
-    key.text(names[i]).text(item->file("mesh")->hash);
     meshes[i] = readPly(ctx.resolve(*item->file("mesh")));
   }
   std::vector<const Mesh*> perPair;
@@ -154,7 +152,6 @@ void loadCollisionTest(StageContext& ctx, PredictStage::Model& model, Hasher& ke
 PredictStage::Model PredictStage::loadModel(StageContext& ctx) const {
   const ScoreOptions& score = score_;
   Model model;
-  Hasher descriptors = ctx.keyFor("descriptors");
   for (const auto& in : ctx.inputs()) {
     if (mode_ == "agglomerated" && in.type == kAgglomerateStage) {
       const std::string name = agglomeratedName(cellSize_);
@@ -168,7 +165,6 @@ PredictStage::Model PredictStage::loadModel(StageContext& ctx) const {
                     "' has no agglomerated descriptor of that cell size (it has: " +
                     (have.empty() ? std::string("none") : joinList(have)) + ")");
       }
-      descriptors.text(item->file("agglomerated")->hash);
       const AgglomeratedDescriptor d = readAgglomerated(ctx.resolve(*item->file("agglomerated")));
       model.models.push_back(compileAgglomerated(d, score));
       model.pairs = model.models.back().pairs;
@@ -178,7 +174,6 @@ PredictStage::Model PredictStage::loadModel(StageContext& ctx) const {
       std::vector<Descriptor> ds;
       for (const auto& item : in.items)
         if (item.ok() && item.file("descriptor") && matchesAny(item.name, pairs_)) {
-          descriptors.text(item.name).text(item.file("descriptor")->hash);
           ds.push_back(readDescriptor(ctx.resolve(*item.file("descriptor"))));
         }
       if (ds.empty())
@@ -198,18 +193,31 @@ PredictStage::Model PredictStage::loadModel(StageContext& ctx) const {
     model.slotOffset.push_back(model.slots);
     model.slots += std::uint32_t(p.orientations);
   }
-  if (collision_.enabled) loadCollisionTest(ctx, model, descriptors, collision_);
-  model.descriptorKey = descriptors.hex();
+  if (collision_.enabled) loadCollisionTest(ctx, model, collision_);
   for (const auto& m : model.models) model.centroids += m.centroids.size(), model.keypoints += m.keypoints();
   return model;
 }
 
-void PredictStage::process(StageContext& ctx) {
-  const Model model = loadModel(ctx);
-  info(std::to_string(model.pairs.size()) + " pairs, " + std::to_string(model.centroids) + " centroids holding " +
-       std::to_string(model.keypoints) + " keypoints, search radius " +
-       std::to_string(model.searchRadius).substr(0, 5) + " m");
+std::string PredictStage::modelKey(const StageContext& ctx) const {
+  Hasher h = ctx.keyFor("descriptors");
+  for (const auto& in : ctx.inputs()) {
+    if (mode_ == "agglomerated" && in.type == kAgglomerateStage)
+      if (const ItemRecord* item = in.item(agglomeratedName(cellSize_));
+          item && item->ok() && item->file("agglomerated"))
+        h.text(item->file("agglomerated")->hash);
+    if (mode_ == "single" && in.type == kTrainStage)
+      for (const auto& item : in.items)
+        if (item.ok() && item.file("descriptor") && matchesAny(item.name, pairs_))
+          h.text(item.name).text(item.file("descriptor")->hash);
+    if (collision_.enabled && in.type == kObjectStage)
+      for (const auto& item : in.items)
+        if (item.ok() && item.file("mesh")) h.text(item.name).text(item.file("mesh")->hash);
+  }
+  return h.hex();
+}
 
+void PredictStage::process(StageContext& ctx) {
+  const std::string modelHash = modelKey(ctx);
   struct SceneItem {
     std::string name, points, key;
   };
@@ -223,19 +231,24 @@ void PredictStage::process(StageContext& ctx) {
         ctx.fail(item.name, "input '" + in.tag + "' has no points file for this scene");
         continue;
       }
-      scenes.push_back({item.name, ctx.resolve(*points).string(),
-                        ctx.keyFor(item.name).text(points->hash).text(model.descriptorKey).hex()});
+      scenes.push_back(
+          {item.name, ctx.resolve(*points).string(), ctx.keyFor(item.name).text(points->hash).text(modelHash).hex()});
     }
   }
   for (const auto& p : scenes_)
     if (std::none_of(scenes.begin(), scenes.end(), [&](const SceneItem& s) { return matchesAny(s.name, {p}); }))
       ctx.fail(p, "scenes: '" + p + "' matches no scene of the input stage");
-  const auto mine = ctx.shardOf(std::move(scenes));
+  // The model (descriptors, collision fields: seconds to build) only when a scene needs it.
+  std::vector<SceneItem> todo;
+  for (auto& s : ctx.shardOf(std::move(scenes)))
+    if (!ctx.reuse(s.name, s.key)) todo.push_back(std::move(s));
+  if (todo.empty()) return;
+  const Model model = loadModel(ctx);
+  info(std::to_string(model.pairs.size()) + " pairs, " + std::to_string(model.centroids) + " centroids holding " +
+       std::to_string(model.keypoints) + " keypoints, search radius " +
+       std::to_string(model.searchRadius).substr(0, 5) + " m");
   fs::create_directories(ctx.dir() / "timings");
-  for (const auto& s : mine)
-    ctx.guard(s.name, [&] {
-      if (!ctx.reuse(s.name, s.key)) predictScene(ctx, model, s.name, s.points, s.key);
-    });
+  for (const auto& s : todo) ctx.guard(s.name, [&] { predictScene(ctx, model, s.name, s.points, s.key); });
 }
 
 namespace {

@@ -33,6 +33,10 @@ class PredictStage : public Stage {
   };
   /// The descriptor(s) of the inputs, compiled for scoring.
   Model loadModel(StageContext& ctx) const;
+  /// The hashes of everything loadModel reads (the descriptor files, the query meshes of the
+  /// collision test: every object of the assets.objects input), from the input stages' records
+  /// alone, so that scenes whose outputs are intact are skipped without loading the model.
+  std::string modelKey(const StageContext& ctx) const;
   /// Scores one scene and writes its outputs.
   void predictScene(StageContext& ctx, const Model& model, const std::string& scene, const std::string& points,
                     const std::string& key);

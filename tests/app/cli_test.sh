@@ -92,6 +92,10 @@ cp run1/manifest.json manifest-before.json
 check locked 1 "error run1 is in use by another run (host $(hostname), pid" -- flock run1/.run.lock "$bin" good.yaml --force
 cmp -s run1/manifest.json manifest-before.json || { echo "FAIL a locked-out run changed the manifest"; failures=$((failures + 1)); }
 check lock-released 0 "[read] scene9001_00: unchanged, skipped" -- "$bin" good.yaml
+# An output changed in place to the same size (one byte) is noticed by its content hash and redone.
+printf 'X' | dd of=run1/read/scene9000_00_mesh.ply bs=1 seek=400 conv=notrunc status=none
+check same-size-change 0 "[read] scene9000_00: read/scene9000_00_mesh.ply changed since it was written (content hash); redoing" -- "$bin" good.yaml
+grep -q "\[read\] finished in .*1 done, 1 unchanged" out.txt || { echo "FAIL the changed scene was not redone alone"; cat out.txt; failures=$((failures + 1)); }
 # Stale temporaries anywhere below a stage's folder (a killed run's) are removed on the next run.
 echo partial > run1/scenes/scene9000_00/.scene9000_00_vh_clean_2.ply.partial-999999999-0
 check stale-removed 0 "[scenes] removed 1 temporary file left by an interrupted run" -- "$bin" good.yaml
