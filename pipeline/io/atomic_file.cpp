@@ -1,5 +1,6 @@
 #include "pipeline/io/atomic_file.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -47,6 +48,15 @@ void AtomicFile::commit() {
   if (!out_) throw Error(final_.string() + ": write failed (disk full?)");
   out_.close();
   if (out_.fail()) throw Error(final_.string() + ": closing the file failed");
+  // On the disk before it takes the final name: a crash after the rename never leaves a name whose
+  // bytes were still only in the page cache.
+  const int fd = ::open(temp_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int error = errno;
+    if (fd >= 0) ::close(fd);
+    throw Error(final_.string() + ": writing it to disk failed: " + std::strerror(error));
+  }
+  ::close(fd);
   std::error_code ec;
   fs::rename(temp_, final_, ec);
   if (ec) throw Error(final_.string() + ": cannot rename temporary into place: " + ec.message());

@@ -23,7 +23,8 @@ class AtomicFile {
 
   std::ostream& stream() { return out_; }
   const std::filesystem::path& tempPath() const { return temp_; }
-  /// Flushes, checks for write errors and renames to the final path. Throws aff::Error on failure.
+  /// Flushes, checks for write errors, fsyncs and renames to the final path. Throws aff::Error on
+  /// failure (the temporary is removed, nothing has the final name).
   void commit();
 
  private:

@@ -80,6 +80,27 @@ void writeScenePoints(const fs::path& path, const PointCloud& cloud, double voxe
     openvdb::io::File file(scratch.string());
     file.write(openvdb::GridPtrVec{grid});
     file.close();
+    // OpenVDB does not report a short write (a full disk, a file-size limit): read the file back
+    // and count its points before it may take the final name.
+    {
+      openvdb::points::PointDataGrid::Ptr back;
+      try {
+        openvdb::io::File check(scratch.string());
+        check.open(false);
+        if (check.hasGrid("points"))
+          back = openvdb::gridPtrCast<openvdb::points::PointDataGrid>(check.readGrid("points"));
+        check.close();
+      } catch (const openvdb::Exception& e) {
+        throw Error(path.string() +
+                    ": writing the VDB failed: the written file does not read back (disk full or a "
+                    "file-size limit?): " +
+                    e.what());
+      }
+      const auto n = back ? openvdb::points::pointCount(back->tree()) : 0;
+      if (!back || n != cloud.size())
+        throw Error(path.string() + ": writing the VDB failed: it reads back " + std::to_string(n) + " of " +
+                    std::to_string(cloud.size()) + " points (disk full or a file-size limit?)");
+    }
     std::string bytes = readFile(scratch);
     fs::remove(scratch);
     makeUuidDeterministic(bytes, path.string());

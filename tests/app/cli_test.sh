@@ -96,6 +96,17 @@ check lock-released 0 "[read] scene9001_00: unchanged, skipped" -- "$bin" good.y
 printf 'X' | dd of=run1/read/scene9000_00_mesh.ply bs=1 seek=400 conv=notrunc status=none
 check same-size-change 0 "[read] scene9000_00: read/scene9000_00_mesh.ply changed since it was written (content hash); redoing" -- "$bin" good.yaml
 grep -q "\[read\] finished in .*1 done, 1 unchanged" out.txt || { echo "FAIL the changed scene was not redone alone"; cat out.txt; failures=$((failures + 1)); }
+# A full disk (here a file-size limit, its signal ignored so writes fail as on a full disk) fails the
+# scenes with a clear message and leaves no file under a final name that is cut short, and no temporary.
+cp run1/read/scene9000_00.vdb vdb-before
+( trap '' XFSZ; ulimit -f 40; "$bin" good.yaml --force --only read ) >out.txt 2>&1
+status=$?
+[ "$status" -eq 2 ] || { echo "FAIL disk-full: exit $status, expected 2"; cat out.txt; failures=$((failures + 1)); }
+grep -q "disk full" out.txt || { echo "FAIL disk-full: no message says so"; cat out.txt; failures=$((failures + 1)); }
+cmp -s run1/read/scene9000_00.vdb vdb-before || { echo "FAIL disk-full: the .vdb under its final name changed"; failures=$((failures + 1)); }
+ls -a run1/read | grep -q partial && { echo "FAIL disk-full left temporaries"; ls -a run1/read; failures=$((failures + 1)); }
+check disk-full-resume 0 "[read] finished in" -- "$bin" good.yaml
+grep -q "\[read\] finished in .*2 done" out.txt || { echo "FAIL the failed scenes were not redone"; cat out.txt; failures=$((failures + 1)); }
 # Stale temporaries anywhere below a stage's folder (a killed run's) are removed on the next run.
 echo partial > run1/scenes/scene9000_00/.scene9000_00_vh_clean_2.ply.partial-999999999-0
 check stale-removed 0 "[scenes] removed 1 temporary file left by an interrupted run" -- "$bin" good.yaml
