@@ -11,4 +11,4 @@ run="${1:-out/demo}"
 [ -d "$run" ] || { echo "demo-checksums: $run is not a run folder" >&2; exit 1; }
 cd "$run"
 find . -type f ! -name run.json ! -name run.log ! -name 'manifest*.json' ! -name 'run-shard-*.json' \
-  ! -name timings.json ! -path '*/timings/*' ! -name '*.partial*' ! -name report.html ! -name figures.log ! -name figures_input.json | LC_ALL=C sort | xargs -d '\n' sha256sum
+  ! -name timings.json ! -path '*/timings/*' ! -name '*.partial*' ! -name report.html ! -name figures.log ! -name figures_input.json ! -name '.run*.lock' | LC_ALL=C sort | xargs -d '\n' sha256sum

@@ -78,7 +78,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message (or the help, status 0); its own codes (105, 109, ...) stay inside:
+    // every usage error is status 1, as for config errors.
+    return app.exit(e) == 0 ? 0 : aff::kExitConfigError;
   }
 
   // `--force config.yaml` would take the config as the tag: a value naming an existing file, with no
@@ -117,6 +119,11 @@ int main(int argc, char** argv) {
   }
   if (configPath.empty()) {
     std::cerr << "error: no config given\n" << app.help();
+    return aff::kExitConfigError;
+  }
+  if (std::filesystem::is_directory(configPath, ec)) {
+    std::cerr << configPath << ": error: is a folder, not a config file (give the YAML file, e.g. "
+              << (std::filesystem::path(configPath) / "demo.yaml").string() << ")\n";
     return aff::kExitConfigError;
   }
 

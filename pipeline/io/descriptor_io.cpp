@@ -51,9 +51,16 @@ void checkPoseData(const BinaryReader& in, const Mat4d& pose, double diagonal, c
           "has query diagonal " + std::to_string(diagonal) + " (allowed: a finite number > 0)");
   require(in, reference.allFinite(), what, "has a non-finite reference point");
 }
+// How far, metres, a keypoint, a provenance vector or a centroid may reach from the reference point:
+// far beyond any object (RAD is the query's diagonal), and far enough inside float range that
+// distances to them never overflow.
+constexpr float kMaxReach = 1000.f;
+bool withinReach(const Vec3f& v) { return v.allFinite() && v.cwiseAbs().maxCoeff() <= kMaxReach; }
 void checkKeypoint(const BinaryReader& in, const Vec3f& position, const Vec3f& provenance, float weight,
                    const std::string& what) {
   require(in, position.allFinite() && provenance.allFinite(), what, "has a non-finite position or provenance vector");
+  require(in, withinReach(position) && withinReach(provenance), what,
+          "has a position or provenance vector beyond 1000 m of the reference point");
   require(in, weight >= 0.f && weight <= 1.f, what,
           "has weight " + std::to_string(weight) + " (allowed: a number in [0, 1])");
 }
@@ -212,6 +219,7 @@ AgglomeratedDescriptor readAgglomerated(const std::filesystem::path& path) {
     in.get(c.count);
     const std::string what = "centroid " + std::to_string(i);
     require(in, c.position.allFinite(), what, "has a non-finite position");
+    require(in, withinReach(c.position), what, "lies beyond 1000 m of the reference point");
     require(in, c.first == next && c.count > 0, what,
             "holds keypoints " + std::to_string(c.first) + " + " + std::to_string(c.count) + " (expected " +
                 std::to_string(next) + " + at least 1)");

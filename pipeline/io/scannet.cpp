@@ -21,8 +21,14 @@ std::vector<std::string> findScenes(const fs::path& root, const std::vector<std:
   std::error_code ec;
   if (!fs::is_directory(root, ec)) throw Error(root.string() + ": scene root folder does not exist");
   std::vector<std::string> folders;
-  for (const auto& entry : fs::directory_iterator(root, ec))
-    if (entry.is_directory()) folders.push_back(entry.path().filename().string());
+  for (const auto& entry : fs::directory_iterator(root, ec)) {
+    // A folder that cannot be followed (a symlink loop, a dangling link) is still listed when it is
+    // named like a scene: it fails as that scene, with its error, and the others are read.
+    std::error_code entryError;
+    const bool folder = entry.is_directory(entryError);
+    const std::string name = entry.path().filename().string();
+    if (folder || (entryError && isScanNetId(name))) folders.push_back(name);
+  }
   if (ec) throw Error(root.string() + ": cannot list folder: " + ec.message());
   std::sort(folders.begin(), folders.end());
   std::vector<std::string> scenes;
@@ -68,7 +74,7 @@ SceneMeta parseSceneMeta(const std::string& text, const std::string& name) {
   SceneMeta meta;
   std::istringstream in(text);
   std::string line;
-  int lineNo = 0;
+  int lineNo = 0, alignmentLine = 0;
   while (std::getline(in, line)) {
     ++lineNo;
     const auto eq = line.find('=');
@@ -79,6 +85,11 @@ SceneMeta parseSceneMeta(const std::string& text, const std::string& name) {
     if (key == "sceneType") meta.sceneType = value;
     if (key != "axisAlignment") continue;
     const std::string where = name + ":" + std::to_string(lineNo) + ": axisAlignment: ";
+    // Two alignments cannot both hold; taking the last one silently would misplace the scene.
+    if (meta.axisAlignment)
+      throw Error(where + "given a second time (first on line " + std::to_string(alignmentLine) +
+                  "); a scene has one alignment");
+    alignmentLine = lineNo;
     std::istringstream numbers(value);
     std::vector<double> m;
     std::string token;

@@ -5,6 +5,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -160,6 +161,10 @@ std::uint32_t DelaunayWalkIndex::nearest(const Vec3f& query, Cursor& at, Vec3f* 
     // Float rounding can make distances tie or even dip out of order among points that are nearly
     // equally near (a plateau); the walk may then stop at a vertex that is not the float minimum or
     // not the lowest index. Explore the plateau connected to it, and go on from its best vertex.
+    // A query so far off (or not a number) that its squared distances overflow ties every vertex at
+    // infinity: there is no plateau worth exploring (it would be the whole graph), so the walk ends
+    // where it stands. Readers keep descriptors and scenes far from that; this keeps it finite.
+    if (!std::isfinite(bestDistance)) return answer(best);
     const float limit = bestDistance + bestDistance * 1e-4f;
     if (nearest > limit) return answer(best);
     std::vector<std::uint32_t> stack = {best}, seen = {best};

@@ -3,6 +3,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/core/error.h"
@@ -52,6 +54,12 @@ void ScanNetReader::declareOptions(OptionTable& o) {
         "Voxel size in metres of the stored point set: one point per voxel, the points in a voxel merged.")
       .atLeast(0.0001)
       .atMost(1);
+  o.add("max_extent", &maxExtent_, 1000.0,
+        "Every vertex of a scene (after alignment) must lie within this many metres of the origin: a scene beyond "
+        "it (coordinates in millimetres, corrupt values near 1e20) fails with a message instead of being merged "
+        "into a few points or taking gigabytes.")
+      .greaterThan(0)
+      .atMost(1e7);
 }
 
 void ScanNetReader::checkOptions(StageCheck& check) {
@@ -168,6 +176,14 @@ void ScanNetReader::readScene(StageContext& ctx, const Source& source) {
     warn(source.scene + ": no axisAlignment in " + (source.meta ? source.meta->string() : "(no .txt file)") +
          "; the mesh is used as it is");
 
+  double reach = 0;
+  for (const auto& p : mesh.positions) reach = std::max(reach, double(p.cwiseAbs().maxCoeff()));
+  if (reach > maxExtent_) {
+    char text[160];
+    std::snprintf(text, sizeof text, ": a vertex lies %.3g m from the origin%s, beyond max_extent (%g m)", reach,
+                  aligned ? " after alignment" : "", maxExtent_);
+    throw Error(source.mesh.string() + text + "; is the mesh in metres?");
+  }
   const PointCloud points = voxelDownsample(mesh, voxelSize_);
   const Aabb box = boundsOf(mesh);
   const fs::path vdbPath = ctx.dir() / (source.scene + ".vdb");

@@ -37,6 +37,7 @@ class ScanNetReader : public Stage {
   std::string mesh_;                 // clean_2 or clean
   bool align_ = true;                // apply axisAlignment from <scene>.txt
   double voxelSize_ = 0.01;          // metres, for the stored point set
+  double maxExtent_ = 1000;          // metres from the origin a vertex may lie
 };
 
 }  // namespace aff

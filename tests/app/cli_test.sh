@@ -38,7 +38,11 @@ done
 check help-stage-unknown 1 "error: --help-stage: 'readers.scannet2' is not a stage type (allowed: $types)" -- "$bin" --help-stage readers.scannet2
 check no-config 1 "error: no config given" -- "$bin"
 check missing-config 1 "nope.yaml: error: cannot read the config file" -- "$bin" nope.yaml
-check bad-flag 109 "--frobnicate" -- "$bin" --frobnicate x.yaml
+check bad-flag 1 "--frobnicate" -- "$bin" --frobnicate x.yaml
+check bad-threads 1 "--threads" -- "$bin" --threads -3 x.yaml
+check help 0 "Usage" -- "$bin" --help
+mkdir -p a-folder
+check config-folder 1 "a-folder: error: is a folder, not a config file" -- "$bin" a-folder
 
 cat >good.yaml <<'YAML'
 version: 1

@@ -122,6 +122,8 @@ TEST(DescriptorIo, DamagedDescriptorsAreClearErrors) {
             ": keypoint 0 has weight -0.500000 (allowed: a number in [0, 1])");
   EXPECT_EQ(error("nan-provenance.desc", patched(bytes, first + 2 * 28 + 16, nan)),
             ": keypoint 2 has a non-finite position or provenance vector");
+  EXPECT_EQ(error("huge-position.desc", patched(bytes, first + 3 * 28 + 4, 1e30f)),
+            ": keypoint 3 has a position or provenance vector beyond 1000 m of the reference point");
   EXPECT_EQ(error("pose.desc", patched(bytes, pose + 40, std::numeric_limits<double>::infinity())),
             ": pair Hang-mug has a non-finite training pose");
   EXPECT_EQ(error("diagonal.desc", patched(bytes, diagonal, 0.0)),
@@ -220,6 +222,9 @@ TEST(DescriptorIo, DamagedAgglomeratedDescriptorsAreClearErrors) {
   d = good;
   d.grid.centroids[0].position.y() = std::numeric_limits<float>::infinity();
   EXPECT_EQ(error("centroid.bin", d), ": centroid 0 has a non-finite position");
+  d = good;
+  d.grid.centroids[1].position.x() = -1e30f;
+  EXPECT_EQ(error("far-centroid.bin", d), ": centroid 1 lies beyond 1000 m of the reference point");
   d = good;
   d.grid.cellSize = 0;
   EXPECT_EQ(error("cell.bin", d), ": the cell size 0.000000 is not a finite number > 0");

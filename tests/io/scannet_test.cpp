@@ -42,6 +42,9 @@ TEST(ScanNetMeta, RejectsMalformedAxisAlignment) {
             "scene0000_00.txt:1: axisAlignment: 'nan' is not a finite number");
   EXPECT_EQ(errorOf("axisAlignment = 1 0 0 0 0 1 0 0 0 0 1 0 1 0 0 1\n"),
             "scene0000_00.txt:1: axisAlignment: the last row must be 0 0 0 1");
+  const std::string identity = "axisAlignment = 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n";
+  EXPECT_EQ(errorOf(identity + "sceneType = x\n" + identity),
+            "scene0000_00.txt:3: axisAlignment: given a second time (first on line 1); a scene has one alignment");
 }
 
 TEST(ScanNetMeta, FormatRoundTrips) {
@@ -73,6 +76,10 @@ TEST(ScanNetFolders, FindsScenesAndGlobs) {
     EXPECT_EQ(std::string(e.what()), dir.path().string() + ": scene pattern 'scene01*' matches no scene folder");
   }
   EXPECT_THROW(findScenes(dir / "absent", {}), Error);
+  // A symlink loop named like a scene is listed (it fails as that scene when read), not a stage error.
+  std::filesystem::create_directory_symlink(dir / "scene0003_00", dir / "scene0003_00");
+  EXPECT_EQ(findScenes(dir.path(), {}),
+            (std::vector<std::string>{"scene0000_00", "scene0000_01", "scene0002_00", "scene0003_00"}));
   EXPECT_EQ(scanNetMeshPath("r/scene0000_00", "scene0000_00", ScanNetMesh::Clean2).string(),
             "r/scene0000_00/scene0000_00_vh_clean_2.ply");
   EXPECT_EQ(scanNetMeshPath("r/scene0000_00", "scene0000_00", ScanNetMesh::Clean).string(),

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 namespace aff {
@@ -86,6 +87,32 @@ TEST(DelaunayWalk, DuplicatesCoplanarCollinearAndSinglePoints) {
   expectBruteForce(line, uniform(300, 8, -1.f, 2.f), false);
   expectBruteForce({Vec3f(1, 2, 3)}, uniform(10, 9, 0.f, 1.f));
   expectBruteForce({Vec3f(1, 2, 3), Vec3f(1, 2, 3)}, uniform(10, 9, 0.f, 1.f));
+}
+
+}  // namespace
+}  // namespace aff
+
+namespace aff {
+namespace {
+
+// Queries whose distances overflow or are not numbers end at once (before: the walk explored the whole
+// graph as one plateau, again and again), with an index of the points.
+TEST(DelaunayWalk, NonFiniteAndHugeQueriesTerminate) {
+  std::vector<Vec3f> points;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  for (int i = 0; i < 20000; ++i) points.emplace_back(u(rng), u(rng), u(rng));
+  const DelaunayWalkIndex index(points);
+  DelaunayWalkIndex::Cursor cursor = index.cursor(0);
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  for (const Vec3f& q : {Vec3f(nan, 0.5f, 0.5f), Vec3f(inf, 0, 0), Vec3f(1e30f, -1e30f, 1e30f), Vec3f(0, 0, -inf)})
+    EXPECT_LT(index.nearest(q, cursor, nullptr), points.size());
+  // And the walk still answers exactly afterwards.
+  const Vec3f q(0.25f, 0.5f, 0.75f);
+  std::uint32_t brute = 0;
+  for (std::uint32_t i = 1; i < points.size(); ++i)
+    if (squaredDistance(points[i], q) < squaredDistance(points[brute], q)) brute = i;
+  EXPECT_EQ(index.nearest(q, cursor, nullptr), brute);
 }
 
 }  // namespace

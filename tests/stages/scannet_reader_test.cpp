@@ -129,6 +129,22 @@ TEST_F(Reader, MissingNamedSceneFailsOnlyThatScene) {
   EXPECT_TRUE(fs::exists(dir_ / "out/read/scene0000_00.vdb"));
 }
 
+TEST_F(Reader, SceneBeyondMaxExtentFailsAloneWithTheBound) {
+  Mesh far = floorPatch();
+  for (auto& p : far.positions) p.x() += 1e20f;
+  writePly(dir_ / "scans/scene0003_00/scene0003_00_vh_clean_2.ply", far);
+  log::Capture capture;
+  EXPECT_EQ(run({{"stages.read.options.scenes", "[scene0000_00, scene0003_00]"}}), kExitItemsFailed);
+  EXPECT_NE(
+      capture.text().find("[read] scene0003_00: " + (dir_ / "scans/scene0003_00/scene0003_00_vh_clean_2.ply").string() +
+                          ": a vertex lies 1e+20 m from the origin, beyond max_extent (1000 m); is the mesh in "
+                          "metres?"),
+      std::string::npos)
+      << capture.text();
+  EXPECT_TRUE(fs::exists(dir_ / "out/read/scene0000_00.vdb"));
+  EXPECT_FALSE(fs::exists(dir_ / "out/read/scene0003_00.vdb"));
+}
+
 TEST_F(Reader, MissingRootFailsTheStageWithItsName) {
   log::Capture capture;
   EXPECT_EQ(run({{"stages.read.options.root", "/nonexistent/scans"}}), kExitStageFailed);

@@ -46,7 +46,8 @@ class Synthesize : public ::testing::Test {
     std::map<std::string, std::string> h;
     for (const auto& e : fs::recursive_directory_iterator(dir_ / out)) {
       const std::string name = fs::relative(e.path(), dir_ / out).string();
-      if (e.is_regular_file() && name.rfind("run", 0) != 0) h[name] = hashFile(e.path());
+      // run.json, run.log and the run's lock (.run.lock) record the run, not its results.
+      if (e.is_regular_file() && name.rfind("run", 0) != 0 && name.rfind(".run", 0) != 0) h[name] = hashFile(e.path());
     }
     return h;
   }
