@@ -22,7 +22,21 @@ void OracleOptions::declare(OptionTable& o) {
          "Place, Sit, Fill, Ride: scene points up to this many metres below the object's lowest part support it.")
       .greaterThan(0)
       .atMost(0.2);
-  o.bind("support_points", &supportPoints, "How many supporting scene points are needed.").atLeast(1).atMost(1000);
+  o.bind("support_points", &supportPoints,
+         "How many scene points under a point of the object's base (within support_radius, up to support_gap "
+         "below) support it.")
+      .atLeast(1)
+      .atMost(1000);
+  o.bind("support_radius", &supportRadius,
+         "How far, metres, around a point of the object's base (horizontally) supporting scene points are looked "
+         "for.")
+      .greaterThan(0)
+      .atMost(0.1);
+  o.bind("support_share", &supportShare,
+         "The share of the object's base points that must be supported: an object hanging over a table's edge, or "
+         "standing on a rim or a scan hole, fails no_support.")
+      .greaterThan(0)
+      .atMost(1);
   o.bind("max_headroom", &maxHeadroom,
          "Place, Sit: the free space needed above the object, metres: its own height, at most this.")
       .greaterThan(0)
@@ -64,6 +78,13 @@ OracleObject::OracleObject(Mesh mesh, const OracleOptions& options) : mesh_(std:
   // The field must see the penetration depth and the seat gap without saturating.
   const double reach = std::max(options.penetrationDepth, options.seatGap) + 2 * options.sdfVoxel;
   object_ = std::make_unique<CollisionObject>(mesh_, options.sdfVoxel, reach);
+  const Aabb& b = object_->box();
+  const double band = std::max(0.005, 0.02 * (b.max.z() - b.min.z()));
+  std::vector<Vec3d> under;
+  for (const auto& p : sampleSurface(mesh_, 4000, 1).positions)
+    if (p.z() <= b.min.z() + band) under.push_back(p.cast<double>());
+  const std::size_t step = std::max<std::size_t>(1, (under.size() + 47) / 48);
+  for (std::size_t i = 0; i < under.size(); i += step) base_.push_back(under[i]);
 }
 
 std::unique_ptr<SignedDistanceField> contactField(const Mesh& scene, const OracleOptions& options) {
@@ -155,9 +176,17 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     if (v.nearField < options_.minNearField) return v.reason = reason::kNoContact, v;
   }
   if (needsSupport(category)) {
-    v.support =
-        count(slab(world, 0.01, world.min.z() - options_.supportGap, world.min.z() + 0.5 * options_.supportGap));
-    if (v.support < options_.supportPoints) return v.reason = reason::kNoSupport, v;
+    // Under most of its base, not anywhere under its box: over a table's edge or a hole it falls.
+    const double r = options_.supportRadius;
+    for (const auto& b : object.base()) {
+      const Vec3d w = toScene * b;
+      Aabb column;
+      column.extend(Vec3d(w.x() - r, w.y() - r, w.z() - options_.supportGap));
+      column.extend(Vec3d(w.x() + r, w.y() + r, w.z() + 0.5 * options_.supportGap));
+      if (count(column) >= options_.supportPoints) ++v.support;
+    }
+    if (double(v.support) < options_.supportShare * double(object.base().size()))
+      return v.reason = reason::kNoSupport, v;
   }
   if (category == "Place" || category == "Sit") {
     const double headroom = std::min(height, options_.maxHeadroom);

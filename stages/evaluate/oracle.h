@@ -1,7 +1,7 @@
 // The geometric oracle: a judge of physical plausibility in place of the paper's crowd study. It
 // places the query object's closed mesh at a predicted pose among the scene's points and checks, in
 // this order, that the object does not penetrate the scene (its signed distance field), that what
-// the category needs is there (Place and Sit: support under the object's lowest part and free space
+// the category needs is there (Place and Sit: support under most of the object's base and free space
 // above it; Fill: something above the opening, the tap; Hang: a part of the scene through the
 // object's upper part that it does not touch, the bar; Ride: support under it and a seat touching
 // it), and, where the training relation is known, that the scene comes as near the object where the
@@ -26,8 +26,10 @@ namespace aff {
 struct OracleOptions {
   double penetrationDepth = 0.01;     // metres a scene point may lie inside the object (scan noise)
   std::size_t penetrationPoints = 5;  // how many deeper points are still allowed (stray noise)
-  double supportGap = 0.03;           // metres below the object's lowest part that count as support
-  std::size_t supportPoints = 3;      // scene points there needed for support
+  double supportGap = 0.03;           // metres below the object's base that count as support
+  std::size_t supportPoints = 1;      // scene points under a base point that support it
+  double supportRadius = 0.015;       // metres around a base point (horizontally) they are looked for in
+  double supportShare = 0.6;          // the share of the base points that must be supported
   double maxHeadroom = 0.5;           // free space needed above: the object's height, at most this, metres
   std::size_t enclosurePoints = 3;    // scene points in that space that make the object enclosed
   double tapReach = 0.5;              // Fill: how far above the opening the tap may be, metres
@@ -61,9 +63,13 @@ class OracleObject {
   const Mesh& mesh() const { return mesh_; }
   const Aabb& box() const { return object_->box(); }  // in the object frame
   const SignedDistanceField& sdf() const { return object_->sdf(); }
+  /// Points of the object's underside (object frame): surface samples within the lowest 2 % of its
+  /// height (at least 5 mm), at most 48, spread over it; what it stands on must be under most of them.
+  const std::vector<Vec3d>& base() const { return base_; }
 
  private:
   Mesh mesh_;
+  std::vector<Vec3d> base_;
   std::unique_ptr<CollisionObject> object_;  // the box and field, built as prediction's collision test builds them
 };
 
@@ -87,7 +93,7 @@ struct Verdict {
   bool valid() const { return std::string(reason) == reason::kValid; }
   std::size_t inside = 0;   // scene points deeper inside the object than penetrationDepth
   double deepest = 0;       // the deepest scene point's depth inside the object, metres (0: none inside)
-  std::size_t support = 0;  // scene points under the lowest part (Place, Sit, Ride)
+  std::size_t support = 0;  // base points with scene points under them (Place, Sit, Fill, Ride)
   std::size_t above = 0;    // scene points in the space above (Place, Sit) or over the opening (Fill)
   std::size_t bar = 0;      // Hang: scene points through the upper part without touching it
   std::size_t seat = 0;     // Ride: scene points touching the object above its lowest part

@@ -56,7 +56,7 @@ TEST(Config, UnknownKeysAtEveryLevel) {
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
                      "      voxel: 0.1\n"),
             "c.yaml:7:7: error: stage 'read' (readers.scannet): options.voxel: unknown option 'voxel' (allowed: root, "
-            "scenes, mesh, align, voxel_size); did you mean 'voxel_size'?");
+            "scenes, mesh, align, voxel_size, max_extent); did you mean 'voxel_size'?");
 }
 
 TEST(Config, WrongTypes) {

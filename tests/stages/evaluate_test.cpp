@@ -56,8 +56,16 @@ TEST(Oracle, PlaceOnATableAboveItSunkAndUnderAShelf) {
   const SceneOracle oracle(table, OracleOptions{});
   const Verdict standing = oracle.judge(cube(), at(0.5, 0.5, 0.751), "Place");
   EXPECT_TRUE(standing.valid()) << standing.reason;
-  EXPECT_GT(standing.support, 50u);
+  EXPECT_GE(cube().base().size(), 40u);
+  EXPECT_EQ(standing.support, cube().base().size());  // the whole base on the table
+  for (const auto& b : cube().base()) EXPECT_LE(b.z(), 0.005);
   EXPECT_EQ(standing.inside, 0u);
+  // Over the table's edge (x = 1): a quarter of the base off it stands; three quarters off, it falls.
+  const Verdict quarterOff = oracle.judge(cube(), at(0.975, 0.5, 0.751), "Place");
+  EXPECT_TRUE(quarterOff.valid()) << quarterOff.reason;
+  const Verdict mostlyOff = oracle.judge(cube(), at(1.025, 0.5, 0.751), "Place");
+  EXPECT_STREQ(mostlyOff.reason, reason::kNoSupport);
+  EXPECT_LE(mostlyOff.support, cube().base().size() / 2);  // 40 % of the footprint is over the table
   const Verdict floating = oracle.judge(cube(), at(0.5, 0.5, 0.85), "Place");
   EXPECT_STREQ(floating.reason, reason::kNoSupport);
   EXPECT_EQ(floating.support, 0u);
