@@ -23,6 +23,7 @@ add_executable(unit_tests
   spatial/watertight_test.cpp
   engine/config_test.cpp
   engine/options_test.cpp
+  engine/run_lock_test.cpp
   engine/runner_test.cpp
   stages/agglomeration_test.cpp
   stages/assignment_test.cpp

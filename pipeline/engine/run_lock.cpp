@@ -43,7 +43,12 @@ std::optional<RunLock> RunLock::acquire(const std::filesystem::path& path, std::
 }
 
 RunLock::~RunLock() {
-  if (fd_ >= 0) ::close(fd_);  // releases the lock
+  if (fd_ < 0) return;
+  // Nobody holds it now: a later run that finds it held (by a process that does not write here, such
+  // as flock(1)) must not quote this one.
+  if (::ftruncate(fd_, 0) != 0) {
+  }
+  ::close(fd_);  // releases the lock
 }
 
 }  // namespace aff

@@ -96,14 +96,13 @@ int removeStaleTemporaries(const fs::path& folder) {
   for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec);
        !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (it->is_symlink(ec) || !isAtomicTempName(name)) continue;
+    std::error_code entry;  // one unreadable entry must not end the walk
+    if (it->is_symlink(entry) || !isAtomicTempName(name)) continue;
+    const bool folder = it->is_directory(entry);
+    if (folder) it.disable_recursion_pending();  // kept, or removed whole: nothing inside to look at
     // Another process (a parallel shard) may be writing it right now: keep those of live processes.
     const pid_t owner = ownerOf(name);
-    if (owner == ::getpid() || (owner > 0 && ::kill(owner, 0) == 0)) {
-      if (it->is_directory(ec)) it.disable_recursion_pending();
-      continue;
-    }
-    if (it->is_directory(ec)) it.disable_recursion_pending();  // a scratch folder: removed whole
+    if (owner == ::getpid() || (owner > 0 && ::kill(owner, 0) == 0)) continue;
     stale.push_back(it->path());
   }
   for (const auto& path : stale)

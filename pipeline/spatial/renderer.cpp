@@ -271,18 +271,26 @@ Image render(const std::vector<RenderMesh>& meshes, const Camera& camera, const 
     Rgb color;
   };
   std::vector<Disc> discs;
+  // Marks outside the image (or projected absurdly far, just in front of the eye) are dropped before
+  // any pixel arithmetic.
+  const double w = camera.width, h = camera.height, far = 4 * (w + h);
+  auto onImage = [&](const Vec3d& p, double r) {
+    return p.x() >= -r && p.y() >= -r && p.x() <= w + r && p.y() <= h + r;
+  };
+  auto sane = [&](const Vec3d& p) { return std::abs(p.x()) < far && std::abs(p.y()) < far; };
   for (const auto& set : points)
     for (std::size_t i = 0; i < set.positions.size(); ++i)
-      if (const auto p = camera.project(set.positions[i].cast<double>()))
+      if (const auto p = camera.project(set.positions[i].cast<double>()); p && onImage(*p, set.radiusPixels + 1))
         discs.push_back({p->x(), p->y(), p->z(), set.radiusPixels, i < set.colors.size() ? set.colors[i] : Rgb{}});
   for (const auto& set : lines)
     for (std::size_t i = 0; i < set.segments.size(); ++i) {
       const auto a = camera.project(set.segments[i][0].cast<double>()),
                  b = camera.project(set.segments[i][1].cast<double>());
-      if (!a || !b) continue;
+      if (!a || !b || !sane(*a) || !sane(*b)) continue;
       const int steps = std::max(1, int(std::ceil((*b - *a).head<2>().norm() * 2)));
       for (int s = 0; s <= steps; ++s) {
         const Vec3d q = *a + (*b - *a) * (double(s) / steps);
+        if (!onImage(q, set.widthPixels + 1)) continue;
         discs.push_back({q.x(), q.y(), q.z(), set.widthPixels / 2, i < set.colors.size() ? set.colors[i] : Rgb{}});
       }
     }

@@ -83,8 +83,13 @@ OracleObject::OracleObject(Mesh mesh, const OracleOptions& options) : mesh_(std:
   std::vector<Vec3d> under;
   for (const auto& p : sampleSurface(mesh_, 4000, 1).positions)
     if (p.z() <= b.min.z() + band) under.push_back(p.cast<double>());
+  // A pointed or knife-thin underside may catch no sample: its lowest vertices stand in.
+  if (under.empty())
+    for (const auto& p : mesh_.positions)
+      if (p.z() <= b.min.z() + band) under.push_back(p.cast<double>());
   const std::size_t step = std::max<std::size_t>(1, (under.size() + 47) / 48);
   for (std::size_t i = 0; i < under.size(); i += step) base_.push_back(under[i]);
+  if (base_.empty()) throw Error("the query object's mesh has no vertex at its lowest height");
 }
 
 std::unique_ptr<SignedDistanceField> contactField(const Mesh& scene, const OracleOptions& options) {

@@ -55,8 +55,6 @@ void RenderPairsStage::process(StageContext& ctx) {
   const StageResult& poses = ctx.inputOfType(kPairStage);
   const StageResult& trained = ctx.inputOfType(kTrainStage);
   const std::string ext = "." + settings_.format;
-  std::vector<std::pair<std::string, fs::path>> rendered;  // pair -> image, for the montage
-  Hasher montageKey = ctx.keyFor("montage");
   for (const auto& item : trained.items) {
     if (!item.ok() || !item.file("descriptor") || !item.file("tensor") || !matchesAny(item.name, pairs_)) continue;
     const ItemRecord* pose = poses.item(item.name);
@@ -70,8 +68,6 @@ void RenderPairsStage::process(StageContext& ctx) {
                                 .text(pose->file("preview")->hash)
                                 .hex();
     const fs::path image = ctx.dir() / (item.name + ext), meta = ctx.dir() / (item.name + ".json");
-    montageKey.text(item.name).text(key);
-    rendered.push_back({item.name, image});
     if (ctx.reuse(item.name, key)) continue;
     ctx.guard(item.name, [&] {
       const Mesh objects = readPly(ctx.resolve(*pose->file("preview")));
@@ -80,7 +76,8 @@ void RenderPairsStage::process(StageContext& ctx) {
       const Mesh ibs = readPly(ctx.resolve(*item.file("tensor")), weight);
       PointMarks ibsMarks;
       ibsMarks.radiusPixels = 1.2f;
-      const std::size_t step = ibsPoints_ == 0 ? 0 : std::max<std::size_t>(1, ibs.positions.size() / ibsPoints_);
+      const std::size_t step =
+          ibsPoints_ == 0 ? 0 : std::max<std::size_t>(1, (ibs.positions.size() + ibsPoints_ - 1) / ibsPoints_);
       for (std::size_t i = 0; step && i < ibs.positions.size(); i += step) {
         ibsMarks.positions.push_back(ibs.positions[i]);
         ibsMarks.colors.push_back(viridisLike(weight[0].values[i]));
@@ -122,10 +119,16 @@ void RenderPairsStage::process(StageContext& ctx) {
       ctx.done(item.name, key, {{"image", image}, {"summary", meta}});
     });
   }
-  // The montage of every pair that has an image, in name order.
+  // The montage of every pair rendered or reused in this run (not a stale image of an earlier one),
+  // in name order, keyed by those images' hashes.
   std::vector<std::pair<std::string, fs::path>> present;
-  for (const auto& r : rendered)
-    if (fs::exists(r.second)) present.push_back(r);
+  Hasher montageKey = ctx.keyFor("montage");
+  for (const auto& record : ctx.items())
+    if (record.ok() && record.name != "montage")
+      if (const FileRecord* f = record.file("image")) {
+        present.push_back({record.name, ctx.resolve(*f)});
+        montageKey.text(record.name).text(f->hash);
+      }
   if (present.empty()) return;
   const std::string key = montageKey.hex();
   if (ctx.reuse("montage", key)) return;

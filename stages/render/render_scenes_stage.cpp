@@ -73,11 +73,14 @@ void RenderScenesStage::process(StageContext& ctx) {
   const StageResult& assigned = ctx.inputOfType(kAssignStage);
   const StageResult& objects = ctx.inputOfType(kObjectStage);
   std::map<std::string, Mesh> meshes;  // query objects, read once
-  auto objectMesh = [&](const std::string& name, Hasher* key) -> const Mesh& {
+  Hasher objectsKey = ctx.keyFor("objects");
+  for (const auto& item : objects.items)
+    if (item.ok() && item.file("mesh")) objectsKey.text(item.name).text(item.file("mesh")->hash);
+  const std::string objectsHash = objectsKey.hex();
+  auto objectMesh = [&](const std::string& name) -> const Mesh& {
     const ItemRecord* item = objects.item(name);
     if (!item || !item->ok() || !item->file("mesh"))
       throw Error("query object '" + name + "' is not in the output of stage '" + objects.tag + "'");
-    if (key) key->text(name).text(item->file("mesh")->hash);
     auto it = meshes.find(name);
     if (it == meshes.end()) it = meshes.emplace(name, readPly(ctx.resolve(*item->file("mesh")))).first;
     return it->second;
@@ -94,18 +97,17 @@ void RenderScenesStage::process(StageContext& ctx) {
       continue;
     }
     ctx.guard(scene, [&] {
-      const std::vector<Prediction> rows = readPredictionsCsv(ctx.resolve(*item->file("assigned")));
-      Hasher key = ctx.keyFor(scene);
-      key.text(item->file("assigned")->hash).text(read->file("mesh")->hash);
-      for (const auto& p : rows) objectMesh(queryObjectOf(p.pair, p.category), &key);
-      const std::string itemKey = key.hex();
+      // Keyed from the records alone (every object's mesh hash), so a reused scene reads nothing.
+      const std::string itemKey =
+          ctx.keyFor(scene).text(item->file("assigned")->hash).text(read->file("mesh")->hash).text(objectsHash).hex();
       if (ctx.reuse(scene, itemKey)) return;
+      const std::vector<Prediction> rows = readPredictionsCsv(ctx.resolve(*item->file("assigned")));
       const Mesh sceneMesh = readPly(ctx.resolve(*read->file("mesh")));
       if (sceneMesh.faces.empty()) throw Error("the scene mesh has no faces");
       std::vector<RenderMesh> layers{{sceneMesh, std::nullopt, true}};
       std::map<std::string, std::map<std::string, int>> placed;  // category -> pair -> count
       for (const auto& p : rows) {
-        Mesh m = objectMesh(queryObjectOf(p.pair, p.category), nullptr);
+        Mesh m = objectMesh(queryObjectOf(p.pair, p.category));
         transform(m, p.pose);
         layers.push_back({std::move(m), rgbOf(categoryColour(p.category)), false});
         ++placed[p.category][p.pair];

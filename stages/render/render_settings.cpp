@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "pipeline/core/error.h"
+
 namespace aff {
 
 void RenderSettings::declare(OptionTable& o) {
@@ -98,7 +100,10 @@ Image withCaption(const Image& image, const std::vector<CaptionLine>& lines) {
             }
         x += size + size / 3;
       }
-    drawText(out, rows[i].indent, baseline, rows[i].text, size, {0.1f, 0.1f, 0.1f});
+    if (!drawText(out, rows[i].indent, baseline, rows[i].text, size, {0.1f, 0.1f, 0.1f}))
+      throw Error(
+          "no font for the captions: OpenImageIO finds no DejaVu Sans (install fonts-dejavu-core; "
+          "scripts/setup.sh does)");
   }
   return out;
 }

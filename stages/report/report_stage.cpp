@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/hash.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/prediction_summary_json.h"
 #include "pipeline/io/process.h"
@@ -53,6 +55,7 @@ json predictionEntry(const StageContext& ctx, const StageResult& in, Hasher& key
     entry["centroids"] = summary.centroids;
     const fs::path timing = ctx.runDir() / in.tag / "timings" / (item.name + ".json");
     if (fs::exists(timing)) {
+      key.text(hashFile(timing));  // the figures show them: new timings, new figures
       const json t = readJson(timing);
       if (t.contains("scoring_seconds") && t["scoring_seconds"].is_number()) {
         seconds += t["scoring_seconds"].get<double>();
@@ -115,6 +118,12 @@ void ReportStage::checkOptions(StageCheck& check) {
 }
 
 void ReportStage::process(StageContext& ctx) {
+  // A shard sees only its own scenes, and every shard would write the same page: the report is for
+  // the whole run, after the shards (issue 17's merge).
+  if (ctx.shard().count > 1) {
+    info("skipped under --shard " + ctx.shard().str() + ": the report covers every scene; run it without --shard");
+    return;
+  }
   Hasher key = ctx.keyFor("report");
   key.text(kFiguresScript).text(python_);
   json evaluations = json::array(), agglomerations = json::array(), predictions = json::array(),
@@ -123,7 +132,7 @@ void ReportStage::process(StageContext& ctx) {
     if (in.type == kEvaluateStage) {
       for (const auto& item : in.items) {
         const FileRecord* fig9 = item.ok() ? item.file("fig9.csv") : nullptr;
-        if (!fig9) continue;
+        if (!fig9 || !item.file("summary")) continue;
         for (const auto& f : item.files) key.text(f.role).text(f.hash);
         const json summary = readJson(ctx.resolve(*item.file("summary")));
         evaluations.push_back({{"tag", in.tag},
@@ -162,6 +171,14 @@ void ReportStage::process(StageContext& ctx) {
       pairRenders.push_back(entry);
     }
   }
+  // The provenance the page shows, less what changes every run (times): a new revision or config
+  // makes a new page.
+  const fs::path runJson = ctx.runDir() / "run.json";
+  if (fs::exists(runJson)) {
+    const json run = readJson(runJson);
+    for (const char* field : {"git_revision", "resolved_config", "libraries", "config_file"})
+      if (run.contains(field)) key.text(run[field].dump());
+  }
   const std::string itemKey = key.hex();
   if (ctx.reuse("report", itemKey)) return;
   ctx.guard("report", [&] {
@@ -193,23 +210,26 @@ void ReportStage::process(StageContext& ctx) {
       throw Error("the plotting script failed (exit status " + std::to_string(status) + "; " + log.string() + "):\n" +
                   tail);
     }
-    // What it made, checked: every file the page refers to exists and is not empty.
+    // What it made, checked before anything moves: every file the page refers to exists and is not
+    // empty (its own files in the scratch folder, the renders where they are).
     const json figures = readJson(scratch / "figures.json");
     const std::string page = readFile(scratch / "report.html");
-    std::vector<std::pair<std::string, fs::path>> files;
-    for (const auto& f : figures) {
-      const std::string name = f.at("file").get<std::string>();
-      fs::create_directories((dir / name).parent_path());
-      fs::rename(scratch / name, dir / name);
-      files.push_back({name, dir / name});
-    }
+    std::vector<std::string> own;
+    for (const auto& f : figures) own.push_back(f.at("file").get<std::string>());
     for (const std::string& ref : referencedFiles(page)) {
-      const fs::path target = dir / unescapeHtml(ref);
+      const std::string name = unescapeHtml(ref);
+      const fs::path target = std::find(own.begin(), own.end(), name) != own.end() ? scratch / name : dir / name;
       std::error_code ec;
       if (!fs::is_regular_file(target, ec) || fs::file_size(target, ec) == 0) {
         fs::remove_all(scratch);
         throw Error("report.html refers to " + ref + ", which is missing or empty");
       }
+    }
+    std::vector<std::pair<std::string, fs::path>> files;
+    for (const std::string& name : own) {
+      fs::create_directories((dir / name).parent_path());
+      fs::rename(scratch / name, dir / name);
+      files.push_back({name, dir / name});
     }
     input["report_dir"] = dir.string();
     writeFileAtomic(dir / "figures_input.json", input.dump(2) + "\n");

@@ -91,9 +91,10 @@ done
 grep -q '"git_revision"' run1/run.json || { echo "FAIL run.json lacks git_revision"; failures=$((failures + 1)); }
 
 # A second run on a folder in use (flock holds run1's lock while the second run starts) stops before
-# writing anything, saying who holds it; a stale lock file of a finished run is no obstacle.
+# writing anything (flock(1) writes no holder: "unknown"; a run names itself, see run_lock_test);
+# a lock file left by a finished run is no obstacle.
 cp run1/manifest.json manifest-before.json
-check locked 1 "error run1 is in use by another run (host $(hostname), pid" -- flock run1/.run.lock "$bin" good.yaml --force
+check locked 1 "error run1 is in use by another run (unknown; lock file run1/.run.lock)" -- flock run1/.run.lock "$bin" good.yaml --force
 cmp -s run1/manifest.json manifest-before.json || { echo "FAIL a locked-out run changed the manifest"; failures=$((failures + 1)); }
 check lock-released 0 "[read] scene9001_00: unchanged, skipped" -- "$bin" good.yaml
 # An output changed in place to the same size (one byte) is noticed by its content hash and redone.

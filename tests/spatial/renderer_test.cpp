@@ -79,6 +79,16 @@ TEST(Renderer, MarksShowInFrontAndHideBehind) {
   EXPECT_EQ(ps[0], 0.f);
 }
 
+TEST(Renderer, MarksJustInFrontOfTheEyeAreDropped) {
+  // Projected to ~1e7 pixels off the image: drawn nowhere, and nothing overflows.
+  const Camera camera = straightOn();
+  PointMarks near{{Vec3f(1.f, 1.f, 4.9999999f)}, {Rgb{1, 0, 0}}, 3};
+  LineMarks ray{{{Vec3f(1.f, 1.f, 4.9999999f), Vec3f(0.f, 0.f, 0.5f)}}, {Rgb{1, 0, 0}}, 1};
+  const Image im = render({{cube(0.5f), Rgb{0.8f, 0.8f, 0.8f}, false}}, camera, {}, {near}, {ray});
+  EXPECT_TRUE(isBackground(im, 0, 0));
+  EXPECT_TRUE(isBackground(im, 199, 199));
+}
+
 TEST(Renderer, CutAwayDropsTheNearWallOfARoom) {
   // A room (faces inward) with a small red block on its floor; the camera is outside, above a wall.
   Mesh block = cube(0.1f);
