@@ -27,6 +27,7 @@ add_executable(unit_tests
   engine/runner_test.cpp
   stages/agglomeration_test.cpp
   stages/assignment_test.cpp
+  stages/corrupt_descriptor_test.cpp
   stages/assets_test.cpp
   stages/ibs_test.cpp
   stages/evaluate_test.cpp
