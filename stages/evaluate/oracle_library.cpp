@@ -10,8 +10,6 @@
 
 namespace aff {
 
-std::string queryOf(const Prediction& p) { return queryObjectOf(p.pair, p.category); }
-
 void OracleLibrary::hash(Hasher& key) const {
   for (const auto& item : objects_.items)
     if (item.ok() && item.file("mesh")) key.text(item.name).text(item.file("mesh")->hash);
@@ -23,8 +21,9 @@ void OracleLibrary::hash(Hasher& key) const {
 void OracleLibrary::prepare(const std::vector<Prediction>& rows) {
   std::vector<std::string> queries, pairs;
   for (const auto& p : rows) {
-    if (!queries_.count(queryOf(p)) && std::find(queries.begin(), queries.end(), queryOf(p)) == queries.end())
-      queries.push_back(queryOf(p));
+    if (!queries_.count(queryObjectOf(p.pair, p.category)) &&
+        std::find(queries.begin(), queries.end(), queryObjectOf(p.pair, p.category)) == queries.end())
+      queries.push_back(queryObjectOf(p.pair, p.category));
     if (pairs_ && !fields_.count(p.pair) && std::find(pairs.begin(), pairs.end(), p.pair) == pairs.end())
       pairs.push_back(p.pair);
   }
@@ -63,7 +62,8 @@ void OracleLibrary::prepare(const std::vector<Prediction>& rows) {
 
 Verdict OracleLibrary::judge(const SceneOracle& oracle, const Prediction& p) const {
   const auto field = fields_.find(p.pair);
-  return oracle.judge(*queries_.at(queryOf(p)), p.pose, p.category, field == fields_.end() ? nullptr : &field->second);
+  return oracle.judge(*queries_.at(queryObjectOf(p.pair, p.category)), p.pose, p.category,
+                      field == fields_.end() ? nullptr : &field->second);
 }
 
 const FileRecord& OracleLibrary::meshFile(const std::string& name) const {

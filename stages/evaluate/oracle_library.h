@@ -16,9 +16,6 @@
 
 namespace aff {
 
-/// The query object of a pair: pair files are named <category>-<query> (assets.pairs checks it).
-std::string queryOf(const Prediction& p);
-
 class OracleLibrary {
  public:
   /// `objects`: the assets.objects stage (meshes by object name); `pairs`: the assets.pairs stage, or

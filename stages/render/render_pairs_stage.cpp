@@ -26,7 +26,7 @@ StageInfo RenderPairsStage::registration() {
   return {"render.pairs",
           "Renders each trained pair's Interaction Tensor (paper Figs. 2-3): objects at the training pose, IBS points "
           "by weight, keypoints with provenance vectors; and a montage of all pairs",
-          false, 1, [] { return std::make_unique<RenderPairsStage>(); }};
+          false, 2, [] { return std::make_unique<RenderPairsStage>(); }};
 }
 
 void RenderPairsStage::declareOptions(OptionTable& o) {
@@ -108,14 +108,8 @@ void RenderPairsStage::process(StageContext& ctx) {
                                   " IBS points by weight (purple 0, yellow 1), " +
                                   std::to_string(keypoints.positions.size()) + " keypoints with provenance (red)";
       writeImage(image, withCaption(picture, {{{}, caption}}));
-      writeFileAtomic(meta, json({{"pair", item.name},
-                                  {"caption", caption},
-                                  {"camera",
-                                   {{"eye", {camera.eye.x(), camera.eye.y(), camera.eye.z()}},
-                                    {"target", {camera.target.x(), camera.target.y(), camera.target.z()}},
-                                    {"fov", camera.fovDegrees}}}})
-                                    .dump(2) +
-                                "\n");
+      writeFileAtomic(meta,
+                      json({{"pair", item.name}, {"caption", caption}, {"camera", cameraJson(camera)}}).dump(2) + "\n");
       ctx.done(item.name, key, {{"image", image}, {"summary", meta}});
     });
   }

@@ -21,15 +21,6 @@ const char* kSceneStage = "readers.scannet";
 const char* kAssignStage = "scene.assign";
 const char* kObjectStage = "assets.objects";
 
-json cameraJson(const Camera& c) {
-  return {{"eye", {c.eye.x(), c.eye.y(), c.eye.z()}},
-          {"target", {c.target.x(), c.target.y(), c.target.z()}},
-          {"up", {c.up.x(), c.up.y(), c.up.z()}},
-          {"fov", c.fovDegrees},
-          {"width", c.width},
-          {"height", c.height}};
-}
-
 std::string scoreText(double s) {
   char b[16];
   std::snprintf(b, sizeof b, "%.3f", s);
@@ -155,8 +146,7 @@ void RenderScenesStage::process(StageContext& ctx) {
           const Prediction& p = rows[i];
           if (done[p.category]) continue;
           done[p.category] = true;
-          Aabb around;
-          for (const auto& v : layers[i + 1].mesh.positions) around.extend(v.cast<double>());
+          Aabb around = boundsOf(layers[i + 1].mesh);
           const double margin = std::max(0.3, 0.8 * around.size().maxCoeff());
           around.extend(around.min - Vec3d::Constant(margin));
           around.extend(around.max + Vec3d::Constant(margin));

@@ -123,6 +123,15 @@ Aabb robustBox(const std::vector<Vec3f>& points, double fraction) {
   return box;
 }
 
+nlohmann::json cameraJson(const Camera& c) {
+  return {{"eye", {c.eye.x(), c.eye.y(), c.eye.z()}},
+          {"target", {c.target.x(), c.target.y(), c.target.z()}},
+          {"up", {c.up.x(), c.up.y(), c.up.z()}},
+          {"fov", c.fovDegrees},
+          {"width", c.width},
+          {"height", c.height}};
+}
+
 Rgb rgbOf(const Rgba8& c) { return {c.r / 255.f, c.g / 255.f, c.b / 255.f}; }
 
 }  // namespace aff

@@ -2,6 +2,7 @@
 // format), a caption strip under an image with colour swatches, and the robust box a view frames.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +45,9 @@ Image withCaption(const Image& image, const std::vector<CaptionLine>& lines);
 /// The box holding all but the outermost `fraction` of the points along each axis at either end (stray
 /// scan points do not widen the view).
 Aabb robustBox(const std::vector<Vec3f>& points, double fraction);
+
+/// `camera` as the render stages record it beside their images (eye, target, up, fov, size).
+nlohmann::json cameraJson(const Camera& camera);
 
 /// A category's colour as the renderer takes it.
 Rgb rgbOf(const Rgba8& c);
