@@ -10,5 +10,5 @@ set -euo pipefail
 run="${1:-out/demo}"
 [ -d "$run" ] || { echo "demo-checksums: $run is not a run folder" >&2; exit 1; }
 cd "$run"
-find . -type f ! -name run.json ! -name run.log ! -name 'manifest*.json' ! -name 'run-shard-*.json' \
+find . -type f ! -name run.json ! -name run.log ! -name 'run-shard-*.log' ! -name 'manifest*.json' ! -name 'run-shard-*.json' \
   ! -name timings.json ! -path '*/timings/*' ! -name '*.partial*' ! -name report.html ! -name figures.log ! -name figures_input.json ! -name '.run*.lock' | LC_ALL=C sort | xargs -d '\n' sha256sum

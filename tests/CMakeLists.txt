@@ -25,6 +25,7 @@ add_executable(unit_tests
   engine/options_test.cpp
   engine/run_lock_test.cpp
   engine/runner_test.cpp
+  engine/shards_test.cpp
   stages/agglomeration_test.cpp
   stages/assignment_test.cpp
   stages/corrupt_descriptor_test.cpp
@@ -72,6 +73,18 @@ set_tests_properties(demo PROPERTIES FIXTURES_SETUP demo_output)
 # The demo's report.html: its references exist, and a headless Chromium loads every image.
 add_test(NAME report_html COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/report_test.sh ${CMAKE_BINARY_DIR}/test-demo-out)
 set_tests_properties(report_html PROPERTIES FIXTURES_REQUIRED demo_output SKIP_RETURN_CODE 77)
+
+# The demo as 3 local shards and the merge equals the one-process run (scripts/run-shards.sh).
+add_test(NAME shards_local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/shards_test.sh $<TARGET_FILE:run_pipeline>
+                                   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-demo-out)
+set_tests_properties(shards_local PROPERTIES FIXTURES_REQUIRED demo_output)
+
+# The demo on a real one-node SLURM (installed and started by the test as root; skipped, with the
+# reason, where it cannot be): 3 array tasks and the merge, a cancelled task resubmitted.
+add_test(NAME slurm_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${CMAKE_SOURCE_DIR}
+                                  ${CMAKE_BINARY_DIR}/test-demo-out)
+set_tests_properties(slurm_array PROPERTIES FIXTURES_REQUIRED demo_output SKIP_RETURN_CODE 77
+                                            ENVIRONMENT AFF_BIN=$<TARGET_FILE:run_pipeline> TIMEOUT 2400)
 
 # docs/stages.md is generated from the option declarations; this fails when it is out of date
 # (regenerate: build/bin/run_pipeline --stage-reference > docs/stages.md).

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   bool dryRun = false, listStages = false, showVersion = false;
   std::string helpStage, shardText, logLevel = "info";
   std::vector<std::string> only, force, sets;
-  int threads = -1;
+  int threads = -1, merge = 0;
   app.add_option("config", configPath, "Pipeline config (YAML)");
   app.add_flag("--dry-run", dryRun, "Check the config and print the plan; run nothing");
   app.add_option("--only", only, "Run only these stages (tags; repeat or separate with commas)")
@@ -69,6 +69,10 @@ int main(int argc, char** argv) {
   app.add_option("--set", sets, "Override a config value: stages.TAG.options.KEY=VALUE or run.KEY=VALUE (repeatable)")
       ->allow_extra_args(false);
   app.add_option("--shard", shardText, "Process only shard I of N of the scenes (0-based I/N)");
+  app.add_option("--merge", merge,
+                 "After N shards (--shard I/N) have finished: take their results and run the stages that need "
+                 "every scene")
+      ->check(CLI::Range(2, 100000));
   app.add_flag("--list-stages", listStages, "List the stage types");
   app.add_option("--help-stage", helpStage, "Print the options of a stage type");
   bool stageReference = false;
@@ -139,6 +143,7 @@ int main(int argc, char** argv) {
     options.forceAll = forceOption->count() > 0 && options.force.empty();
     options.threads = threads;
     if (!shardText.empty()) options.shard = parseShard(shardText);
+    options.merge = merge;
     for (int i = 0; i < argc; ++i) options.commandLine += (i ? " " : "") + std::string(argv[i]);
     options.libraries = aff::libraryVersions();
     options.gitRevision = aff::gitRevision();

@@ -8,6 +8,7 @@ add_library(aff_engine
   registry.cpp
   run_lock.cpp
   runner.cpp
+  shards.cpp
   stage.cpp)
 target_link_libraries(aff_engine
   PUBLIC aff_spatial

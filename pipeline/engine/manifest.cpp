@@ -105,6 +105,14 @@ void Manifest::putItem(const std::string& tag, const std::string& type, const It
   save();
 }
 
+void Manifest::importItems(const std::string& tag, const std::string& type, const std::vector<ItemRecord>& items) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& e = stages_[tag];
+  e.type = type;
+  for (const auto& item : items) e.items[item.name] = item;
+  save();
+}
+
 void Manifest::retainItems(const std::string& tag, const std::vector<std::string>& keep) {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = stages_.find(tag);

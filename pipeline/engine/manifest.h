@@ -58,6 +58,8 @@ class Manifest {
   void putStage(const StageResult& result);
   /// Sets one item of stage `tag` and saves.
   void putItem(const std::string& tag, const std::string& type, const ItemRecord& item);
+  /// Sets many items of stage `tag` (another manifest's, such as a shard's) and saves once.
+  void importItems(const std::string& tag, const std::string& type, const std::vector<ItemRecord>& items);
   /// Removes items of stage `tag` not in `keep` and saves.
   void retainItems(const std::string& tag, const std::vector<std::string>& keep);
 

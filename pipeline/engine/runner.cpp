@@ -1,8 +1,9 @@
 #include "pipeline/engine/runner.h"
-#include "pipeline/engine/run_lock.h"
 
+#include <signal.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -12,6 +13,8 @@
 #include <sstream>
 
 #include "pipeline/engine/log.h"
+#include "pipeline/engine/run_lock.h"
+#include "pipeline/engine/shards.h"
 #include "pipeline/io/atomic_file.h"
 
 namespace aff {
@@ -125,6 +128,14 @@ void checkRunOptions(const Plan& plan, const RunOptions& options) {
   if (options.shard.count < 1 || options.shard.index < 0 || options.shard.index >= options.shard.count)
     diag.error({"--shard", 0, 0}, std::to_string(options.shard.index) + "/" + std::to_string(options.shard.count) +
                                       " is not allowed (allowed: I/N with N >= 1 and 0 <= I < N)");
+  if (options.merge != 0 && options.merge < 2)
+    diag.error({"--merge", 0, 0},
+               std::to_string(options.merge) + " is not allowed (allowed: N >= 2, the N of the shards' --shard I/N)");
+  if (options.merge != 0 && options.shard.count > 1)
+    diag.error({"--merge", 0, 0},
+               "cannot be combined with --shard " + options.shard.str() + " (the merge runs once, after every shard)");
+  if (options.merge != 0 && !options.only.empty())
+    diag.error({"--merge", 0, 0}, "cannot be combined with --only (the merge runs every stage)");
   diag.throwIfAny();
 }
 
@@ -137,8 +148,10 @@ std::string isoNow() {
   return out;
 }
 
-std::string shardSuffix(const Shard& shard) {
-  return shard.count > 1 ? "-shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) : "";
+std::string hostName() {
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  return host;
 }
 
 json resolvedConfig(const Plan& plan) {
@@ -155,15 +168,17 @@ json resolvedConfig(const Plan& plan) {
 }
 
 struct StageOutcome {
-  std::string status = "not run";  // ok, partial, failed, skipped, not run, from manifest
+  std::string status = "not run";  // ok, partial, failed, skipped, deferred, not run, from manifest
   double seconds = 0;
   std::size_t done = 0, reused = 0, failed = 0;
   std::string error;
+  std::vector<FailedItem> failedItems;
 };
 
 // What the run carries from stage to stage.
 struct RunState {
   fs::path runDir;
+  std::set<fs::path> heldLocks;  // by this process: never probed (run_lock.h)
   int workers = 1;
   std::map<std::string, StageResult> results;  // of the stages that did not fail
   std::map<std::string, StageOutcome> outcomes;
@@ -171,13 +186,24 @@ struct RunState {
 };
 
 // --only: every input outside the selection must already have results. An error message, or empty.
-std::string missingOnlyInputs(const Plan& plan, const RunOptions& options, const Manifest& manifest) {
+std::string missingOnlyInputs(const Plan& plan, const RunOptions& options,
+                              const std::function<const Manifest&(const std::string& tag)>& manifestOf) {
   for (const auto& tag : options.only)
     for (const auto& input : plan.find(tag)->inputs)
-      if (!options.only.count(input) && !manifest.stage(input))
-        return "--only " + tag + ": its input '" + input + "' has no results in " + manifest.path().string() +
+      if (!options.only.count(input) && !manifestOf(input).stage(input))
+        return "--only " + tag + ": its input '" + input + "' has no results in " + manifestOf(input).path().string() +
                "; run the pipeline without --only first";
   return {};
+}
+
+// Whether the writer of a temporary may still be writing it: this process; another run while its
+// lock is held (a lock this process holds is not probed: nobody else can be writing under it).
+bool writerAlive(const RunState& state, const TemporaryOwner& owner) {
+  if (owner.token.empty()) return owner.pid == ::getpid() || (owner.pid > 0 && ::kill(pid_t(owner.pid), 0) == 0);
+  const fs::path lock = lockPathOfToken(state.runDir, owner.token);
+  if (lock.empty()) return true;  // not a name this program writes: leave it
+  if (state.heldLocks.count(lock)) return owner.pid == ::getpid();
+  return RunLock::holder(lock).has_value();
 }
 
 // Runs one planned stage on its inputs' results, or takes its recorded results under --only, or
@@ -217,7 +243,8 @@ void runStage(const Plan& plan, PlannedStage& p, const RunOptions& options, Mani
   StageContext ctx(std::move(settings), manifest);
   std::error_code ec;
   fs::create_directories(ctx.dir(), ec);
-  if (const int stale = removeStaleTemporaries(ctx.dir()))
+  if (const int stale =
+          removeStaleTemporaries(ctx.dir(), [&](const TemporaryOwner& owner) { return writerAlive(state, owner); }))
     log::info("[" + stage.tag() + "] removed " + std::to_string(stale) +
               (stale == 1 ? " temporary file" : " temporary files") + " left by an interrupted run");
   log::info("[" + stage.tag() + "] " + stage.type() + " starting");
@@ -236,6 +263,8 @@ void runStage(const Plan& plan, PlannedStage& p, const RunOptions& options, Mani
   outcome.done = ctx.countWith(ItemStatus::Done);
   outcome.reused = ctx.countWith(ItemStatus::Reused);
   outcome.failed = ctx.countWith(ItemStatus::Failed);
+  for (const auto& item : ctx.items())
+    if (!item.ok()) outcome.failedItems.push_back({stage.tag(), item.name, item.message});
   char summary[200];
   std::snprintf(summary, sizeof summary, "%.2f s: %zu done, %zu unchanged, %zu failed", outcome.seconds, outcome.done,
                 outcome.reused, outcome.failed);
@@ -262,33 +291,51 @@ void runStage(const Plan& plan, PlannedStage& p, const RunOptions& options, Mani
 
 // run.json: the resolved config, the versions, the git revision and every stage's outcome.
 json runRecord(const Plan& plan, const RunOptions& options, const RunState& state, const std::string& startedIso,
-               double seconds) {
+               double seconds, const std::vector<ShardSummary>& shards) {
   json stages = json::array();
   for (const auto& p : plan.stages) {
     const auto it = state.outcomes.find(p.stage->tag());
     const StageOutcome o = it == state.outcomes.end() ? StageOutcome{} : it->second;
-    json s = {{"tag", p.stage->tag()},
-              {"type", p.stage->type()},
-              {"status", o.status},
-              {"seconds", o.seconds},
-              {"items", {{"done", o.done}, {"unchanged", o.reused}, {"failed", o.failed}}}};
+    json failed = json::array();
+    for (const auto& f : o.failedItems) failed.push_back({{"item", f.item}, {"error", f.error}});
+    json s = {{"tag", p.stage->tag()}, {"type", p.stage->type()},
+              {"key", p.stageKey},     {"status", o.status},
+              {"seconds", o.seconds},  {"items", {{"done", o.done}, {"unchanged", o.reused}, {"failed", o.failed}}}};
     if (!o.error.empty()) s["error"] = o.error;
+    if (!failed.empty()) s["failed_items"] = failed;
     stages.push_back(s);
   }
   json libraries = json::object();
   for (const auto& [name, version] : options.libraries) libraries[name] = version;
-  return {{"config_file", plan.config.file},
-          {"command", options.commandLine},
-          {"git_revision", options.gitRevision},
-          {"started", startedIso},
-          {"finished", isoNow()},
-          {"seconds", seconds},
-          {"threads", state.workers},
-          {"shard", options.shard.str()},
-          {"resolved_config", resolvedConfig(plan)},
-          {"libraries", libraries},
-          {"stages", stages},
-          {"exit_status", state.exitStatus}};
+  json record = {{"config_file", plan.config.file},
+                 {"command", options.commandLine},
+                 {"git_revision", options.gitRevision},
+                 {"host", hostName()},
+                 {"started", startedIso},
+                 {"finished", isoNow()},
+                 {"seconds", seconds},
+                 {"threads", state.workers},
+                 {"shard", options.shard.str()},
+                 {"resolved_config", resolvedConfig(plan)},
+                 {"libraries", libraries},
+                 {"stages", stages},
+                 {"exit_status", state.exitStatus}};
+  if (options.merge > 0) {
+    json list = json::array();
+    for (const auto& sh : shards) {
+      json failed = json::array();
+      for (const auto& f : sh.failed) failed.push_back({{"stage", f.stage}, {"item", f.item}, {"error", f.error}});
+      list.push_back({{"shard", sh.shard},
+                      {"host", sh.host},
+                      {"started", sh.started},
+                      {"finished", sh.finished},
+                      {"seconds", sh.seconds},
+                      {"exit_status", sh.exitStatus},
+                      {"failed_items", failed}});
+    }
+    record["merged_shards"] = list;
+  }
+  return record;
 }
 
 }  // namespace
@@ -306,33 +353,68 @@ int runPlan(Plan& plan, const RunOptions& options) {
     log::error(state.runDir.string() + ": cannot create the output folder: " + ec.message());
     return kExitStageFailed;
   }
+  const bool sharded = options.shard.count > 1;
+  const auto roles = stageRoles(plan);
   const std::string suffix = shardSuffix(options.shard);
   // Before anything is written there: a second run on this folder (and shard) stops here.
   std::string busy;
-  const auto lock = RunLock::acquire(state.runDir / (".run" + suffix + ".lock"), busy);
+  const fs::path ownLock = lockPathOf(state.runDir, options.shard);
+  const auto lock = RunLock::acquire(ownLock, busy);
   if (!lock) {
     log::error(busy);
     return kExitConfigError;
   }
+  state.heldLocks.insert(ownLock);
+  if (const auto others = conflictingShards(state.runDir, options.shard); !others.empty()) {
+    log::error(state.runDir.string() + " is in use by " + joinList(others) +
+               (sharded ? ", a split into another number of shards; wait for it to finish, or merge it first"
+                        : "; wait for every shard to finish (the merge, --merge N, runs after them)"));
+    return kExitConfigError;
+  }
+  setTemporaryToken(temporaryTokenOf(options.shard));
   try {
     log::openFile((state.runDir / ("run" + suffix + ".log")).string());
   } catch (const Error& e) {
     log::error(e.what());
     return kExitStageFailed;
   }
+  auto tookOver = [](const fs::path& path, const RunLock& taken) {
+    if (!taken.previousHolder().empty())
+      log::warn(path.string() + ": took the lock over from a run that ended without releasing it (" +
+                taken.previousHolder() + ")");
+  };
+  tookOver(ownLock, *lock);
   Manifest manifest(state.runDir / ("manifest" + suffix + ".json"));
-  if (const std::string problem = missingOnlyInputs(plan, options, manifest); !problem.empty()) {
+  std::vector<ShardSummary> shards;
+  if (options.merge > 0) {
+    try {
+      shards = importShards(plan, roles, state.runDir, options.merge, manifest);
+    } catch (const Error& e) {
+      log::error(e.what());
+      log::closeFile();
+      return kExitConfigError;
+    }
+    log::info("merging " + std::to_string(options.merge) + " shards: their scene stages' records are in " +
+              manifest.path().string());
+  }
+  // A shard's shared stages are recorded in the folder's one manifest, read once the run lock is held.
+  std::optional<Manifest> shared;
+  if (sharded) shared.emplace(state.runDir / "manifest.json");
+  auto manifestOf = [&](const std::string& tag) -> Manifest& {
+    return sharded && roles.at(tag) == StageRole::Shared ? *shared : manifest;
+  };
+  if (const std::string problem = missingOnlyInputs(plan, options, manifestOf); !problem.empty()) {
     log::error(problem);
     log::closeFile();
     return kExitConfigError;
   }
   const auto started = std::chrono::steady_clock::now();
   const std::string startedIso = isoNow();
-  for (auto& p : plan.stages) {
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  auto runOne = [&](PlannedStage& p) {
     // run.json as far as the run has come, so a stage that reports on the run (report.figures) reads
     // its provenance and the stages before it; the final record replaces it at the end.
-    json sofar = runRecord(plan, options, state, startedIso,
-                           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    json sofar = runRecord(plan, options, state, startedIso, elapsed(), shards);
     sofar["exit_status"] = nullptr;
     sofar["finished"] = nullptr;
     try {
@@ -341,10 +423,43 @@ int runPlan(Plan& plan, const RunOptions& options) {
     } catch (const Error& e) {
       log::warn(e.what());
     }
-    runStage(plan, p, options, manifest, state);
+    runStage(plan, p, options, manifestOf(p.stage->tag()), state);
+  };
+  if (!sharded) {
+    for (auto& p : plan.stages) runOne(p);
+  } else {
+    // The shared stages first, all under the run lock: the first shard there does them, the others
+    // wait and then find them done. None of them reads a scene stage, so the order is still valid.
+    const bool anyShared = std::any_of(plan.stages.begin(), plan.stages.end(), [&](const PlannedStage& p) {
+      return roles.at(p.stage->tag()) == StageRole::Shared;
+    });
+    if (anyShared) {
+      const fs::path sharedLock = lockPathOf(state.runDir, {});
+      const auto held = RunLock::await(sharedLock, busy, [&](const std::string& who) {
+        log::info("waiting for the shared stages: " + sharedLock.string() + " is held by " + who);
+      });
+      if (!held) {
+        log::error(busy);
+        log::closeFile();
+        return kExitStageFailed;
+      }
+      tookOver(sharedLock, *held);
+      state.heldLocks.insert(sharedLock);
+      shared.emplace(state.runDir / "manifest.json");  // as the last holder left it
+      for (auto& p : plan.stages)
+        if (roles.at(p.stage->tag()) == StageRole::Shared) runOne(p);
+      state.heldLocks.erase(sharedLock);
+    }
+    for (auto& p : plan.stages) {
+      const StageRole role = roles.at(p.stage->tag());
+      if (role == StageRole::Scenes) runOne(p);
+      if (role != StageRole::AllScenes) continue;
+      state.outcomes[p.stage->tag()].status = "deferred";
+      log::info("[" + p.stage->tag() + "] deferred to the merge: it needs every scene (run_pipeline " +
+                plan.config.file + " --merge " + std::to_string(options.shard.count) + " after the shards)");
+    }
   }
-  const json record = runRecord(plan, options, state, startedIso,
-                                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  const json record = runRecord(plan, options, state, startedIso, elapsed(), shards);
   int exitStatus = state.exitStatus;
   try {
     writeFileAtomic(state.runDir / ("run" + suffix + ".json"),
@@ -352,6 +467,14 @@ int runPlan(Plan& plan, const RunOptions& options) {
   } catch (const Error& e) {
     log::error(e.what());
     exitStatus = kExitStageFailed;
+  }
+  std::vector<FailedItem> failed;
+  for (const auto& p : plan.stages)
+    for (const auto& f : state.outcomes[p.stage->tag()].failedItems) failed.push_back(f);
+  if (!failed.empty()) {
+    log::warn(std::to_string(failed.size()) + (failed.size() == 1 ? " item" : " items") + " failed (listed in run" +
+              suffix + ".json; the rest completed):");
+    for (const auto& f : failed) log::warn("  [" + f.stage + "] " + f.item + ": " + f.error);
   }
   log::closeFile();
   return exitStatus;

@@ -36,13 +36,19 @@ Plan makePlan(PipelineConfig config, const StageRegistry& registry);
 /// The plan as text for --dry-run: order, inputs, resolved options (given ones marked).
 std::string describePlan(const Plan& plan);
 
+/// An item that failed, for run.json and the end-of-run summary.
+struct FailedItem {
+  std::string stage, item, error;
+};
+
 struct RunOptions {
   std::set<std::string> only;   // run only these tags (others' results are read from the manifest)
   bool forceAll = false;        // redo everything
   std::set<std::string> force;  // redo these tags
   int threads = -1;             // -1: from the config
   Shard shard;
-  std::string commandLine;                                     // recorded in run.json
+  int merge = 0;            // --merge N (N >= 2): take the N shards' records of the scene stages, then run unsharded
+  std::string commandLine;  // recorded in run.json
   std::vector<std::pair<std::string, std::string>> libraries;  // name, version; recorded in run.json
   std::string gitRevision = "unknown";
 };

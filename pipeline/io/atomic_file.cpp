@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <sstream>
@@ -18,13 +19,31 @@ namespace fs = std::filesystem;
 namespace {
 constexpr std::string_view kTempMarker = ".partial-";
 
+// Set once by the runner before any worker thread starts, read by every writer after.
+std::string& temporaryToken() {
+  static std::string token = "p";
+  return token;
+}
+
 fs::path makeTempPath(const fs::path& finalPath) {
-  static std::atomic<unsigned> counter{0};
-  std::ostringstream name;
-  name << "." << finalPath.filename().string() << kTempMarker << ::getpid() << "-" << counter++;
-  return finalPath.parent_path() / name.str();
+  return finalPath.parent_path() / temporaryName(finalPath.filename().string());
 }
 }  // namespace
+
+void setTemporaryToken(const std::string& token) {
+  const bool plain = !token.empty() && std::all_of(token.begin(), token.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0;
+  });
+  if (!plain) throw Error("internal error: temporary token '" + token + "' is not letters and digits");
+  temporaryToken() = token;
+}
+
+std::string temporaryName(const std::string& base) {
+  static std::atomic<unsigned> counter{0};
+  std::ostringstream name;
+  name << "." << base << kTempMarker << temporaryToken() << "-" << ::getpid() << "-" << counter++;
+  return name.str();
+}
 
 AtomicFile::AtomicFile(fs::path finalPath) : final_(std::move(finalPath)), temp_(makeTempPath(final_)) {
   if (!final_.parent_path().empty()) {
@@ -78,16 +97,29 @@ bool isAtomicTempName(const std::string& filename) {
   return !filename.empty() && filename[0] == '.' && filename.find(kTempMarker) != std::string::npos;
 }
 
-namespace {
-// The pid in ".name.partial-<pid>-<n>", or 0.
-pid_t ownerOf(const std::string& filename) {
-  const auto marker = filename.rfind(kTempMarker);
-  if (marker == std::string::npos) return 0;
-  return pid_t(std::strtol(filename.c_str() + marker + kTempMarker.size(), nullptr, 10));
+std::optional<TemporaryOwner> temporaryOwnerOf(const std::string& filename) {
+  if (!isAtomicTempName(filename)) return std::nullopt;
+  const std::string tail = filename.substr(filename.rfind(kTempMarker) + kTempMarker.size());
+  TemporaryOwner owner;
+  std::size_t at = 0;
+  // "<token>-<pid>-<n>", or "<pid>-<n>" from before tokens.
+  if (!tail.empty() && !std::isdigit(static_cast<unsigned char>(tail[0]))) {
+    const auto dash = tail.find('-');
+    if (dash == std::string::npos) return owner;
+    owner.token = tail.substr(0, dash);
+    at = dash + 1;
+  }
+  owner.pid = std::strtol(tail.c_str() + at, nullptr, 10);
+  return owner;
 }
-}  // namespace
 
 int removeStaleTemporaries(const fs::path& folder) {
+  return removeStaleTemporaries(folder, [](const TemporaryOwner& owner) {
+    return owner.pid == ::getpid() || (owner.pid > 0 && ::kill(pid_t(owner.pid), 0) == 0);
+  });
+}
+
+int removeStaleTemporaries(const fs::path& folder, const std::function<bool(const TemporaryOwner&)>& writerAlive) {
   int removed = 0;
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return 0;
@@ -100,9 +132,8 @@ int removeStaleTemporaries(const fs::path& folder) {
     if (it->is_symlink(entry) || !isAtomicTempName(name)) continue;
     const bool folder = it->is_directory(entry);
     if (folder) it.disable_recursion_pending();  // kept, or removed whole: nothing inside to look at
-    // Another process (a parallel shard) may be writing it right now: keep those of live processes.
-    const pid_t owner = ownerOf(name);
-    if (owner == ::getpid() || (owner > 0 && ::kill(owner, 0) == 0)) continue;
+    // Another process (a parallel shard) may be writing it right now: keep those of live writers.
+    if (writerAlive(*temporaryOwnerOf(name))) continue;
     stale.push_back(it->path());
   }
   for (const auto& path : stale)

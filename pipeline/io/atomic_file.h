@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,11 +40,29 @@ void writeFileAtomic(const std::filesystem::path& path, const std::function<void
 /// Writes `contents` atomically.
 void writeFileAtomic(const std::filesystem::path& path, std::string_view contents);
 
+/// Who wrote a temporary: ".<name>.partial-<token>-<pid>-<n>". The token names the run (the runner
+/// sets it to its lock's name, so that a run on another host, whose pid says nothing here, is judged
+/// by its lock); names from before tokens existed have an empty token and the pid alone.
+struct TemporaryOwner {
+  std::string token;
+  long pid = 0;
+};
+
+/// Sets the token this process's temporaries carry (letters and digits; "p" until set). Call it
+/// before any thread writes files.
+void setTemporaryToken(const std::string& token);
+/// ".<base>.partial-<token>-<pid>-<n>": a fresh temporary name, for files and scratch folders.
+std::string temporaryName(const std::string& base);
 /// True for the temporary names AtomicFile uses (left behind only by a killed process).
 bool isAtomicTempName(const std::string& filename);
+/// The writer named in a temporary's name; nullopt for other names.
+std::optional<TemporaryOwner> temporaryOwnerOf(const std::string& filename);
 /// Removes temporaries in `folder` and every folder below it (files, and scratch folders named like
-/// them, whole) left by processes that no longer run (a live process, such as a parallel shard, may
+/// them, whole) whose writer `writerAlive` says is gone (a live one, such as a parallel shard, may
 /// still commit its own); returns how many were removed.
+int removeStaleTemporaries(const std::filesystem::path& folder,
+                           const std::function<bool(const TemporaryOwner&)>& writerAlive);
+/// The same, judging writers by their pid on this host (this process's own are kept).
 int removeStaleTemporaries(const std::filesystem::path& folder);
 
 /// The regular files in `folder` whose names end in `extension` (".yaml"), sorted. Throws aff::Error

@@ -1,7 +1,5 @@
 #include "stages/report/report_stage.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <fstream>
 #include <map>
@@ -118,12 +116,6 @@ void ReportStage::checkOptions(StageCheck& check) {
 }
 
 void ReportStage::process(StageContext& ctx) {
-  // A shard sees only its own scenes, and every shard would write the same page: the report is for
-  // the whole run, after the shards (issue 17's merge).
-  if (ctx.shard().count > 1) {
-    info("skipped under --shard " + ctx.shard().str() + ": the report covers every scene; run it without --shard");
-    return;
-  }
   Hasher key = ctx.keyFor("report");
   key.text(kFiguresScript).text(python_);
   json evaluations = json::array(), agglomerations = json::array(), predictions = json::array(),
@@ -185,7 +177,7 @@ void ReportStage::process(StageContext& ctx) {
     const fs::path dir = ctx.dir();
     // The script writes into a scratch folder; its files are moved into place only once all are there
     // and checked, so a failed or killed run never leaves a half-written report.
-    const fs::path scratch = dir / (".report.partial-" + std::to_string(::getpid()));
+    const fs::path scratch = dir / temporaryName("report");
     fs::remove_all(scratch);
     fs::create_directories(scratch);
     json input = {{"run_dir", ctx.runDir().string()}, {"report_dir", scratch.string()},

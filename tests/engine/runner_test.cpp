@@ -172,12 +172,12 @@ TEST_F(Runner, FailedStageSkipsItsDependents) {
   EXPECT_EQ(j["stages"][1]["status"], "skipped");
 }
 
-TEST_F(Runner, ShardsKeepTheirOwnManifestAndRecord) {
+TEST_F(Runner, ShardsKeepTheirOwnRecord) {
   RunOptions shard;
   shard.shard = {1, 2};
   EXPECT_EQ(run({}, shard), kExitOk);
-  EXPECT_TRUE(fs::exists(dir_ / "out/manifest-shard-1-of-2.json"));
   EXPECT_TRUE(fs::exists(dir_ / "out/run-shard-1-of-2.json"));
+  EXPECT_TRUE(fs::exists(dir_ / "out/manifest.json"));  // p and c need no scene: shared, recorded once
   RunOptions bad;
   bad.shard = {2, 2};
   EXPECT_THROW(run({}, bad), ConfigError);

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Submits CONFIG to SLURM as an array of N tasks (shard i of N each) and a merge job that starts
+# once every task has succeeded, and prints the job ids.
+#   scripts/slurm/submit.sh CONFIG N [sbatch options] [-- run_pipeline options]
+# Run it from the folder the config's relative paths are relative to, on a filesystem every node
+# sees (the run folder is shared by the tasks). sbatch options (--partition, --time, --cpus-per-task,
+# --mem, --account, ...) go to both jobs and override the defaults below; run_pipeline options
+# (--set KEY=VALUE, --log-level; no spaces inside one) go to every task and the merge. AFF_BIN: a
+# run_pipeline other than build/bin/run_pipeline. Submitting a
+# finished run again does nothing but check it; after a failed or cancelled task, submit again:
+# only unfinished scenes are redone. Task logs: $AFF_SLURM_LOGS (default slurm-logs/).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+usage() { echo "usage: scripts/slurm/submit.sh CONFIG N [sbatch options] [-- run_pipeline options]" >&2; exit 1; }
+[ $# -ge 2 ] || usage
+config=$1
+n=$2
+shift 2
+[[ $n =~ ^[0-9]+$ ]] && [ "$n" -ge 2 ] || { echo "submit: N: '$n' is not allowed (allowed: a whole number >= 2)" >&2; exit 1; }
+sbatch_args=()
+while [ $# -gt 0 ] && [ "$1" != "--" ]; do sbatch_args+=("$1"); shift; done
+[ $# -gt 0 ] && shift
+pipeline_args=("$@")
+for a in "${pipeline_args[@]}"; do
+  case $a in
+    --shard|--merge|--only|--force|--threads|--dry-run)
+      echo "submit: $a is not allowed among the run_pipeline options (the jobs choose the shard, the merge and" \
+           "the threads, from --cpus-per-task)" >&2
+      exit 1 ;;
+    *' '*) echo "submit: '$a': run_pipeline options must not contain spaces" >&2; exit 1 ;;
+  esac
+done
+bin=${AFF_BIN:-$root/build/bin/run_pipeline}  # AFF_BIN: a run_pipeline built elsewhere
+[ -x "$bin" ] || { echo "submit: $bin is not built: run scripts/setup.sh first (on a node like the compute nodes)" >&2; exit 1; }
+command -v sbatch >/dev/null || { echo "submit: sbatch is not on PATH (no SLURM here?); without SLURM run scripts/run-shards.sh $config $n" >&2; exit 1; }
+[ -f "$config" ] || { echo "submit: $config: no such config file" >&2; exit 1; }
+# Config errors are found here, not in N tasks.
+"$bin" "$config" --dry-run "${pipeline_args[@]}" >/dev/null
+
+logs=${AFF_SLURM_LOGS:-slurm-logs}
+mkdir -p "$logs"
+name=aff-$(basename "$config" .yaml)
+export AFF_BIN=$bin AFF_CONFIG=$(realpath "$config") AFF_SHARDS=$n AFF_ARGS="${pipeline_args[*]}"
+# Defaults first: the user's options, later on the line, win.
+defaults=(--cpus-per-task=2 --mem=4G --time=04:00:00 --export=ALL)
+array=$(sbatch --parsable "${defaults[@]}" --job-name="$name" --array="0-$((n - 1))" --requeue \
+  --output="$logs/%x-%A_%a.out" "${sbatch_args[@]}" "$root/scripts/slurm/task.sbatch")
+array=${array%%;*}
+merge=$(sbatch --parsable "${defaults[@]}" --job-name="$name-merge" --dependency="afterok:$array" \
+  --kill-on-invalid-dep=yes --output="$logs/%x-%j.out" "${sbatch_args[@]}" "$root/scripts/slurm/merge.sbatch")
+merge=${merge%%;*}
+echo "array job $array ($n tasks: run_pipeline $config --shard i/$n)"
+echo "merge job $merge (--merge $n, starts when every task has succeeded)"
+echo "logs: $logs/$name-${array}_<i>.out, $logs/$name-merge-$merge.out"
+cat <<TEXT
+What a task needs (measured on a 2-core machine, see README "Cluster runs"): memory about 1.5 GB for
+a ScanNet-sized scene (200K-550K vertices) with the 85 pairs, the 4G default leaves room; time about
+16 min per scene with 2 cores for the evaluate.yaml stages (prediction at 1 % of the points, three
+cell sizes, the single baseline), plus the shared stages once (about 2 min for the 85 pairs), so
+--time should be at least 1.5 x 16 min x (scenes / N) / (cores / 2) + the shared stages.
+TEXT
