@@ -3,7 +3,7 @@
 # merge: the run folder ends as one process leaves it (same predictions and evaluation, byte for
 # byte). The same split that scripts/slurm/submit.sh runs on a cluster.
 #   scripts/run-shards.sh CONFIG N [--threads T] [--set ...] [--log-level ...]
-# T: threads per shard (default: the cores divided by N). Exit status: the merge's (0, 2 when some
+# T: threads per shard (default: all cores). Exit status: the merge's (0, 2 when some
 # scenes failed, listed by the merge), or the first failing shard's.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -13,8 +13,9 @@ config=$1
 n=$2
 shift 2
 [[ $n =~ ^[0-9]+$ ]] && [ "$n" -ge 2 ] || { echo "run-shards: N: '$n' is not allowed (allowed: a whole number >= 2)" >&2; exit 1; }
-threads=$(( $(nproc) / n ))
-[ "$threads" -ge 1 ] || threads=1
+# Every shard may use every core: the shared stages run in one shard while the others wait, and
+# on the demo here 2 shards of 2 threads took 82 s against 107 s with 1 thread each.
+threads=$(nproc)
 pass=()
 while [ $# -gt 0 ]; do
   case $1 in

@@ -53,9 +53,10 @@ echo "array job $array ($n tasks: run_pipeline $config --shard i/$n)"
 echo "merge job $merge (--merge $n, starts when every task has succeeded)"
 echo "logs: $logs/$name-${array}_<i>.out, $logs/$name-merge-$merge.out"
 cat <<TEXT
-What a task needs (measured on a 2-core machine, see README "Cluster runs"): memory about 1.5 GB for
-a ScanNet-sized scene (200K-550K vertices) with the 85 pairs, the 4G default leaves room; time about
-16 min per scene with 2 cores for the evaluate.yaml stages (prediction at 1 % of the points, three
-cell sizes, the single baseline), plus the shared stages once (about 2 min for the 85 pairs), so
---time should be at least 1.5 x 16 min x (scenes / N) / (cores / 2) + the shared stages.
+What the jobs need (measured on a 2-core machine; README, "Cluster runs"): a task about 5 min per
+scene with 2 threads for configs/evaluate.yaml's 8 prediction stages (ScanNet-sized scenes, 85 pairs),
+plus about 5 min in the first task for the shared stages; so --time >= 1.5 x 5 min x (scenes / $n) x
+(2 / cores) + 5 min. The merge judges every scene: about 4 min per scene with 2 threads when every
+score from 0.3 up is written (write_scores_from), far less without. Memory: under 1 GB per process
+for scenes up to 1M points; the 4G default leaves room.
 TEXT

@@ -146,7 +146,9 @@ wait_jobs "$array,$merge"
 same_as_reference "$work/run2" "resubmission after a cancelled task"
 redone=$(field "$work/run2/run-shard-0-of-3.json" "sum(s['items']['done'] for s in r['stages'])")
 [ "$redone" = 0 ] || fail "the resubmitted task 0 redid $redone items (it had finished)"
-echo "ok: the resubmitted task 0 redid nothing; task 1 finished its scene"
+reread=$(field "$work/run2/run-shard-1-of-3.json" "[s['items']['unchanged'] for s in r['stages'] if s['tag'] == 'read'][0]")
+[ "$reread" = 1 ] || fail "the resubmitted task 1 read its scene again (it had been read before the cancel)"
+echo "ok: the resubmitted task 0 redid nothing; task 1 kept its scene as read and finished the rest"
 
 # 3. A finished run submitted again redoes nothing.
 submit "$work/run"
