@@ -13,11 +13,10 @@ ref=$(cd "$2" && pwd)
 skip() { echo "SKIPPED: $*"; exit 77; }
 fail() { echo "FAIL: $*"; exit 1; }
 [ "$(id -u)" -eq 0 ] || skip "installing and starting SLURM needs root"
-if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
-  echo "installing slurm-wlm and munge"
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends slurm-wlm munge \
-    >/tmp/aff-slurm-install.log 2>&1 || skip "cannot install slurm-wlm and munge (log: /tmp/aff-slurm-install.log)"
-fi
+# shellcheck source=../../scripts/lib/packages.sh
+. "$src/scripts/lib/packages.sh"
+install_missing slurm-wlm munge >/tmp/aff-slurm-install.log 2>&1 ||
+  skip "cannot install slurm-wlm and munge: $(tail -3 /tmp/aff-slurm-install.log | tr '\n' ' ')"
 work=$(mktemp -d /tmp/aff-slurm.XXXXXX)
 started_munge=0
 cleanup() {

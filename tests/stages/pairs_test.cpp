@@ -234,8 +234,9 @@ TEST(PairPoses, EveryShippedPairPosesWithTheRealModels) {
     EXPECT_LE(j["clearance"].get<double>(), j["tolerance"].get<double>()) << f;
     const auto q = nlohmann::json::parse(readFile(dir / ("out/objects/" + j["query"].get<std::string>() + ".json")));
     real += q["source"] == "real";
-    if (j["category"] == "Sit" || j["category"] == "Ride")  // seated: on the buttocks, not the feet
+    if (j["category"] == "Sit" || j["category"] == "Ride") {  // seated: on the buttocks, not the feet
       EXPECT_GT(j["contact_heights"][0].get<double>(), 0.25) << f;
+    }
   }
   if (real == 0) GTEST_SKIP() << "no real model installed (scripts/setup.sh extracts them)";
 }
@@ -261,8 +262,9 @@ TEST(PairPoses, EveryShippedPairTouchesItsSceneObject) {
     Mat4d pose;
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) pose(r, c) = j["pose"][r * 4 + c];
-    if (j["category"] == "Sit" || j["category"] == "Ride")  // seated: on the buttocks, not the feet
+    if (j["category"] == "Sit" || j["category"] == "Ride") {  // seated: on the buttocks, not the feet
       EXPECT_GT(j["contact_heights"][0].get<double>(), 0.25) << f;
+    }
     const Eigen::Matrix3d rotation = pose.topLeftCorner<3, 3>();
     EXPECT_NEAR((rotation * rotation.transpose() - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-9) << f;
     if (j["category"] == "Place") {
