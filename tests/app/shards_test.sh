@@ -10,23 +10,15 @@ ref=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-field() { /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }
+# shellcheck source=../lib/shard_checks.sh
+. "$(dirname "$0")/../lib/shard_checks.sh"
 cd "$src"
 export AFF_BIN=$bin
 
 scripts/run-shards.sh configs/demo.yaml 3 --set "run.output=$work/run" --log-level warn \
   >"$work/log.txt" 2>&1 || { tail -30 "$work/log.txt"; fail "run-shards.sh exited $?"; }
-scripts/demo-checksums.sh "$ref" >"$work/ref.txt"
-scripts/demo-checksums.sh "$work/run" >"$work/got.txt"
-diff -u "$work/ref.txt" "$work/got.txt" | head -40
-cmp -s "$work/ref.txt" "$work/got.txt" || fail "3 shards + merge differ from the one-process run"
-echo "ok: 3 shards + merge: $(wc -l <"$work/got.txt") output files identical to the one-process run"
-trained=0
-for i in 0 1 2; do
-  n=$(field "$work/run/run-shard-$i-of-3.json" "[s['items']['done'] for s in r['stages'] if s['tag'] == 'train'][0]")
-  trained=$((trained + n))
-done
-[ "$trained" = 5 ] || fail "the 5 pairs were trained $trained times in all (expected once each)"
+same_as_reference "$ref" "$work/run" "3 shards + merge"
+trained_once "$work/run" 3 5
 [ "$(field "$work/run/run.json" "[s['exit_status'] for s in r['merged_shards']]")" = "[0, 0, 0]" ] ||
   fail "the merged run.json does not list 3 finished shards"
 deferred=$(field "$work/run/run-shard-0-of-3.json" "sorted(s['tag'] for s in r['stages'] if s['status'] == 'deferred')")

@@ -101,27 +101,17 @@ wait_jobs() {  # until none of the given jobs is pending or running (at most 20 
   done
   squeue; fail "jobs $1 did not finish in 20 minutes"
 }
-field() { /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print($2)" "$1"; }  # field FILE EXPR
 state_of() { scontrol show job "$1" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p' | head -1; }
-same_as_reference() {  # same_as_reference RUN_FOLDER WHAT
-  "$src/scripts/demo-checksums.sh" "$ref" >"$work/ref.txt"
-  "$src/scripts/demo-checksums.sh" "$1" >"$work/got.txt"
-  diff -u "$work/ref.txt" "$work/got.txt" >"$work/diff.txt" || { head -40 "$work/diff.txt"; fail "$2: results differ from the one-process run"; }
-  echo "ok: $2: $(wc -l <"$work/got.txt") output files identical to the one-process run"
-}
+# shellcheck source=../lib/shard_checks.sh
+. "$src/tests/lib/shard_checks.sh"
 
 # 1. The demo as 3 tasks and the merge.
 submit "$work/run"
 wait_jobs "$array,$merge"
 [ "$(state_of "$merge")" = COMPLETED ] || { cat "$work"/logs/*merge*.out; fail "merge job $merge ended $(state_of "$merge")"; }
-same_as_reference "$work/run" "3 array tasks + merge"
+same_as_reference "$ref" "$work/run" "3 array tasks + merge"
 [ "$(field "$work/run/run.json" "len(r['merged_shards'])")" = 3 ] || fail "run.json does not list the 3 shards"
-trained=0
-for i in 0 1 2; do
-  n=$(field "$work/run/run-shard-$i-of-3.json" "[s['items']['done'] for s in r['stages'] if s['tag'] == 'train'][0]")
-  trained=$((trained + n))
-done
-[ "$trained" = 5 ] || fail "the 5 pairs were trained $trained times in all (expected once each, by one task)"
+trained_once "$work/run" 3 5
 echo "ok: the shared stages ran once (5 pairs trained by one task, reused by the others)"
 
 # 2. A task cancelled midway; the resubmission completes it. The shared stages are copied from the
@@ -142,7 +132,7 @@ echo "ok: task 1 cancelled midway, the merge did not run"
 submit "$work/run2"
 wait_jobs "$array,$merge"
 [ "$(state_of "$merge")" = COMPLETED ] || { cat "$work"/logs/*merge*.out; fail "resubmitted merge job $merge ended $(state_of "$merge")"; }
-same_as_reference "$work/run2" "resubmission after a cancelled task"
+same_as_reference "$ref" "$work/run2" "resubmission after a cancelled task"
 redone=$(field "$work/run2/run-shard-0-of-3.json" "sum(s['items']['done'] for s in r['stages'])")
 [ "$redone" = 0 ] || fail "the resubmitted task 0 redid $redone items (it had finished)"
 reread=$(field "$work/run2/run-shard-1-of-3.json" "[s['items']['unchanged'] for s in r['stages'] if s['tag'] == 'read'][0]")
@@ -155,5 +145,5 @@ wait_jobs "$array,$merge"
 [ "$(state_of "$merge")" = COMPLETED ] || fail "the third merge job ended $(state_of "$merge")"
 redone=$(field "$work/run/run.json" "sum(s['items']['done'] for s in r['stages'])")
 [ "$redone" = 0 ] || fail "submitting a finished run again redid $redone items"
-same_as_reference "$work/run" "a finished run submitted again"
+same_as_reference "$ref" "$work/run" "a finished run submitted again"
 echo "PASS"
