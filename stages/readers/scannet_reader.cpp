@@ -60,6 +60,16 @@ void ScanNetReader::declareOptions(OptionTable& o) {
         "into a few points or taking gigabytes.")
       .greaterThan(0)
       .atMost(1e7);
+  o.add("max_mesh_mb", &maxMeshMb_, 2048.0,
+        "A scene whose mesh file is larger than this many megabytes fails with a message naming the bound before "
+        "it is read (reading takes about three times the file's size in memory; ScanNet's _vh_clean_2 meshes are "
+        "5-30 MB, the full _vh_clean up to about 300 MB).")
+      .greaterThan(0);
+  o.add("max_points", &maxPoints_, std::int64_t(20000000),
+        "A scene with more stored points than this (after voxel merging) fails with a message naming the bound: "
+        "prediction's indices take about 0.8 KB per point (820 MB for 1M points), so the default keeps a scene "
+        "within about 16 GB.")
+      .atLeast(1);
 }
 
 void ScanNetReader::checkOptions(StageCheck& check) {
@@ -166,6 +176,11 @@ void ScanNetReader::readScene(StageContext& ctx, const Source& source) {
   // and a later stage never meets it; it is passed on as it is.
   std::optional<SceneGroundTruth> truth;
   if (source.truth) truth = readGroundTruth(*source.truth);
+  if (const double mb = double(fs::file_size(source.mesh)) / 1e6; mb > maxMeshMb_) {
+    char text[200];
+    std::snprintf(text, sizeof text, ": the mesh file is %.1f MB, beyond max_mesh_mb (%g MB)", mb, maxMeshMb_);
+    throw Error(source.mesh.string() + text + "; raise it if the machine has about three times that in memory");
+  }
   Mesh mesh = readPly(source.mesh);
   if (mesh.positions.empty()) throw Error(source.mesh.string() + ": the mesh has no vertices");
   SceneMeta meta;
@@ -185,6 +200,14 @@ void ScanNetReader::readScene(StageContext& ctx, const Source& source) {
     throw Error(source.mesh.string() + text + "; is the mesh in metres?");
   }
   const PointCloud points = voxelDownsample(mesh, voxelSize_);
+  if (std::int64_t(points.size()) > maxPoints_) {
+    char text[240];
+    std::snprintf(text, sizeof text,
+                  ": %zu points at voxel_size %g m, beyond max_points (%lld); raise voxel_size, or max_points if the "
+                  "machine has about 0.8 KB per point for prediction",
+                  points.size(), voxelSize_, static_cast<long long>(maxPoints_));
+    throw Error(source.mesh.string() + text);
+  }
   const Aabb box = boundsOf(mesh);
   const fs::path vdbPath = ctx.dir() / (source.scene + ".vdb");
   const fs::path meshPath = ctx.dir() / (source.scene + "_mesh.ply");

@@ -38,6 +38,8 @@ class ScanNetReader : public Stage {
   bool align_ = true;                // apply axisAlignment from <scene>.txt
   double voxelSize_ = 0.01;          // metres, for the stored point set
   double maxExtent_ = 1000;          // metres from the origin a vertex may lie
+  double maxMeshMb_ = 2048;          // megabytes a mesh file may have (reading takes a few times that)
+  std::int64_t maxPoints_ = 20000000;  // stored points a scene may have (later stages' memory grows with them)
 };
 
 }  // namespace aff

@@ -145,6 +145,37 @@ TEST_F(Reader, SceneBeyondMaxExtentFailsAloneWithTheBound) {
   EXPECT_FALSE(fs::exists(dir_ / "out/read/scene0003_00.vdb"));
 }
 
+TEST_F(Reader, SceneBeyondTheMemoryBoundsFailsAloneWithTheBound) {
+  const fs::path mesh = dir_ / "scans/scene0000_00/scene0000_00_vh_clean_2.ply";
+  const double mb = double(fs::file_size(mesh)) / 1e6;
+  log::Capture capture;
+  EXPECT_EQ(run({{"stages.read.options.scenes", "[scene0000_00, scene0001_00]"},
+                 {"stages.read.options.max_mesh_mb", "0.01"}}),
+            kExitItemsFailed);
+  char size[32];
+  std::snprintf(size, sizeof size, "%.1f", mb);
+  EXPECT_NE(capture.text().find("[read] scene0000_00: " + mesh.string() + ": the mesh file is " + size +
+                                " MB, beyond max_mesh_mb (0.01 MB); raise it if the machine has about three times "
+                                "that in memory"),
+            std::string::npos)
+      << capture.text();
+  EXPECT_FALSE(fs::exists(dir_ / "out/read/scene0000_00.vdb"));
+  log::Capture points;
+  // 441 vertices on a 5 cm grid: 441 points at 1 cm voxels.
+  EXPECT_EQ(run({{"stages.read.options.scenes", "[scene0000_00]"},
+                 {"stages.read.options.voxel_size", "0.01"},
+                 {"stages.read.options.max_points", "400"}}),
+            kExitItemsFailed);
+  EXPECT_NE(points.text().find(": 441 points at voxel_size 0.01 m, beyond max_points (400); raise voxel_size, "
+                               "or max_points if the machine has about 0.8 KB per point for prediction"),
+            std::string::npos)
+      << points.text();
+  EXPECT_EQ(run({{"stages.read.options.scenes", "[scene0000_00]"},
+                 {"stages.read.options.voxel_size", "0.01"},
+                 {"stages.read.options.max_points", "441"}}),
+            kExitOk);
+}
+
 TEST_F(Reader, MissingRootFailsTheStageWithItsName) {
   log::Capture capture;
   EXPECT_EQ(run({{"stages.read.options.root", "/nonexistent/scans"}}), kExitStageFailed);
