@@ -56,7 +56,7 @@ TEST(Config, UnknownKeysAtEveryLevel) {
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n    options:\n      root: r\n"
                      "      voxel: 0.1\n"),
             "c.yaml:7:7: error: stage 'read' (readers.scannet): options.voxel: unknown option 'voxel' (allowed: root, "
-            "scenes, mesh, align, voxel_size, max_extent); did you mean 'voxel_size'?");
+            "scenes, mesh, align, voxel_size, max_extent, max_mesh_mb, max_points); did you mean 'voxel_size'?");
 }
 
 TEST(Config, WrongTypes) {
@@ -125,8 +125,8 @@ TEST(Config, UnknownStageType) {
 
 TEST(Config, DuplicateAndUndefinedTagsAndCycles) {
   EXPECT_EQ(
-      errorsOf(
-          "version: 1\nstages:\n  - {tag: a, type: synthesize.scenes}\n  - {tag: a, type: synthesize.scenes, inputs: []}\n"),
+      errorsOf("version: 1\nstages:\n  - {tag: a, type: synthesize.scenes}\n  - {tag: a, type: synthesize.scenes, "
+               "inputs: []}\n"),
       "c.yaml:4:11: error: stage 'a': tag: 'a' is already used by the stage at c.yaml:3:11 (allowed: a tag used once)");
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - {tag: scenes, type: synthesize.scenes}\n"
                      "  - {tag: read, type: readers.scannet, inputs: [scene]}\n"),
