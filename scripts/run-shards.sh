@@ -7,19 +7,18 @@
 # scenes failed, listed by the merge), or the first failing shard's.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-usage() { echo "usage: scripts/run-shards.sh CONFIG N [--threads T] [run_pipeline options]" >&2; exit 1; }
-[ $# -ge 2 ] || usage
-config=$1
-n=$2
+usage="scripts/run-shards.sh CONFIG N [--threads T] [run_pipeline options]"
+# shellcheck source=lib/shard_args.sh
+. "$root/scripts/lib/shard_args.sh"
+shard_args run-shards "$usage" "$@"
 shift 2
-[[ $n =~ ^[0-9]+$ ]] && [ "$n" -ge 2 ] || { echo "run-shards: N: '$n' is not allowed (allowed: a whole number >= 2)" >&2; exit 1; }
 # Every shard may use every core: the shared stages run in one shard while the others wait, and
 # on the demo here 2 shards of 2 threads took 82 s against 107 s with 1 thread each.
 threads=$(nproc)
 pass=()
 while [ $# -gt 0 ]; do
   case $1 in
-    --threads) [ $# -ge 2 ] || usage; threads=$2; shift 2 ;;
+    --threads) [ $# -ge 2 ] || { echo "usage: $usage" >&2; exit 1; }; threads=$2; shift 2 ;;
     --shard|--merge|--only|--force|--dry-run)
       echo "run-shards: $1 is not allowed here (the shards and the merge choose what runs; to redo a stage, run" \
            "run_pipeline CONFIG --force TAG once without shards, or give the run another run.output)" >&2

@@ -11,12 +11,10 @@
 # only unfinished scenes are redone. Task logs: $AFF_SLURM_LOGS (default slurm-logs/).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-usage() { echo "usage: scripts/slurm/submit.sh CONFIG N [sbatch options] [-- run_pipeline options]" >&2; exit 1; }
-[ $# -ge 2 ] || usage
-config=$1
-n=$2
+# shellcheck source=../lib/shard_args.sh
+. "$root/scripts/lib/shard_args.sh"
+shard_args submit "scripts/slurm/submit.sh CONFIG N [sbatch options] [-- run_pipeline options]" "$@"
 shift 2
-[[ $n =~ ^[0-9]+$ ]] && [ "$n" -ge 2 ] || { echo "submit: N: '$n' is not allowed (allowed: a whole number >= 2)" >&2; exit 1; }
 sbatch_args=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do sbatch_args+=("$1"); shift; done
 [ $# -gt 0 ] && shift
