@@ -64,10 +64,10 @@ class Manifest {
   void retainItems(const std::string& tag, const std::vector<std::string>& keep);
 
   const std::filesystem::path& path() const { return path_; }
-
- private:
+  /// Writes the file (atomically) as it stands; every change above saves by itself.
   void save() const;
 
+ private:
   struct Entry {
     std::string type;
     std::map<std::string, ItemRecord> items;

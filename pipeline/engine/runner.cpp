@@ -1,6 +1,5 @@
 #include "pipeline/engine/runner.h"
 
-#include <signal.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <unistd.h>
@@ -199,7 +198,7 @@ std::string missingOnlyInputs(const Plan& plan, const RunOptions& options,
 // Whether the writer of a temporary may still be writing it: this process; another run while its
 // lock is held (a lock this process holds is not probed: nobody else can be writing under it).
 bool writerAlive(const RunState& state, const TemporaryOwner& owner) {
-  if (owner.token.empty()) return owner.pid == ::getpid() || (owner.pid > 0 && ::kill(pid_t(owner.pid), 0) == 0);
+  if (owner.token.empty()) return writerProcessRuns(owner);
   const fs::path lock = lockPathOfToken(state.runDir, owner.token);
   if (lock.empty()) return true;  // not a name this program writes: leave it
   if (state.heldLocks.count(lock)) return owner.pid == ::getpid();
@@ -462,6 +461,7 @@ int runPlan(Plan& plan, const RunOptions& options) {
   const json record = runRecord(plan, options, state, startedIso, elapsed(), shards);
   int exitStatus = state.exitStatus;
   try {
+    manifest.save();  // even with nothing in it (a shard without scenes): the merge reads every shard's
     writeFileAtomic(state.runDir / ("run" + suffix + ".json"),
                     record.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
   } catch (const Error& e) {

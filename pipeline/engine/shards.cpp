@@ -126,9 +126,11 @@ std::vector<ShardSummary> importShards(const Plan& plan, const std::map<std::str
       problems.push_back(recordPath.string() + ": unreadable shard record (" + e.what() + "); run " + name + " again");
       continue;
     }
-    // A finished shard without a manifest had no scenes (more shards than scenes).
     const fs::path manifestPath = runDir / ("manifest" + shardSuffix(shard) + ".json");
-    if (!fs::exists(manifestPath, ec)) continue;
+    if (!fs::exists(manifestPath, ec)) {
+      problems.push_back(name + " has no manifest (" + manifestPath.string() + "); run it again");
+      continue;
+    }
     const Manifest shardManifest(manifestPath);
     for (const auto& [tag, role] : roles) {
       if (role != StageRole::Scenes) continue;

@@ -113,11 +113,11 @@ std::optional<TemporaryOwner> temporaryOwnerOf(const std::string& filename) {
   return owner;
 }
 
-int removeStaleTemporaries(const fs::path& folder) {
-  return removeStaleTemporaries(folder, [](const TemporaryOwner& owner) {
-    return owner.pid == ::getpid() || (owner.pid > 0 && ::kill(pid_t(owner.pid), 0) == 0);
-  });
+bool writerProcessRuns(const TemporaryOwner& owner) {
+  return owner.pid == ::getpid() || (owner.pid > 0 && ::kill(pid_t(owner.pid), 0) == 0);
 }
+
+int removeStaleTemporaries(const fs::path& folder) { return removeStaleTemporaries(folder, writerProcessRuns); }
 
 int removeStaleTemporaries(const fs::path& folder, const std::function<bool(const TemporaryOwner&)>& writerAlive) {
   int removed = 0;

@@ -62,7 +62,10 @@ std::optional<TemporaryOwner> temporaryOwnerOf(const std::string& filename);
 /// still commit its own); returns how many were removed.
 int removeStaleTemporaries(const std::filesystem::path& folder,
                            const std::function<bool(const TemporaryOwner&)>& writerAlive);
-/// The same, judging writers by their pid on this host (this process's own are kept).
+/// Whether the pid of `owner` is this process or another that runs on this host: all a name without
+/// a run token tells.
+bool writerProcessRuns(const TemporaryOwner& owner);
+/// The same, judging writers by writerProcessRuns (this process's own are kept).
 int removeStaleTemporaries(const std::filesystem::path& folder);
 
 /// The regular files in `folder` whose names end in `extension` (".yaml"), sorted. Throws aff::Error
