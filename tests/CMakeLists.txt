@@ -33,6 +33,7 @@ add_executable(unit_tests
   stages/ibs_test.cpp
   stages/evaluate_test.cpp
   stages/interaction_tensor_test.cpp
+  stages/focus_test.cpp
   stages/pairs_test.cpp
   stages/predict_stage_test.cpp
   stages/predictor_test.cpp

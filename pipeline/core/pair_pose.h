@@ -10,6 +10,20 @@
 
 namespace aff {
 
+/// The part of the scene object that makes the affordance what it is (Fill: the tap's outlet; Hang:
+/// the bar), a sphere in the scene object frame, and the share of the keypoints training draws from
+/// the IBS points whose provenance vectors end in it. Not in the paper: see docs/departures.md.
+struct PairFocus {
+  Vec3d center = Vec3d::Zero();
+  double radius = 0;  // metres, > 0
+  double share = 0;   // in (0, 1)
+  // Fill: the water stream, a vertical cylinder of this radius from `streamTop` (below the
+  // outlet; scene object frame) down to the query's top, sampled as part of the query at training;
+  // radius 0: none.
+  Vec3d streamTop = Vec3d::Zero();
+  double streamRadius = 0;
+};
+
 struct PairPose {
   std::string pair, category, query, scene;  // the query and scene objects' library names
   Mat4d pose = Mat4d::Identity();            // query object frame -> scene object frame
@@ -21,6 +35,7 @@ struct PairPose {
   double contactLow = 0, contactHigh = 0;
   std::string sourceFile;          // the pair YAML
   std::optional<Vec3d> reference;  // the pair's reference point, when its YAML sets one
+  std::optional<PairFocus> focus;  // the pair's focus, when its YAML sets one
 };
 
 }  // namespace aff

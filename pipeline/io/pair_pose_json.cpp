@@ -24,6 +24,13 @@ std::string formatPairPose(const PairPose& p) {
                       {"contact_heights", {p.contactLow, p.contactHigh}},
                       {"source_file", p.sourceFile}};
   if (p.reference) j["reference"] = {p.reference->x(), p.reference->y(), p.reference->z()};
+  if (p.focus)
+    j["focus"] = {{"center", {p.focus->center.x(), p.focus->center.y(), p.focus->center.z()}},
+                  {"radius", p.focus->radius},
+                  {"share", p.focus->share}};
+  if (p.focus && p.focus->streamRadius > 0)
+    j["focus"]["stream"] = {{"top", {p.focus->streamTop.x(), p.focus->streamTop.y(), p.focus->streamTop.z()}},
+                            {"radius", p.focus->streamRadius}};
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
@@ -53,6 +60,23 @@ PairPose readPairPose(const std::filesystem::path& path) {
                  std::to_string(p.contactHigh));
   p.sourceFile = top.at("source_file").text();
   if (top.has("reference")) p.reference = top.at("reference").vector<3>();
+  if (top.has("focus")) {
+    const JsonField focus = top.at("focus");
+    PairFocus f;
+    f.center = focus.at("center").vector<3>();
+    f.radius = focus.at("radius").number();
+    f.share = focus.at("share").number();
+    if (!(f.radius > 0)) focus.at("radius").fail("expected a radius > 0, got " + std::to_string(f.radius));
+    if (!(f.share > 0 && f.share < 1)) focus.at("share").fail("expected 0 < share < 1, got " + std::to_string(f.share));
+    if (focus.has("stream")) {
+      const JsonField stream = focus.at("stream");
+      f.streamTop = stream.at("top").vector<3>();
+      f.streamRadius = stream.at("radius").number();
+      if (!(f.streamRadius > 0))
+        stream.at("radius").fail("expected a radius > 0, got " + std::to_string(f.streamRadius));
+    }
+    p.focus = f;
+  }
   return p;
 }
 

@@ -48,6 +48,45 @@ void readPose(const ConfigNode& node, const std::string& context, Diagnostics& d
                context + ": pose: without drop, anchor and target must give heights (allowed: [x, y, z] for both)");
 }
 
+// The focus map: a sphere on the scene object and the share of keypoints drawn from it.
+void readFocus(const ConfigNode& node, const std::string& context, Diagnostics& diag, PairFocus& focus) {
+  std::vector<double> center;
+  OptionTable t;
+  t.add("center", &center, {}, "The sphere's centre [x, y, z] in the scene object frame, metres.")
+      .required()
+      .sizeBetween(3, 3)
+      .atLeast(-10)
+      .atMost(10);
+  t.add("radius", &focus.radius, 0.05, "The sphere's radius, metres.").greaterThan(0).atMost(1);
+  t.add("share", &focus.share, 0.3,
+        "The share of the keypoints drawn from the IBS points whose provenance vectors "
+        "end in the sphere.")
+      .greaterThan(0)
+      .atMost(0.9);
+  ConfigNode stream;
+  t.add("stream", &stream,
+        "Fill: the water stream, a vertical cylinder from its top (below the outlet) down to the query's top, "
+        "sampled as part of the query at training.")
+      .describedAs("a map of top, radius");
+  t.apply(node, node.loc, context, diag, "focus", "key");
+  if (center.size() == 3) focus.center = vec(center);
+  if (stream.isMap()) {
+    std::vector<double> top;
+    OptionTable st;
+    st.add("top", &top, {}, "The stream's top [x, y, z] in the scene object frame (below the outlet), metres.")
+        .required()
+        .sizeBetween(3, 3)
+        .atLeast(-10)
+        .atMost(10);
+    st.add("radius", &focus.streamRadius, 0.006, "The stream's radius, metres.").greaterThan(0).atMost(0.05);
+    st.apply(stream, stream.loc, context, diag, "focus.stream", "key");
+    if (top.size() == 3) focus.streamTop = vec(top);
+  } else if (t.given("stream")) {
+    diag.error(t.locationOf("stream"), context + ": focus.stream: " + stream.describe() + " is " + stream.kindName() +
+                                           ", not a map (allowed: a map of top, radius)");
+  }
+}
+
 }  // namespace
 
 PairSpec loadPairSpec(const fs::path& file) {
@@ -57,7 +96,7 @@ PairSpec loadPairSpec(const fs::path& file) {
   spec.file = file.string();
   const std::string stem = file.stem().string();
   const std::string context = "pair '" + stem + "'";
-  ConfigNode pose;
+  ConfigNode pose, focus;
   std::vector<double> reference, contact;
   OptionTable t;
   t.add("pair", &spec.pair, "", "The pair's name: <category>-<query>, the file's name.").required().nonEmpty();
@@ -83,6 +122,10 @@ PairSpec loadPairSpec(const fs::path& file) {
       .sizeBetween(2, 2)
       .atLeast(0)
       .atMost(1);
+  t.add("focus", &focus,
+        "The part of the scene object that makes the affordance (Fill: the tap's outlet, Hang: the bar) and the "
+        "share of keypoints drawn from it (not in the paper).")
+      .describedAs("a map of center, radius, share");
   t.apply(root, root.loc, context, diag, "", "key");
   if (!spec.pair.empty() && spec.pair != stem)
     diag.error(t.locationOf("pair"),
@@ -104,6 +147,14 @@ PairSpec loadPairSpec(const fs::path& file) {
   else if (t.given("pose"))
     diag.error(t.locationOf("pose"), context + ": pose: " + pose.describe() + " is " + pose.kindName() +
                                          ", not a map (allowed: a map of rotate, anchor, target, drop, gap)");
+  if (focus.isMap()) {
+    PairFocus f;
+    readFocus(focus, context, diag, f);
+    spec.focus = f;
+  } else if (t.given("focus")) {
+    diag.error(t.locationOf("focus"), context + ": focus: " + focus.describe() + " is " + focus.kindName() +
+                                          ", not a map (allowed: a map of center, radius, share)");
+  }
   diag.throwIfAny();
   return spec;
 }

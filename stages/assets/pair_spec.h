@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/core/pair_pose.h"
 #include "pipeline/core/types.h"
 
 namespace aff {
@@ -37,6 +38,8 @@ struct PairSpec {
   // Where the query may touch the scene object (fractions of its height), in place of the category's
   // rule (relationProblem); for a pair whose relation the rule does not describe.
   std::optional<std::pair<double, double>> contactHeights;
+  // The part of the scene object that defines the affordance and the share of keypoints drawn there.
+  std::optional<PairFocus> focus;
 };
 
 /// Loads and checks a pair YAML. Throws ConfigError listing every problem with file:line:col.

@@ -142,7 +142,7 @@ std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const st
                     });
   std::string csv =
       "scene,test_point,pair,category,orientation,score,valid,reason,inside,deepest,near_field,support,above,bar,"
-      "seat,lands_on\n";
+      "seat,outlet_sectors,lands_on\n";
   std::map<std::string, std::vector<bool>> reached;
   for (const auto& [cat, places] : afforded) reached[cat].assign(places.size(), false);
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -152,8 +152,8 @@ std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const st
     char line[160];
     std::snprintf(line, sizeof line, ",%llu,", (unsigned long long)p.testPoint);
     csv += p.scene + line + p.pair + "," + p.category + "," + std::to_string(p.orientation) + ",";
-    std::snprintf(line, sizeof line, "%.6f,%d,%s,%zu,%.4f,%.3f,%zu,%zu,%zu,%zu,", p.score, int(v.valid()), v.reason,
-                  v.inside, v.deepest, v.nearField, v.support, v.above, v.bar, v.seat);
+    std::snprintf(line, sizeof line, "%.6f,%d,%s,%zu,%.4f,%.3f,%zu,%zu,%zu,%zu,%d,", p.score, int(v.valid()), v.reason,
+                  v.inside, v.deepest, v.nearField, v.support, v.above, v.bar, v.seat, v.outletSectors);
     csv += line + lands + "\n";
     if (allScores) {
       for (const std::string& c : {p.category, std::string("all")}) {

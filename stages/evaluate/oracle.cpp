@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 
 #include "pipeline/core/error.h"
 #include "pipeline/spatial/collision.h"
@@ -47,6 +49,17 @@ void OracleOptions::declare(OptionTable& o) {
   o.bind("tap_reach", &tapReach, "Fill: how far above the container's opening the tap may be, metres.")
       .greaterThan(0)
       .atMost(3);
+  o.bind("outlet_ring", &outletRing,
+         "Fill: what is above the opening is a tap only if, at the height of its lowest point (within 3 cm), the "
+         "scene does not surround the opening's axis between 8 cm and this many metres from it (a stool's seat, a "
+         "table top: a broad overhang).")
+      .greaterThan(0.08)
+      .atMost(1);
+  o.bind("outlet_sectors", &outletSectors,
+         "Fill: of 8 directions around the opening's axis, how many holding scene points at the outlet's height "
+         "make it a broad overhang rather than a tap (whose arm takes one or two).")
+      .atLeast(1)
+      .atMost(8);
   o.bind("seat_gap", &seatGap, "Ride: how near the seat must come to the rider, metres.").greaterThan(0).atMost(0.2);
   o.bind("contact_distance", &contactDistance,
          "Near field: the query's surface within this many metres of the training scene object at the training pose "
@@ -200,9 +213,28 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
   } else if (category == "Fill") {
     // The opening: the middle half of the footprint, looking up.
     const Vec3d size = world.max - world.min;
-    v.above = count(
-        slab(world, -0.25 * std::min(size.x(), size.y()), world.max.z() + 0.01, world.max.z() + options_.tapReach));
+    const Aabb column =
+        slab(world, -0.25 * std::min(size.x(), size.y()), world.max.z() + 0.01, world.max.z() + options_.tapReach);
+    double outlet = std::numeric_limits<double>::infinity();  // where the water would come from
+    index_.forEachInBox(column, [&](std::uint32_t i) {
+      ++v.above;
+      outlet = std::min(outlet, double(points_[i].z()));
+    });
     if (v.above == 0) return v.reason = reason::kNoTap, v;
+    // A tap's outlet is small, its arm runs off in one direction; a seat or a table top over the
+    // opening surrounds the axis at that height.
+    const Vec3d axis = 0.5 * (column.min + column.max);
+    Aabb ring;
+    ring.extend(Vec3d(axis.x() - options_.outletRing, axis.y() - options_.outletRing, outlet - 0.03));
+    ring.extend(Vec3d(axis.x() + options_.outletRing, axis.y() + options_.outletRing, outlet + 0.03));
+    std::array<int, 8> sectors{};
+    index_.forEachInBox(ring, [&](std::uint32_t i) {
+      const double dx = points_[i].x() - axis.x(), dy = points_[i].y() - axis.y(), r = std::hypot(dx, dy);
+      if (r < 0.08 || r > options_.outletRing) return;
+      ++sectors[std::size_t(std::clamp(int(std::floor((std::atan2(dy, dx) + M_PI) / (M_PI / 4))), 0, 7))];
+    });
+    v.outletSectors = int(std::count_if(sectors.begin(), sectors.end(), [](int n) { return n >= 2; }));
+    if (v.outletSectors >= options_.outletSectors) return v.reason = reason::kNoTap, v;
   } else if (category == "Hang") {
     if (v.bar == 0) return v.reason = reason::kNoBar, v;
   } else if (category == "Ride") {

@@ -2,7 +2,8 @@
 // places the query object's closed mesh at a predicted pose among the scene's points and checks, in
 // this order, that the object does not penetrate the scene (its signed distance field), that what
 // the category needs is there (Place and Sit: support under most of the object's base and free space
-// above it; Fill: something above the opening, the tap; Hang: a part of the scene through the
+// above it; Fill: something above the opening, the tap, and not a broad overhang (a seat, a table
+// top: the scene at that height all around the opening's axis); Hang: a part of the scene through the
 // object's upper part that it does not touch, the bar; Ride: support under it and a seat touching
 // it), and, where the training relation is known, that the scene comes as near the object where the
 // training scene object did (the near field); it gives the first reason it fails as a short code.
@@ -33,6 +34,8 @@ struct OracleOptions {
   double maxHeadroom = 0.5;           // free space needed above: the object's height, at most this, metres
   std::size_t enclosurePoints = 3;    // scene points in that space that make the object enclosed
   double tapReach = 0.5;              // Fill: how far above the opening the tap may be, metres
+  double outletRing = 0.25;           // Fill: how far around the opening's axis a broad overhang is looked for, metres
+  int outletSectors = 5;              // Fill: of 8 directions, how many scene points at the outlet's height may fill
   double seatGap = 0.03;              // Ride: how near the seat must come to the object, metres
   double sdfVoxel = 0.004;            // resolution of the objects' distance fields, metres
   double contactDistance = 0.02;      // near field: query surface this near the training scene object
@@ -95,6 +98,7 @@ struct Verdict {
   double deepest = 0;       // the deepest scene point's depth inside the object, metres (0: none inside)
   std::size_t support = 0;  // base points with scene points under them (Place, Sit, Fill, Ride)
   std::size_t above = 0;    // scene points in the space above (Place, Sit) or over the opening (Fill)
+  int outletSectors = 0;    // Fill: of 8 directions around the opening's axis, those with scene at the outlet's height
   std::size_t bar = 0;      // Hang: scene points through the upper part without touching it
   std::size_t seat = 0;     // Ride: scene points touching the object above its lowest part
   double nearField = -1;    // the share of the near field the scene matches; -1: not checked

@@ -194,6 +194,19 @@ PredictStage::Model PredictStage::loadModel(StageContext& ctx) const {
     model.slots += std::uint32_t(p.orientations);
   }
   if (collision_.enabled) loadCollisionTest(ctx, model, collision_);
+  // A keypoint whose scene point lies beyond the search region can never match: say so, with the
+  // scale that would reach it (a Fill pair's outlet keypoints, for instance, beside small queries).
+  for (const auto& m : model.models)
+    for (const SearchReach& r : searchReachOf(m))
+      if (r.beyond > 0.05) {
+        char line[400];
+        std::snprintf(line, sizeof line,
+                      "pair '%s': %.0f %% of its keypoint weight expects scene points up to %.3f m from the test "
+                      "point, beyond the search region (%.3f m); search_radius_scale %.2f or more reaches them",
+                      r.pair.c_str(), 100 * r.beyond, double(r.reach), double(model.searchRadius),
+                      std::ceil(100 * score.radiusScale * double(r.reach) / double(model.searchRadius)) / 100);
+        warn(line);
+      }
   for (const auto& m : model.models) model.centroids += m.centroids.size(), model.keypoints += m.keypoints();
   return model;
 }

@@ -215,6 +215,28 @@ PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreO
   return m;
 }
 
+std::vector<SearchReach> searchReachOf(const PredictorModel& m) {
+  std::vector<SearchReach> out(m.pairs.size());
+  std::vector<double> mass(m.pairs.size(), 0.0), beyond(m.pairs.size(), 0.0);
+  std::vector<std::uint32_t> pairOfSlot(m.slots, 0);
+  for (std::size_t p = 0; p < m.pairs.size(); ++p) {
+    out[p].pair = m.pairs[p].name;
+    for (int o = 0; o < m.pairs[p].orientations; ++o)
+      pairOfSlot.at(m.slotOffset[p] + std::uint32_t(o)) = std::uint32_t(p);
+  }
+  for (std::size_t j = 0; j < m.centroids.size(); ++j)
+    for (std::uint32_t k = m.begin[j]; k < m.begin[j + 1]; ++k) {
+      const ScoringKeypoint& kp = m.kept[k];
+      const std::uint32_t p = pairOfSlot[kp.slot];
+      const float reach = (m.centroids[j] + kp.provenance).norm();
+      mass[p] += kp.coefficient;
+      out[p].reach = std::max(out[p].reach, reach);
+      if (reach > m.searchRadius) beyond[p] += kp.coefficient;
+    }
+  for (std::size_t p = 0; p < out.size(); ++p) out[p].beyond = mass[p] > 0 ? beyond[p] / mass[p] : 0;
+  return out;
+}
+
 PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, float searchRadius) {
   options.check();
   if (d.keypoints.empty()) throw Error("descriptor '" + d.pair + "' has no keypoints");

@@ -97,6 +97,18 @@ PredictorModel compileAgglomerated(const AgglomeratedDescriptor& d, const ScoreO
 /// `searchRadius` > 0 replaces the one derived from the pair's own query diagonal.
 PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, float searchRadius = 0);
 
+/// How far a pair's keypoints expect the scene: the share of its keypoint mass (coefficients a_k)
+/// whose expected nearest point, centroid plus provenance, lies beyond the search radius (the
+/// search then answers with a nearer point, and the keypoint cannot match where the pair is
+/// afforded), and the farthest such point from the test point.
+struct SearchReach {
+  std::string pair;
+  double beyond = 0;  // in [0, 1]
+  float reach = 0;    // metres
+};
+/// One entry per pair of `model`, in its order.
+std::vector<SearchReach> searchReachOf(const PredictorModel& model);
+
 /// Reusable per-thread buffers for scoreTestPoint.
 struct ScoreScratch {
   std::vector<std::uint32_t> active;                          // one batch's centroids still worth searching

@@ -30,6 +30,7 @@ std::vector<Vec3f> interactionBisectorSurface(const std::vector<Vec3f>& query, c
   // depend on the insertion order except for degenerate (cospherical) configurations.
   const Delaunay dt(points.begin(), points.end());
   const double r2 = options.radius * options.radius;
+  const double also2 = options.alsoRadius * options.alsoRadius;
   std::vector<Vec3f> ibs;
   for (auto cell = dt.finite_cells_begin(); cell != dt.finite_cells_end(); ++cell) {
     int scenes = 0;
@@ -38,7 +39,9 @@ std::vector<Vec3f> interactionBisectorSurface(const std::vector<Vec3f>& query, c
     const Kernel::Point_3 c = CGAL::circumcenter(cell->vertex(0)->point(), cell->vertex(1)->point(),
                                                  cell->vertex(2)->point(), cell->vertex(3)->point());
     const Vec3d p(c.x(), c.y(), c.z());
-    if ((p - options.center).squaredNorm() <= r2 && p.allFinite()) ibs.push_back(p.cast<float>());
+    const bool kept = (p - options.center).squaredNorm() <= r2 ||
+                      (options.alsoRadius > 0 && (p - options.alsoCenter).squaredNorm() <= also2);
+    if (kept && p.allFinite()) ibs.push_back(p.cast<float>());
   }
   if (ibs.empty())
     throw Error("no IBS point lies within " + std::to_string(options.radius) +

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pipeline/core/descriptor.h"
+#include "pipeline/core/pair_pose.h"
 #include "pipeline/core/types.h"
 #include "pipeline/engine/options.h"
 
@@ -22,6 +23,7 @@ struct TrainOptions {
   int orientations = 8;               // about +Z through the reference point
   bool weightedSampling = true;       // keypoints drawn with probability proportional to weight
   double radiusScale = 1.0;           // RAD = radiusScale * the query's bounding-box diagonal
+  bool focus = true;                  // honour the pairs' focus regions (false: the paper's training)
   std::uint64_t seed = 0;             // not an option: the stage derives it from the run seed and the pair
 
   /// Binds every field but the seed to `table` as an option (name, help, allowed values), with the
@@ -44,13 +46,25 @@ struct InteractionTensor {
   std::vector<std::uint32_t> selected;  // the IBS points chosen as keypoints
   int orientations = 0;
   std::vector<Keypoint> keypoints;  // orientations x selected.size(), orientation-major
+  // With a focus: the radius of the clip sphere around its centre (reaching the query), how many
+  // IBS points have provenance vectors ending in it and how many of them were chosen as keypoints.
+  double focusClip = 0;
+  std::size_t focusPoints = 0, focusKeypoints = 0;
+  std::size_t streamSamples = 0;  // Fill: samples of the water stream added to the query's
 };
 
 /// Trains on `query` (already posed in the scene object's frame) and `scene`. `reference`, when
 /// given, replaces the default reference point (the scene sample closest to the query object).
-/// Throws aff::Error for degenerate input (empty or flat meshes, objects too far apart).
+/// `focus`, when given (and options.focus), adds to the IBS the corridor between the query and the
+/// focus sphere (a sphere around its centre reaching the query; the scene object there sampled at
+/// the same density) and draws round(share * keypoints) of the keypoints from the IBS points whose
+/// provenance vectors end in the sphere, the rest from the others, each by the same sampling rule.
+/// A focus with a stream (Fill) adds samples of a vertical tube from the stream's top down to the
+/// query's top to the query's side of the IBS (none where the query reaches higher).
+/// Throws aff::Error for degenerate input (empty or flat meshes, objects too far apart, a focus
+/// that holds no part of the scene object or too few IBS points).
 InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene, const TrainOptions& options,
-                                           const Vec3f* reference = nullptr);
+                                           const Vec3f* reference = nullptr, const PairFocus* focus = nullptr);
 
 /// The descriptor of a trained pair (pipeline/core/descriptor.h; its file: pipeline/io/descriptor_io.h).
 Descriptor descriptorOf(const InteractionTensor& it, const std::string& pair, const std::string& category,

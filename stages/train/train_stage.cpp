@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <chrono>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -44,6 +45,7 @@ struct PairInputs {
   std::string query, scene, category;
   Mat4d pose = Mat4d::Identity();
   std::optional<Vec3f> reference;
+  std::optional<PairFocus> focus;
   const FileRecord* queryMesh = nullptr;
   const FileRecord* sceneMesh = nullptr;
 };
@@ -56,6 +58,7 @@ PairInputs pairInputs(const StageContext& ctx, const StageResult& objects, const
   in.category = pose.category;
   in.pose = pose.pose;
   if (pose.reference) in.reference = pose.reference->cast<float>();
+  in.focus = pose.focus;
   auto meshOf = [&](const std::string& name) {
     const ItemRecord* o = objects.item(name);
     if (!o || !o->ok() || !o->file("mesh"))
@@ -110,7 +113,8 @@ double TrainStage::trainPair(StageContext& ctx, const StageResult& objects, cons
   const Mesh s = readPly(ctx.resolve(*in.sceneMesh));
   TrainOptions options = train_;
   options.seed = deriveSeed(ctx.seed(), item.name);
-  const InteractionTensor it = computeInteractionTensor(q, s, options, in.reference ? &*in.reference : nullptr);
+  const InteractionTensor it =
+      computeInteractionTensor(q, s, options, in.reference ? &*in.reference : nullptr, in.focus ? &*in.focus : nullptr);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const fs::path desc = ctx.dir() / (item.name + ".desc"), kp = ctx.dir() / (item.name + "_keypoints.ply"),
@@ -121,31 +125,42 @@ double TrainStage::trainPair(StageContext& ctx, const StageResult& objects, cons
   std::vector<double> pose;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) pose.push_back(in.pose(r, c));
-  const nlohmann::json summary = {{"pair", item.name},
-                                  {"category", in.category},
-                                  {"query", in.query},
-                                  {"scene", in.scene},
-                                  {"query_mesh", in.queryMesh->path},
-                                  {"scene_mesh", in.sceneMesh->path},
-                                  {"training_pose", pose},
-                                  {"reference", {it.reference.x(), it.reference.y(), it.reference.z()}},
-                                  {"reference_given", in.reference.has_value()},
-                                  {"rad", it.radius},
-                                  {"query_bbox_diagonal", it.queryDiagonal},
-                                  {"provenance_min", it.minProvenance},
-                                  {"provenance_max", it.maxProvenance},
-                                  {"query_samples", train_.querySamples},
-                                  {"scene_samples", train_.sceneSamples},
-                                  {"ibs_points", it.ibs.size()},
-                                  {"keypoints", it.selected.size()},
-                                  {"orientations", it.orientations},
-                                  {"sampling", train_.weightedSampling ? "weighted" : "uniform"}};
+  nlohmann::json summary = {{"pair", item.name},
+                            {"category", in.category},
+                            {"query", in.query},
+                            {"scene", in.scene},
+                            {"query_mesh", in.queryMesh->path},
+                            {"scene_mesh", in.sceneMesh->path},
+                            {"training_pose", pose},
+                            {"reference", {it.reference.x(), it.reference.y(), it.reference.z()}},
+                            {"reference_given", in.reference.has_value()},
+                            {"rad", it.radius},
+                            {"query_bbox_diagonal", it.queryDiagonal},
+                            {"provenance_min", it.minProvenance},
+                            {"provenance_max", it.maxProvenance},
+                            {"query_samples", train_.querySamples},
+                            {"scene_samples", train_.sceneSamples},
+                            {"ibs_points", it.ibs.size()},
+                            {"keypoints", it.selected.size()},
+                            {"orientations", it.orientations},
+                            {"sampling", train_.weightedSampling ? "weighted" : "uniform"}};
+  if (in.focus && train_.focus)
+    summary["focus"] = {{"center", {in.focus->center.x(), in.focus->center.y(), in.focus->center.z()}},
+                        {"radius", in.focus->radius},
+                        {"share", in.focus->share},
+                        {"clip_radius", it.focusClip},
+                        {"ibs_points", it.focusPoints},
+                        {"keypoints", it.focusKeypoints},
+                        {"stream_samples", it.streamSamples}};
   writeFileAtomic(meta, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   ctx.done(item.name, key, {{"descriptor", desc}, {"keypoints", kp}, {"tensor", full}, {"summary", meta}});
-  char line[200];
+  char line[300];
   std::snprintf(line, sizeof line, "%s: %zu IBS points, %zu keypoints x %d, |p| %.4f..%.4f m, %.2f s",
                 item.name.c_str(), it.ibs.size(), it.selected.size(), it.orientations, it.minProvenance,
                 it.maxProvenance, seconds);
+  if (it.focusClip > 0)
+    std::snprintf(line + std::strlen(line), sizeof line - std::strlen(line),
+                  "; focus: %zu keypoints of %zu IBS points there", it.focusKeypoints, it.focusPoints);
   info(line);
   return seconds;
 }

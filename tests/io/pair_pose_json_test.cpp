@@ -26,6 +26,7 @@ TEST(PairPoseJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   p.contactHigh = 0.5;
   p.sourceFile = "configs/affordances/Hang-cap.yaml";
   p.reference = Vec3d(0.1, -0.2, 1.5);
+  p.focus = PairFocus{Vec3d(0, 0.03, 1.135), 0.03, 0.3, Vec3d(0, 0.03, 1.05), 0.006};
   writePairPose(dir / "p.json", p);
   const PairPose back = readPairPose(dir / "p.json");
   EXPECT_EQ(back.pair, p.pair);
@@ -40,6 +41,12 @@ TEST(PairPoseJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   EXPECT_EQ(back.sourceFile, p.sourceFile);
   ASSERT_TRUE(back.reference.has_value());
   EXPECT_EQ(*back.reference, *p.reference);
+  ASSERT_TRUE(back.focus.has_value());
+  EXPECT_EQ(back.focus->center, p.focus->center);
+  EXPECT_EQ(back.focus->radius, p.focus->radius);
+  EXPECT_EQ(back.focus->share, p.focus->share);
+  EXPECT_EQ(back.focus->streamTop, p.focus->streamTop);
+  EXPECT_EQ(back.focus->streamRadius, p.focus->streamRadius);
   EXPECT_EQ(formatPairPose(back), readFile(dir / "p.json"));
   std::string text = readFile(dir / "p.json");
   text.replace(text.find("\"scene\""), 7, "\"scen\"");
@@ -50,6 +57,10 @@ TEST(PairPoseJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   test::writeText(dir / "contact.json", text);
   EXPECT_EQ(test::errorOf(readPairPose, dir / "contact.json"),
             ": contact_heights: expected 0 <= lowest <= highest <= 1, got 0.875000, 0.500000");
+  text = readFile(dir / "p.json");
+  text.replace(text.find("\"share\": 0.3"), 12, "\"share\": 1.5");
+  test::writeText(dir / "share.json", text);
+  EXPECT_EQ(test::errorOf(readPairPose, dir / "share.json"), ": focus.share: expected 0 < share < 1, got 1.500000");
   test::writeText(dir / "pose.json", "{\"pose\": [1, 2]}");
   EXPECT_EQ(test::errorOf(readPairPose, dir / "pose.json"), ": pair: missing");
 }

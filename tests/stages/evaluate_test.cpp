@@ -1,5 +1,6 @@
 // The evaluation on hand-built cases with known answers: the oracle's verdicts for an object standing
-// on a table, floating above it, sunk into it, under a shelf board, a container under a tap or not,
+// on a table, floating above it, sunk into it, under a shelf board, a container under a tap or not
+// (or under a board, which is no tap),
 // a ring hung on a bar or not; the baseline comparison on hand-made prediction tables with known
 // precision and recall; the ROC of scores that sort the verdicts perfectly; and the stage end to end.
 #include <gtest/gtest.h>
@@ -102,6 +103,18 @@ TEST(Oracle, FillNeedsATapAboveTheOpening) {
   const std::vector<Vec3f> besideTap = tableTop(beside);
   EXPECT_STREQ(SceneOracle(besideTap, OracleOptions{}).judge(cube(), at(0.5, 0.5, 0.751), "Fill").reason,
                reason::kNoTap);
+  // A tap with its arm running off in one direction at the outlet's height is a tap; a board over
+  // the container (a stool's seat, a table top) is not, though something is above the opening.
+  std::vector<Vec3f> arm = tap;
+  for (int k = 1; k <= 30; ++k) arm.emplace_back(0.5f - 0.01f * k, 0.5f, 1.01f);
+  const Verdict filled = SceneOracle(tableTop(arm), OracleOptions{}).judge(cube(), at(0.5, 0.5, 0.751), "Fill");
+  EXPECT_TRUE(filled.valid()) << filled.reason;
+  EXPECT_EQ(filled.outletSectors, 1);
+  const Verdict seat = SceneOracle(tableTop(board(0.3f, 0.7f, 0.3f, 0.7f, 1.2f)), OracleOptions{})
+                           .judge(cube(), at(0.5, 0.5, 0.751), "Fill");
+  EXPECT_STREQ(seat.reason, reason::kNoTap);
+  EXPECT_GT(seat.above, 0u);
+  EXPECT_EQ(seat.outletSectors, 8);
 }
 
 TEST(Oracle, HangNeedsABarThroughTheUpperPart) {

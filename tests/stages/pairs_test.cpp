@@ -91,6 +91,19 @@ TEST(PairSpec, ErrorsNameTheKeyAndWhatIsAllowed) {
       "did you mean 'gap'?\n"
       "F:5:7: error: pair 'Hang-cap': pose: anchor and target must both give a height or neither (got 3 and 2 "
       "coordinates)");
+  EXPECT_EQ(pairError("Fill-cup",
+                      "pair: Fill-cup\ncategory: Fill\nquery: cup\nscene: sink-with-tap\npose: {anchor: [0, 0]}\n"
+                      "focus: {center: [0, 0.03], share: 0.95, stream: {radius: 0.006}}\n"),
+            "F:6:17: error: pair 'Fill-cup': focus.center: [0, 0.03] has 2 values (allowed: a list of 3 numbers, each "
+            ">= -10 and <= 10)\n"
+            "F:6:35: error: pair 'Fill-cup': focus.share: 0.95 is out of range (allowed: a number > 0 and <= 0.9)\n"
+            "F:6:49: error: pair 'Fill-cup': focus.stream.top: required key is missing (allowed: a list of 3 "
+            "numbers, each >= -10 and <= 10)");
+  EXPECT_EQ(pairError("Hang-cap",
+                      "pair: Hang-cap\ncategory: Hang\nquery: cap\nscene: hanging-rack\npose: {}\n"
+                      "focus: [0, 0, 1.2]\n"),
+            "F:6:8: error: pair 'Hang-cap': focus: [0, 0, 1.2] is a list, not a map (allowed: a map of center, "
+            "radius, share)");
   const PairSpec ok = [] {
     test::TempDir dir;
     test::writeText(dir / "Fill-cup.yaml",

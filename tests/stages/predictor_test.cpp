@@ -409,3 +409,37 @@ TEST(Predictor, ScoreOptionsOutsideTheStageRangesAreRefusedByName) {
 
 }  // namespace
 }  // namespace aff
+
+namespace aff {
+namespace {
+
+// A keypoint whose scene point (centroid plus provenance) lies beyond the search region can never
+// match; searchReachOf measures the share of each pair's keypoint mass that does.
+TEST(Predictor, SearchReachCountsTheKeypointMassBeyondTheSearchRegion) {
+  Descriptor d;
+  d.pair = "Fill-thing";
+  d.category = "Fill";
+  d.query = "thing";
+  d.queryDiagonal = 0.6;  // search radius 0.3 at the default scale 0.5
+  d.orientations = 2;
+  d.perOrientation = 3;
+  for (int o = 0; o < 2; ++o) {
+    const float s = o == 0 ? 1.f : -1.f;  // the second orientation turned half way round
+    d.keypoints.push_back({Vec3f(0, 0, 0.05f), Vec3f(0, 0, -0.05f), 0.5f});       // reaches 0
+    d.keypoints.push_back({Vec3f(s * 0.1f, 0, 0.1f), Vec3f(0, 0, 0.1f), 0.25f});  // reaches 0.224
+    d.keypoints.push_back({Vec3f(0, 0, 0.4f), Vec3f(0, 0, 0.1f), 0.25f});         // reaches 0.5: beyond
+  }
+  const PredictorModel m = compileSingle(d, ScoreOptions{});
+  ASSERT_FLOAT_EQ(m.searchRadius, 0.3f);
+  const std::vector<SearchReach> reach = searchReachOf(m);
+  ASSERT_EQ(reach.size(), 1u);
+  EXPECT_EQ(reach[0].pair, "Fill-thing");
+  EXPECT_NEAR(reach[0].beyond, 0.25, 1e-9);  // a_k = w_k: 0.25 of 0.5 + 0.25 + 0.25
+  EXPECT_FLOAT_EQ(reach[0].reach, 0.5f);
+  ScoreOptions wide;
+  wide.radiusScale = 1.0;
+  EXPECT_EQ(searchReachOf(compileSingle(d, wide))[0].beyond, 0.0);
+}
+
+}  // namespace
+}  // namespace aff
