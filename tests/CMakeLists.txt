@@ -80,6 +80,12 @@ add_test(NAME shards_local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/shards_test.s
                                    ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-demo-out)
 set_tests_properties(shards_local PROPERTIES FIXTURES_REQUIRED demo_output)
 
+# The demo killed (SIGKILL) five times and resumed, the machine busy with the other tests: the
+# uninterrupted run's results byte for byte, no temporary left, no recorded file cut short.
+add_test(NAME kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_resume_test.sh $<TARGET_FILE:run_pipeline>
+                                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-demo-out)
+set_tests_properties(kill_resume PROPERTIES FIXTURES_REQUIRED demo_output)
+
 # The demo on a real one-node SLURM (installed and started by the test as root; skipped, with the
 # reason, where it cannot be): 3 array tasks and the merge, a cancelled task resubmitted.
 add_test(NAME slurm_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh ${CMAKE_SOURCE_DIR}

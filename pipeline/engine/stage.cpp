@@ -94,6 +94,18 @@ void StageContext::done(const std::string& item, const std::string& key,
     f.bytes = fs::file_size(path);
     r.files.push_back(std::move(f));
   }
+  // A file the item's previous result listed and this one does not (the close-up of a category no
+  // longer assigned) would stay beside the new files looking current: it goes, if it is the stage's.
+  if (const auto old = manifest_.item(s_.tag, item)) {
+    const std::string own = fs::relative(dir(), s_.runDir).generic_string() + "/";
+    for (const auto& f : old->files) {
+      const bool kept =
+          std::any_of(r.files.begin(), r.files.end(), [&](const FileRecord& n) { return n.path == f.path; });
+      std::error_code ec;
+      if (!kept && f.path.rfind(own, 0) == 0 && fs::remove(s_.runDir / f.path, ec))
+        log::info("[" + s_.tag + "] " + item + ": removed " + f.path + ", which its new result does not have");
+    }
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     items_[item] = r;

@@ -24,9 +24,10 @@ void AgglomerateStage::declareOptions(OptionTable& o) {
       .atLeast(0.0005)
       .atMost(0.1)
       .nonEmpty();
-  o.add("key", &key_, "affordance",
-        "Keep, per cell, the closest keypoint of each affordance (the authors' code) or of each affordance and "
-        "orientation.")
+  o.add("key", &key_, "affordance_orientation",
+        "Keep, per cell, the closest keypoint of each affordance and orientation (each orientation keeps the "
+        "keypoints near its rotation axis, where its contact is; not in the paper) or of each affordance (paper "
+        "Algorithm 1, the authors' code: one of the eight turned copies of a keypoint near the axis survives).")
       .oneOf({"affordance", "affordance_orientation"});
   o.add("pairs", &pairs_, {}, "Pair names or shell globs to agglomerate; empty: every trained pair.");
 }

@@ -24,11 +24,12 @@ class Produce : public Stage {
     o.add("items", &items_, {"a", "b", "c"}, "item names");
     o.add("value", &value_, 1, "written into each file");
     o.add("explode", &explode_, false, "fail the stage");
+    o.add("extra", &extra_, false, "also write <item>.extra");
   }
   void process(StageContext& ctx) override {
     if (explode_) throw Error("exploded on purpose");
     for (const auto& item : items_) {
-      const std::string key = ctx.keyFor(item).u64(std::uint64_t(value_)).hex();
+      const std::string key = ctx.keyFor(item).u64(std::uint64_t(value_)).u64(extra_).hex();
       if (ctx.reuse(item, key)) continue;
       if (item == failItem) {
         ctx.fail(item, "failed on purpose");
@@ -37,12 +38,18 @@ class Produce : public Stage {
       const fs::path out = ctx.dir() / (item + ".txt");
       writeFileAtomic(out, item + "=" + std::to_string(value_));
       ++producedCount;
-      ctx.done(item, key, {{"data", out}});
+      std::vector<std::pair<std::string, fs::path>> files = {{"data", out}};
+      if (extra_) {
+        writeFileAtomic(ctx.dir() / (item + ".extra"), "extra");
+        files.emplace_back("extra", ctx.dir() / (item + ".extra"));
+      }
+      ctx.done(item, key, files);
     }
   }
   std::vector<std::string> items_;
   std::int64_t value_ = 1;
   bool explode_ = false;
+  bool extra_ = false;
 };
 
 // Copies each upstream item's file, upper-cased; its key follows the upstream content hash.
@@ -119,6 +126,20 @@ TEST_F(Runner, DeletedOrDamagedOutputIsRedone) {
   EXPECT_EQ(producedCount, 1);  // b
   EXPECT_EQ(consumedCount, 1);  // c (b's content is the same, so c/b.txt is still valid)
   EXPECT_EQ(readFile(dir_ / "out/c/c.txt"), "C=1");
+}
+
+// A redone item's result replaces the previous one: a file the new result does not have is removed,
+// not left beside it looking current.
+TEST_F(Runner, ARedoneItemLeavesNoFileOfItsPreviousResult) {
+  EXPECT_EQ(run({{"stages.p.options.extra", "true"}}), kExitOk);
+  ASSERT_TRUE(fs::exists(dir_ / "out/p/a.extra"));
+  log::Capture capture;
+  EXPECT_EQ(run(), kExitOk);
+  EXPECT_EQ(producedCount, 3);
+  EXPECT_FALSE(fs::exists(dir_ / "out/p/a.extra"));
+  EXPECT_TRUE(fs::exists(dir_ / "out/p/a.txt"));
+  EXPECT_NE(capture.text().find("[p] a: removed p/a.extra, which its new result does not have"), std::string::npos)
+      << capture.text();
 }
 
 TEST_F(Runner, ForceRedoesAllOrOneStage) {
