@@ -4,7 +4,8 @@
 # baseline, 1 to 85 pairs (paper Fig. 8) and 10K to 1M scene points, with peak memory. Trains the
 # pairs first if out/train has no descriptors (configs/train.yaml, about 3 minutes). Not a test.
 # Extra arguments go to the program: --tests N (test points per row, default 256), --threads N,
-# --repeat N (timings per row, default 3: the median and the best are printed).
+# --repeat N (timings per row, default 3: the median and the best are printed), --quick (the 1 cm
+# delaunay rows only, the default agglomeration key and the paper's turn about).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"

@@ -6,7 +6,7 @@
 // printed for the default and the KD-tree variant. Each row is timed --repeat times (default 3)
 // and reports the median and the best: this machine's timings drift by up to 25 % from one run to
 // the next. Reads the descriptors of a finished training run (configs/train.yaml); run it with
-// scripts/bench-predict.sh.
+// scripts/bench-predict.sh (--quick: only the 1 cm delaunay rows, with both agglomeration keys).
 #include <sys/resource.h>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -211,8 +211,11 @@ int main(int argc, char** argv) {
   std::string dir = "out/train/train";
   std::size_t tests = 256;  // test points per row
   int threads = int(tbb::info::default_concurrency());
+  bool quick = false;  // --quick: only the 1 cm delaunay rows, with both agglomeration keys
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--tests") && i + 1 < argc)
+    if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--tests") && i + 1 < argc)
       tests = std::size_t(std::atol(argv[++i]));
     else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
       threads = std::atoi(argv[++i]);
@@ -237,8 +240,9 @@ int main(int argc, char** argv) {
       "%zu descriptors from %s, %d threads, the same %zu seeded test points per row, each row timed %d times\n\n",
       all.size(), dir.c_str(), threads, tests, repeats);
   const ScoreOptions options;
-  auto agglomerated = [&](const std::vector<Descriptor>& ds, double e) {
-    const AgglomerationKey key = AgglomerationKey::Affordance;
+  // The stage's default key (a keypoint per pair and orientation); the paper's where asked for.
+  auto agglomerated = [&](const std::vector<Descriptor>& ds, double e,
+                          AgglomerationKey key = AgglomerationKey::AffordanceOrientation) {
     return compileAgglomerated(makeAgglomeratedDescriptor(ds, agglomerate(ds, e, key), key), options);
   };
   auto single = [&](const std::vector<Descriptor>& ds) {
@@ -263,6 +267,18 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 
   const std::vector<Vec3f> scene = roomScene(300000);
+  if (quick) {  // the two keys turn about, as the machine's speed drifts
+    const auto search = makeTestVectorSearch(SearchBackend::Delaunay, scene);
+    const PredictorModel own = agglomerated(all, 0.01);
+    const PredictorModel paper = agglomerated(all, 0.01, AgglomerationKey::Affordance);
+    for (int turn = 0; turn < 2; ++turn) {
+      row("agglomerated", all.size(), 0.01, scene.size(), own.centroids.size(), own.keypoints(), "delaunay",
+          measure({own}, *search, tests));
+      row("agg. per pair", all.size(), 0.01, scene.size(), paper.centroids.size(), paper.keypoints(), "delaunay",
+          measure({paper}, *search, tests));
+    }
+    return 0;
+  }
   for (const char* backend : {"embree", "delaunay", "kdtree"}) {
     const auto search = makeTestVectorSearch(searchBackendFromName(backend), scene);
     for (double e : {0.005, 0.0075, 0.01}) {
