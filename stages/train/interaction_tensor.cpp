@@ -9,6 +9,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/hash.h"
+#include "pipeline/core/mesh_measures.h"
 #include "pipeline/spatial/nn_index.h"
 #include "pipeline/spatial/surface_sampling.h"
 #include "stages/train/ibs.h"
@@ -66,16 +67,6 @@ std::vector<std::uint32_t> chooseKeypoints(const std::vector<float>& weights, st
   return chosen;
 }
 
-double areaOf(const Mesh& m) {
-  double a = 0;
-  for (const auto& f : m.faces)
-    a += 0.5 * (m.positions[f[1]] - m.positions[f[0]])
-                   .cast<double>()
-                   .cross((m.positions[f[2]] - m.positions[f[0]]).cast<double>())
-                   .norm();
-  return a;
-}
-
 // The scene faces near `center` that `near` lacks.
 Mesh facesBeyond(const Mesh& scene, const Mesh& near, const Vec3d& center, double radius) {
   Mesh extra = sceneNear(scene, center, radius);
@@ -95,7 +86,7 @@ std::vector<Vec3f> streamSamples(const PairFocus& f, const Aabb& queryBox, const
                                  std::uint64_t seed) {
   const double top = f.streamTop.z(), bottom = queryBox.max.z();
   if (!(top > bottom)) return {};
-  const double queryArea = areaOf(query);
+  const double queryArea = measure(query).area;
   const double area = 2 * M_PI * f.streamRadius * (top - bottom);
   const auto n = std::size_t(std::llround(double(querySamples) * area / std::max(queryArea, 1e-12)));
   std::mt19937_64 rng(seed);
@@ -123,7 +114,7 @@ void addFocus(const PairFocus& focus, const Mesh& query, const Aabb& queryBox, c
   const NearestNeighbourIndex queryIndex(querySide);
   it.focusClip = std::max(focus.radius, double(queryIndex.nearest(focus.center.cast<float>()).distance));
   const Mesh extra = facesBeyond(scene, near, focus.center, 1.5 * it.focusClip);
-  const double extraArea = areaOf(extra), nearArea = areaOf(near);
+  const double extraArea = measure(extra).area, nearArea = measure(near).area;
   if (extraArea > 0 && nearArea > 0) {
     const auto count = std::size_t(std::llround(double(o.sceneSamples) * std::min(extraArea / nearArea, 4.0)));
     if (count > 0) {
