@@ -438,6 +438,13 @@ void EvaluateStage::process(StageContext& ctx) {
                                                     {"f1", formatMeasure(t.categoryMeanF1)}}},
                                                   {"calibrated", calibratedJson(b)}};
   }
+  // Pairs whose own training pose the oracle rejects: none of their predictions can be judged valid.
+  summary["training_poses_rejected"] = json::object();
+  for (const auto& [pair, why] : library.rejectedTrainingPoses()) {
+    summary["training_poses_rejected"][pair] = why;
+    warn("pair '" + pair + "': the oracle rejects its own training pose against its scene object (" + why +
+         "): its predictions cannot be judged valid even where it is afforded");
+  }
   const std::vector<std::pair<std::string, std::string>> tables = {{"metrics.csv", metricsCsv(baseline)},
                                                                    {"fig9.csv", fig9Csv(baseline)},
                                                                    {"table_1.md", table1Markdown(baseline)},

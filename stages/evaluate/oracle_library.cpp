@@ -5,8 +5,10 @@
 #include <algorithm>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/mesh_measures.h"
 #include "pipeline/io/pair_pose_json.h"
 #include "pipeline/io/ply.h"
+#include "pipeline/spatial/surface_sampling.h"
 
 namespace aff {
 
@@ -58,6 +60,30 @@ void OracleLibrary::prepare(const std::vector<Prediction>& rows) {
         nearFieldOf(queries_.at(poses[i].query)->mesh(), poses[i].pose, *sceneFields_.at(poses[i].scene), options_);
   });
   for (std::size_t i = 0; i < pairs.size(); ++i) fields_[pairs[i]] = std::move(near[i]);
+  // Each training pose judged against its own scene object, sampled as densely as a 5 mm scan, on
+  // the floor it stands on (z = 0 of its frame, a metre round it, 1 cm grid: a seated person's feet
+  // rest there): a pair whose relation the oracle's category rule does not accept is named, not
+  // silently failed.
+  std::map<std::string, std::vector<Vec3f>> scenePoints;
+  for (const auto& scene : scenes) {
+    const Mesh mesh = readPly(ctx_.resolve(meshFile(scene)));
+    const auto count = std::size_t(std::clamp(measure(mesh).area / (0.005 * 0.005), 1000.0, 400000.0));
+    std::vector<Vec3f> points = sampleSurface(mesh, count, 20261218).positions;
+    const Aabb box = boundsOf(mesh);
+    for (double x = box.min.x() - 1; x <= box.max.x() + 1; x += 0.01)
+      for (double y = box.min.y() - 1; y <= box.max.y() + 1; y += 0.01) points.emplace_back(float(x), float(y), 0.f);
+    scenePoints[scene] = std::move(points);
+  }
+  std::vector<std::string> reasons(pairs.size());
+  tbb::parallel_for(std::size_t(0), pairs.size(), [&](std::size_t i) {
+    const auto points = scenePoints.find(poses[i].scene);
+    if (points == scenePoints.end()) return;
+    const SceneOracle own(points->second, options_);
+    const Verdict v = own.judge(*queries_.at(poses[i].query), poses[i].pose, poses[i].category, &fields_.at(pairs[i]));
+    if (!v.valid()) reasons[i] = v.reason;
+  });
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    if (!reasons[i].empty()) rejectedTraining_[pairs[i]] = reasons[i];
 }
 
 Verdict OracleLibrary::judge(const SceneOracle& oracle, const Prediction& p) const {

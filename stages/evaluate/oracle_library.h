@@ -1,7 +1,8 @@
 // The evaluation's library of what the oracle judges with: the query objects (closed mesh and
 // distance field) and, with the training poses of assets.pairs, each pair's near field (the
-// training relation the near-field check compares with). Built the first time a scene's
-// predictions need them, in parallel, and kept for the scenes after.
+// training relation the near-field check compares with), and the oracle's verdict on each pair's
+// own training pose. Built the first time a scene's predictions need them, in parallel, and kept
+// for the scenes after.
 #pragma once
 
 #include <map>
@@ -31,6 +32,10 @@ class OracleLibrary {
   void prepare(const std::vector<Prediction>& rows);
   /// The oracle's verdict on `p` (prepare() must have seen it). Thread-safe.
   Verdict judge(const SceneOracle& oracle, const Prediction& p) const;
+  /// The pairs prepare() has seen whose training pose the oracle rejects against the training scene
+  /// object itself (surface samples standing in for a scan), with the reason: their predictions
+  /// cannot be judged valid even where the pair is afforded. Sorted by pair.
+  const std::map<std::string, std::string>& rejectedTrainingPoses() const { return rejectedTraining_; }
 
  private:
   const FileRecord& meshFile(const std::string& name) const;
@@ -42,6 +47,7 @@ class OracleLibrary {
   std::map<std::string, std::unique_ptr<OracleObject>> queries_;
   std::map<std::string, NearField> fields_;
   std::map<std::string, std::unique_ptr<SignedDistanceField>> sceneFields_;
+  std::map<std::string, std::string> rejectedTraining_;
 };
 
 }  // namespace aff

@@ -301,7 +301,7 @@ class EvaluateStageTest : public ::testing::Test {
     registerBuiltinStages(registry_);
     initializeVdb();
   }
-  std::string config(const std::string& evaluateInputs = "[read, predict, single, objects]") {
+  std::string config(const std::string& evaluateInputs = "[read, predict, single, objects, pairs]") {
     return "version: 1\nrun: {output: '" + (dir_ / "out").string() +
            "', seed: 5}\nstages:\n"
            "  - tag: objects\n    type: assets.objects\n    options: {library: '" AFF_SOURCE_DIR
@@ -360,6 +360,9 @@ TEST_F(EvaluateStageTest, AnUnmergedDescriptorAgreesWithTheBaselineAndEveryPredi
   const std::string calibration = readFile(dir_ / "out/evaluate/calibration.csv");
   EXPECT_NE(calibration.find("predict,0.0005,all,0.30,"), std::string::npos) << calibration.substr(0, 300);
   EXPECT_NE(table.find("| All predictions, one threshold |"), std::string::npos);
+  // Place-mug's own training pose, judged against the table it was trained on, is valid.
+  ASSERT_TRUE(summary.contains("training_poses_rejected"));
+  EXPECT_TRUE(summary["training_poses_rejected"].empty()) << summary["training_poses_rejected"].dump();
 }
 
 TEST_F(EvaluateStageTest, InputsItCannotUseAreConfigErrors) {
