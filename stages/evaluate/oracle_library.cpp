@@ -74,12 +74,15 @@ void OracleLibrary::prepare(const std::vector<Prediction>& rows) {
       for (double y = box.min.y() - 1; y <= box.max.y() + 1; y += 0.01) points.emplace_back(float(x), float(y), 0.f);
     scenePoints[scene] = std::move(points);
   }
+  // One oracle per scene object (its indexes are the costly part), shared by that object's pairs.
+  std::map<std::string, std::unique_ptr<SceneOracle>> own;
+  for (const auto& [scene, points] : scenePoints) own[scene] = std::make_unique<SceneOracle>(points, options_);
   std::vector<std::string> reasons(pairs.size());
   tbb::parallel_for(std::size_t(0), pairs.size(), [&](std::size_t i) {
-    const auto points = scenePoints.find(poses[i].scene);
-    if (points == scenePoints.end()) return;
-    const SceneOracle own(points->second, options_);
-    const Verdict v = own.judge(*queries_.at(poses[i].query), poses[i].pose, poses[i].category, &fields_.at(pairs[i]));
+    const auto oracle = own.find(poses[i].scene);
+    if (oracle == own.end()) return;
+    const Verdict v =
+        oracle->second->judge(*queries_.at(poses[i].query), poses[i].pose, poses[i].category, &fields_.at(pairs[i]));
     if (!v.valid()) reasons[i] = v.reason;
   });
   for (std::size_t i = 0; i < pairs.size(); ++i)
