@@ -36,6 +36,17 @@ find_package(CGAL REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
+# A sanitizer build (scripts/sanitize.sh): "address,undefined" or "thread", for every target. UBSan
+# stops at the first report (no recover) so that a test with undefined behaviour fails.
+set(AFF_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, address,undefined, or thread")
+if(AFF_SANITIZE)
+  add_compile_options(-fsanitize=${AFF_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${AFF_SANITIZE})
+  if(AFF_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # sqrt and friends may then be inlined and vectorised (nothing here reads errno); results are unchanged.
 add_compile_options(-fno-math-errno)

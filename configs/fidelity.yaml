@@ -1,5 +1,6 @@
 # The physical-fidelity check in ten minutes: all 85 pairs trained and agglomerated at 1 cm, the
-# first 3 rooms of the benchmark set (a kitchen with the sink, two bedrooms with clothes racks),
+# first 4 rooms of the benchmark set (a kitchen with the sink, two garages with the motorbike, a
+# living room with the clothes rack),
 # predictions with the agglomerated descriptor and with the single-pair baseline on the same test
 # points (every score from 0.3 up written, for the ROC), and the evaluation (oracle, Table I).
 #   scripts/run.sh configs/fidelity.yaml
@@ -28,8 +29,9 @@ stages:
     type: synthesize.scenes
     inputs: [objects]
     options:
-      count: 3
+      count: 4
       room_size: [3.0, 8.0]
+      room_kinds: [kitchen, office, living_room, bedroom, garage]
   - tag: read
     type: readers.scannet
     options:

@@ -7,4 +7,5 @@ add_library(aff_core
   prediction.cpp
   types.cpp)
 target_include_directories(aff_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(aff_core PUBLIC Eigen3::Eigen PRIVATE PkgConfig::XXHASH)
+# TBB: parallel.h, header-only here.
+target_link_libraries(aff_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE PkgConfig::XXHASH)

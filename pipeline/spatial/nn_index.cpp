@@ -8,6 +8,7 @@
 #include <string>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/spatial/morton.h"
 
 namespace aff {
@@ -23,6 +24,9 @@ struct Leaves {
   std::vector<Vec3f> sorted;            // positions in Morton order
   std::vector<std::uint32_t> original;  // per sorted point: its index as given
   std::vector<Vec3f> lower, upper;      // per leaf: bounding box
+  // Addresses only: ThreadSanitizer's edges into and out of Embree's (uninstrumented) build threads,
+  // which call leafBounds.
+  char buildStarts = 0, buildEnds = 0;
 };
 
 // What a query carries through Embree (its userPtr): the leaves and the best candidate so far.
@@ -40,10 +44,12 @@ struct QueryState {
 
 void leafBounds(const RTCBoundsFunctionArguments* args) {
   const auto& leaves = *static_cast<const Leaves*>(args->geometryUserPtr);
+  tsanAcquire(&leaves.buildStarts);
   const Vec3f &lo = leaves.lower[args->primID], &hi = leaves.upper[args->primID];
   RTCBounds* b = args->bounds_o;
   b->lower_x = lo.x(), b->lower_y = lo.y(), b->lower_z = lo.z();
   b->upper_x = hi.x(), b->upper_y = hi.y(), b->upper_z = hi.z();
+  tsanRelease(&leaves.buildEnds);
 }
 
 // Rays are never cast at this geometry; Embree still wants the callbacks to exist.
@@ -150,7 +156,9 @@ NearestNeighbourIndex::NearestNeighbourIndex(std::vector<Vec3f> points, std::uin
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(embree_->scene, geometry);
   rtcReleaseGeometry(geometry);
+  tsanRelease(&leaves.buildStarts);
   rtcCommitScene(embree_->scene);
+  tsanAcquire(&leaves.buildEnds);
   embree_->check();
 }
 

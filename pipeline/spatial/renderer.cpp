@@ -1,7 +1,7 @@
 #include "pipeline/spatial/renderer.h"
+#include "pipeline/core/parallel.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -211,7 +211,7 @@ Image render(const std::vector<RenderMesh>& meshes, const Camera& camera, const 
     const Vec3d light = options.lightDirection.normalized();
     const int ss = options.supersampling;
     // Grain 2 rows: a row costs ~width * ss^2 * (2 + aoSamples) rays.
-    tbb::parallel_for(tbb::blocked_range<int>(0, camera.height, 2), [&](const tbb::blocked_range<int>& rows) {
+    parallelFor(tbb::blocked_range<int>(0, camera.height, 2), [&](const tbb::blocked_range<int>& rows) {
       for (int y = rows.begin(); y != rows.end(); ++y)
         for (int x = 0; x < camera.width; ++x) {
           const std::size_t pixel = std::size_t(y) * camera.width + std::size_t(x);

@@ -4,11 +4,11 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/SignedFloodFill.h>
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <cmath>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/io/vdb_store.h"
 #include "pipeline/spatial/vdb_mesh.h"
 #include "stages/assets/csg.h"
@@ -39,7 +39,7 @@ Mesh meshCsg(const CsgNode& solid, double voxel) {
 
   // Distances in the narrow band only; everything else is decided by the flood fill.
   std::vector<float> dense(nx * ny * nz);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nz, 4), [&](const tbb::blocked_range<std::size_t>& r) {
+  parallelFor(tbb::blocked_range<std::size_t>(0, nz, 4), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t k = r.begin(); k != r.end(); ++k)
       for (std::size_t j = 0; j < ny; ++j)
         for (std::size_t i = 0; i < nx; ++i) {

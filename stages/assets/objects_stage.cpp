@@ -1,13 +1,12 @@
 #include "stages/assets/objects_stage.h"
 
-#include <tbb/parallel_for.h>
-
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/mesh_measures.h"
 #include "pipeline/core/names.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/ply.h"
@@ -196,7 +195,7 @@ void ObjectLibraryStage::process(StageContext& ctx) {
   info(std::to_string(files.size()) + " objects from " + library_);
   std::vector<AttributionRow> rows(files.size());
   Progress progress("[" + tag() + "] objects", files.size());
-  tbb::parallel_for(std::size_t(0), files.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), files.size(), [&](std::size_t i) {
     ctx.guard(files[i].stem().string(), [&] { buildObject(ctx, files[i], rows[i]); });
     progress.advance();
   });

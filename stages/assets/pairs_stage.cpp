@@ -1,12 +1,11 @@
 #include "stages/assets/pairs_stage.h"
 
-#include <tbb/parallel_for.h>
-
 #include <map>
 #include <memory>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/names.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/pair_pose_json.h"
@@ -101,7 +100,7 @@ std::map<std::string, std::shared_ptr<SignedDistanceField>> buildSceneFields(
   for (const auto& [name, r] : reach) names.push_back(name);
   std::vector<std::shared_ptr<SignedDistanceField>> built(names.size());
   std::vector<std::string> errors(names.size());
-  tbb::parallel_for(std::size_t(0), names.size(), [&](std::size_t k) {
+  parallelFor(std::size_t(0), names.size(), [&](std::size_t k) {
     try {
       built[k] = std::make_shared<SignedDistanceField>(objects.at(names[k])->mesh, voxel, reach.at(names[k]));
     } catch (const std::exception& e) {
@@ -182,7 +181,7 @@ void PairPosesStage::process(StageContext& ctx) {
   const auto objects = loadObjects(ctx, library, work);
   const auto fields = buildSceneFields(objects, work, voxel_);
   Progress progress("[" + tag() + "] pairs", work.size());
-  tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), work.size(), [&](std::size_t i) {
     const PairWork& w = work[i];
     if (w.todo)
       ctx.guard(w.name, [&] {

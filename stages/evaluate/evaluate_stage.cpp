@@ -1,7 +1,6 @@
 #include "stages/evaluate/evaluate_stage.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +13,7 @@
 #include "pipeline/core/error.h"
 #include "pipeline/core/groundtruth.h"
 #include "pipeline/core/names.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/groundtruth_json.h"
@@ -130,19 +130,18 @@ std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const st
   std::vector<Verdict> verdicts(rows.size());
   std::vector<int> landed(rows.size(), -1);  // index into afforded[category], or -1
   // Grain 16: a verdict costs tens of microseconds.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows.size(), 16),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                        verdicts[i] = library.judge(oracle, rows[i]);
-                        const auto places = afforded.find(rows[i].category);
-                        if (places == afforded.end()) continue;
-                        for (std::size_t k = 0; k < places->second.size(); ++k)
-                          if (inside(places->second[k].region, rows[i].position)) landed[i] = int(k);
-                      }
-                    });
+  parallelFor(tbb::blocked_range<std::size_t>(0, rows.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      verdicts[i] = library.judge(oracle, rows[i]);
+      const auto places = afforded.find(rows[i].category);
+      if (places == afforded.end()) continue;
+      for (std::size_t k = 0; k < places->second.size(); ++k)
+        if (inside(places->second[k].region, rows[i].position)) landed[i] = int(k);
+    }
+  });
   std::string csv =
       "scene,test_point,pair,category,orientation,score,valid,reason,inside,deepest,near_field,support,above,bar,"
-      "seat,outlet_sectors,lands_on\n";
+      "under,seat,outlet_sectors,lands_on\n";
   std::map<std::string, std::vector<bool>> reached;
   for (const auto& [cat, places] : afforded) reached[cat].assign(places.size(), false);
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -152,8 +151,9 @@ std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const st
     char line[160];
     std::snprintf(line, sizeof line, ",%llu,", (unsigned long long)p.testPoint);
     csv += p.scene + line + p.pair + "," + p.category + "," + std::to_string(p.orientation) + ",";
-    std::snprintf(line, sizeof line, "%.6f,%d,%s,%zu,%.4f,%.3f,%zu,%zu,%zu,%zu,%d,", p.score, int(v.valid()), v.reason,
-                  v.inside, v.deepest, v.nearField, v.support, v.above, v.bar, v.seat, v.outletSectors);
+    std::snprintf(line, sizeof line, "%.6f,%d,%s,%zu,%.4f,%.3f,%zu,%zu,%zu,%zu,%zu,%d,", p.score, int(v.valid()),
+                  v.reason, v.inside, v.deepest, v.nearField, v.support, v.above, v.bar, v.under, v.seat,
+                  v.outletSectors);
     csv += line + lands + "\n";
     if (allScores) {
       for (const std::string& c : {p.category, std::string("all")}) {

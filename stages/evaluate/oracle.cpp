@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "pipeline/core/error.h"
@@ -39,6 +40,11 @@ void OracleOptions::declare(OptionTable& o) {
          "standing on a rim or a scan hole, fails no_support.")
       .greaterThan(0)
       .atMost(1);
+  o.bind("feet_share", &feetShare,
+         "Ride: instead of support_share, the share of the base points on each side of the rider's mid-plane (x = 0 "
+         "in its frame: each foot) that must be supported; a foot on a peg rests on a strip of its sole.")
+      .greaterThan(0)
+      .atMost(1);
   o.bind("max_headroom", &maxHeadroom,
          "Place, Sit: the free space needed above the object, metres: its own height, at most this.")
       .greaterThan(0)
@@ -60,6 +66,16 @@ void OracleOptions::declare(OptionTable& o) {
          "make it a broad overhang rather than a tap (whose arm takes one or two).")
       .atLeast(1)
       .atMost(8);
+  o.bind("hang_clearance", &hangClearance,
+         "Hang: the free space needed under the object's lowest point (its footprint, metres down) below "
+         "bar_thickness: scene points there prop it up rather than let it hang (a wall's top under a cap).")
+      .greaterThan(0)
+      .atMost(1);
+  o.bind("bar_thickness", &barThickness,
+         "Hang: how thick, metres, what it hangs from may be under its lowest point (a rail under a cap's rim); "
+         "scene points deeper than this, to hang_clearance, prop it up.")
+      .greaterThan(0)
+      .atMost(0.5);
   o.bind("seat_gap", &seatGap, "Ride: how near the seat must come to the rider, metres.").greaterThan(0).atMost(0.2);
   o.bind("contact_distance", &contactDistance,
          "Near field: the query's surface within this many metres of the training scene object at the training pose "
@@ -84,7 +100,15 @@ void OracleOptions::declare(OptionTable& o) {
       .atMost(0.05);
 }
 
-void OracleOptions::check() const { checkBoundOptions(*this, "oracle options"); }
+void OracleOptions::check() const {
+  checkBoundOptions(*this, "oracle options");
+  if (barThickness >= hangClearance) {
+    char message[160];
+    std::snprintf(message, sizeof message, "oracle options: bar_thickness (%g) must be less than hang_clearance (%g)",
+                  barThickness, hangClearance);
+    throw Error(message);
+  }
+}
 
 OracleObject::OracleObject(Mesh mesh, const OracleOptions& options) : mesh_(std::move(mesh)) {
   if (mesh_.faces.empty()) throw Error("the query object's mesh has no faces");
@@ -156,6 +180,21 @@ Aabb slab(const Aabb& box, double margin, double z0, double z1, double minimum =
   return out;
 }
 
+// True if the object's material lies straight above `q` (object frame, outside it at distance `d`):
+// the scene point holds it from above, as a bar through a hook or under a cap's crown does. Sphere
+// tracing up the field, whose values never exceed the true distance.
+bool heldFromAbove(const OracleObject& object, Vec3d q, double d, const Vec3d& up) {
+  const Aabb& box = object.box();
+  for (int step = 0; step < 256; ++step) {
+    q += std::max(d, 0.001) * up;
+    // It may start under the box (a rail under a cap's rim) but not leave it sideways or above.
+    if (q.x() < box.min.x() || q.y() < box.min.y() || (q.array() > box.max.array()).any()) return false;
+    d = object.sdf().distance(q);
+    if (d <= 0) return true;
+  }
+  return false;
+}
+
 bool needsSupport(const std::string& c) { return c == "Place" || c == "Sit" || c == "Fill" || c == "Ride"; }
 
 }  // namespace
@@ -168,14 +207,15 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
   const double height = world.max.z() - world.min.z();
   Verdict v;
   // Penetration, and (for Hang and Ride) what passes near the object without touching it.
-  const double upper = object.box().max.z() - 0.35 * (object.box().max.z() - object.box().min.z());
+  const bool hang = category == "Hang";
+  const Vec3d up = toObject.linear() * Vec3d::UnitZ();  // gravity's up in the object frame
   const double seatFrom = object.box().min.z() + 0.25 * (object.box().max.z() - object.box().min.z());
   index_.forEachInBox(world, [&](std::uint32_t i) {
     const Vec3d q = toObject * points_[i].cast<double>();
     const double d = object.sdf().distance(q);
     if (d < -options_.penetrationDepth) ++v.inside;
     if (d < 0) v.deepest = std::max(v.deepest, -d);
-    if (d > 0 && q.z() >= upper) ++v.bar;
+    if (hang && d > 0 && heldFromAbove(object, q, d, up)) ++v.bar;
     if (d >= 0 && d <= options_.seatGap && q.z() >= seatFrom) ++v.seat;
   });
   auto count = [&](const Aabb& box) {
@@ -195,16 +235,25 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
   }
   if (needsSupport(category)) {
     // Under most of its base, not anywhere under its box: over a table's edge or a hole it falls.
+    // A rider's feet are on pegs (a strip of each sole) or on the ground, one on each side.
     const double r = options_.supportRadius;
+    std::array<std::size_t, 2> supported{}, total{};
     for (const auto& b : object.base()) {
       const Vec3d w = toScene * b;
       Aabb column;
       column.extend(Vec3d(w.x() - r, w.y() - r, w.z() - options_.supportGap));
       column.extend(Vec3d(w.x() + r, w.y() + r, w.z() + 0.5 * options_.supportGap));
-      if (count(column) >= options_.supportPoints) ++v.support;
+      const bool held = count(column) >= options_.supportPoints;
+      v.support += held;
+      const std::size_t side = b.x() < 0 ? 0 : 1;
+      ++total[side];
+      supported[side] += held;
     }
-    if (double(v.support) < options_.supportShare * double(object.base().size()))
-      return v.reason = reason::kNoSupport, v;
+    const bool ride = category == "Ride";
+    const bool standing = ride ? double(supported[0]) >= options_.feetShare * double(total[0]) && total[0] > 0 &&
+                                     double(supported[1]) >= options_.feetShare * double(total[1]) && total[1] > 0
+                               : double(v.support) >= options_.supportShare * double(object.base().size());
+    if (!standing) return v.reason = reason::kNoSupport, v;
   }
   if (category == "Place" || category == "Sit") {
     const double headroom = std::min(height, options_.maxHeadroom);
@@ -235,8 +284,19 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     });
     v.outletSectors = int(std::count_if(sectors.begin(), sectors.end(), [](int n) { return n >= 2; }));
     if (v.outletSectors >= options_.outletSectors) return v.reason = reason::kNoTap, v;
-  } else if (category == "Hang") {
+  } else if (hang) {
+    // What it hangs from may lie just under its lowest point too: a rail across a cap's opening.
+    index_.forEachInBox(slab(world, 0, world.min.z() - options_.supportGap, world.min.z()), [&](std::uint32_t i) {
+      const Vec3d q = toObject * points_[i].cast<double>();
+      if (q.z() >= object.box().min.z()) return;  // seen in the box already
+      const double d = object.sdf().distance(q);
+      if (d > 0 && heldFromAbove(object, q, d, up)) ++v.bar;
+    });
     if (v.bar == 0) return v.reason = reason::kNoBar, v;
+    // Hung, not propped: a wall's top under a cap's crown holds it from above too, but the wall goes
+    // on down through its opening, deeper than a bar is thick.
+    v.under = count(slab(world, -0.01, world.min.z() - options_.hangClearance, world.min.z() - options_.barThickness));
+    if (v.under >= options_.enclosurePoints) return v.reason = reason::kPropped, v;
   } else if (category == "Ride") {
     if (v.seat < options_.supportPoints) return v.reason = reason::kNoSeat, v;
   }

@@ -3,10 +3,11 @@
 // this order, that the object does not penetrate the scene (its signed distance field), that what
 // the category needs is there (Place and Sit: support under most of the object's base and free space
 // above it; Fill: something above the opening, the tap, and not a broad overhang (a seat, a table
-// top: the scene at that height all around the opening's axis); Hang: a part of the scene through the
-// object's upper part that it does not touch, the bar; Ride: support under it and a seat touching
-// it), and, where the training relation is known, that the scene comes as near the object where the
-// training scene object did (the near field); it gives the first reason it fails as a short code.
+// top: the scene at that height all around the opening's axis); Hang: a part of the scene with the
+// object's material straight above it, the bar (through a hook, under a crown), and free space under
+// the object (not a wall's top going on down through it); Ride: both feet on something (pegs, the
+// ground) and a seat touching it), and, where the training relation is known, that the scene comes as near the object
+// where the training scene object did (the near field); it gives the first reason it fails as a short code.
 #pragma once
 
 #include <memory>
@@ -31,11 +32,14 @@ struct OracleOptions {
   std::size_t supportPoints = 1;      // scene points under a base point that support it
   double supportRadius = 0.015;       // metres around a base point (horizontally) they are looked for in
   double supportShare = 0.6;          // the share of the base points that must be supported
+  double feetShare = 0.1;             // Ride: the share of each foot's base points that must be supported
   double maxHeadroom = 0.5;           // free space needed above: the object's height, at most this, metres
   std::size_t enclosurePoints = 3;    // scene points in that space that make the object enclosed
   double tapReach = 0.5;              // Fill: how far above the opening the tap may be, metres
   double outletRing = 0.25;           // Fill: how far around the opening's axis a broad overhang is looked for, metres
   int outletSectors = 5;              // Fill: of 8 directions, how many scene points at the outlet's height may fill
+  double hangClearance = 0.1;         // Hang: free space needed under the object's lowest point, metres
+  double barThickness = 0.05;         // Hang: ... from this far under it (a bar may be there), metres
   double seatGap = 0.03;              // Ride: how near the seat must come to the object, metres
   double sdfVoxel = 0.004;            // resolution of the objects' distance fields, metres
   double contactDistance = 0.02;      // near field: query surface this near the training scene object
@@ -55,6 +59,7 @@ inline const char* const kNoSupport = "no_support";
 inline const char* const kEnclosed = "enclosed";
 inline const char* const kNoTap = "no_tap";
 inline const char* const kNoBar = "no_bar";
+inline const char* const kPropped = "propped";
 inline const char* const kNoSeat = "no_seat";
 inline const char* const kNoContact = "no_contact";
 }  // namespace reason
@@ -99,7 +104,8 @@ struct Verdict {
   std::size_t support = 0;  // base points with scene points under them (Place, Sit, Fill, Ride)
   std::size_t above = 0;    // scene points in the space above (Place, Sit) or over the opening (Fill)
   int outletSectors = 0;    // Fill: of 8 directions around the opening's axis, those with scene at the outlet's height
-  std::size_t bar = 0;      // Hang: scene points through the upper part without touching it
+  std::size_t bar = 0;      // Hang: scene points the object rests on from above without touching them
+  std::size_t under = 0;    // Hang: scene points in the free space under it
   std::size_t seat = 0;     // Ride: scene points touching the object above its lowest part
   double nearField = -1;    // the share of the near field the scene matches; -1: not checked
 };

@@ -1,11 +1,10 @@
 #include "stages/evaluate/oracle_library.h"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/mesh_measures.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/io/pair_pose_json.h"
 #include "pipeline/io/ply.h"
 #include "pipeline/spatial/surface_sampling.h"
@@ -30,7 +29,7 @@ void OracleLibrary::prepare(const std::vector<Prediction>& rows) {
       pairs.push_back(p.pair);
   }
   std::vector<std::unique_ptr<OracleObject>> built(queries.size());
-  tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), queries.size(), [&](std::size_t i) {
     built[i] = std::make_unique<OracleObject>(readPly(ctx_.resolve(meshFile(queries[i]))), options_);
   });
   for (std::size_t i = 0; i < queries.size(); ++i) queries_[queries[i]] = std::move(built[i]);
@@ -50,12 +49,12 @@ void OracleLibrary::prepare(const std::vector<Prediction>& rows) {
     if (!sceneFields_.count(pose.scene) && std::find(scenes.begin(), scenes.end(), pose.scene) == scenes.end())
       scenes.push_back(pose.scene);
   std::vector<std::unique_ptr<SignedDistanceField>> builtFields(scenes.size());
-  tbb::parallel_for(std::size_t(0), scenes.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), scenes.size(), [&](std::size_t i) {
     builtFields[i] = contactField(readPly(ctx_.resolve(meshFile(scenes[i]))), options_);
   });
   for (std::size_t i = 0; i < scenes.size(); ++i) sceneFields_[scenes[i]] = std::move(builtFields[i]);
   std::vector<NearField> near(pairs.size());
-  tbb::parallel_for(std::size_t(0), pairs.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), pairs.size(), [&](std::size_t i) {
     near[i] =
         nearFieldOf(queries_.at(poses[i].query)->mesh(), poses[i].pose, *sceneFields_.at(poses[i].scene), options_);
   });
@@ -78,7 +77,7 @@ void OracleLibrary::prepare(const std::vector<Prediction>& rows) {
   std::map<std::string, std::unique_ptr<SceneOracle>> own;
   for (const auto& [scene, points] : scenePoints) own[scene] = std::make_unique<SceneOracle>(points, options_);
   std::vector<std::string> reasons(pairs.size());
-  tbb::parallel_for(std::size_t(0), pairs.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), pairs.size(), [&](std::size_t i) {
     const auto oracle = own.find(poses[i].scene);
     if (oracle == own.end()) return;
     const Verdict v =

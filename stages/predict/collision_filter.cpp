@@ -1,11 +1,11 @@
 #include "stages/predict/collision_filter.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/spatial/point_box_index.h"
 #include "stages/predict/predictor.h"
 
@@ -45,7 +45,7 @@ CollisionFilter::CollisionFilter(const std::vector<AgglomeratedPair>& pairs, con
   }
   std::vector<std::shared_ptr<const CollisionObject>> built(distinct.size());
   const double reach = options_.depth + 2 * options_.voxel;
-  tbb::parallel_for(std::size_t(0), distinct.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), distinct.size(), [&](std::size_t i) {
     built[i] = std::make_shared<const CollisionObject>(*distinct[i], options_.voxel, reach);
   });
   for (std::size_t p = 0; p < pairs.size(); ++p) objects_.push_back(built[which[p]]);
@@ -60,7 +60,7 @@ CollisionCounts CollisionFilter::apply(const std::vector<Vec3f>& points, const s
   std::vector<std::size_t> tested(tests.size(), 0);
   std::vector<std::vector<std::uint32_t>> rejected(tests.size());  // per test point: pairs of rejected matches
   // Grain 4: a test point's rows cost up to milliseconds (large objects over many points).
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tests.size(), 4), [&](const tbb::blocked_range<std::size_t>& r) {
+  parallelFor(tbb::blocked_range<std::size_t>(0, tests.size(), 4), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const Vec3f& t = points[tests[i]];
       for (std::size_t p = 0; p < pairs_.size(); ++p)

@@ -2,7 +2,6 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include <chrono>
 #include <cmath>
@@ -11,6 +10,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/names.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/descriptor_io.h"
@@ -308,9 +308,9 @@ std::vector<double> PredictStage::scoreScene(const Model& model, const TestVecto
     const std::uint32_t offset = model.models.size() == 1 ? 0 : model.slotOffset[m];
     const auto start = std::chrono::steady_clock::now();
     // Grain 4: a test point costs milliseconds, so small chunks balance the threads at no cost.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tests.size(), 4),
-                      ScoreRange{model.models[m], search, points, tests, order, model.slots, offset, abandonBelow,
-                                 scores.data(), scratch, progress});
+    parallelFor(tbb::blocked_range<std::size_t>(0, tests.size(), 4),
+                ScoreRange{model.models[m], search, points, tests, order, model.slots, offset, abandonBelow,
+                           scores.data(), scratch, progress});
     secondsPerModel.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   progress.finish();

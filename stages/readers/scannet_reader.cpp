@@ -1,7 +1,6 @@
 #include "stages/readers/scannet_reader.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -9,6 +8,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/names.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/groundtruth_json.h"
@@ -132,7 +132,7 @@ void ScanNetReader::process(StageContext& ctx) {
   info(std::to_string(mine.size()) + " scenes" + (ctx.shard().count > 1 ? " in shard " + ctx.shard().str() : ""));
   Progress progress("[" + tag() + "] scenes", mine.size());
   // Scenes are independent, each written to its own files: read them in parallel.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mine.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+  parallelFor(tbb::blocked_range<std::size_t>(0, mine.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       ctx.guard(mine[i].scene, [&] { readScene(ctx, mine[i]); });
       progress.advance();

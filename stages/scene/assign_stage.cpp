@@ -1,7 +1,5 @@
 #include "stages/scene/assign_stage.h"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <map>
 #include <memory>
@@ -10,6 +8,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/names.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/ply.h"
 #include "pipeline/io/prediction_summary_json.h"
@@ -41,7 +40,7 @@ class ObjectCache {
       if (!built_.count(q) && std::find(missing.begin(), missing.end(), q) == missing.end()) missing.push_back(q);
     }
     std::vector<Built> made(missing.size());
-    tbb::parallel_for(std::size_t(0), missing.size(), [&](std::size_t i) {
+    parallelFor(std::size_t(0), missing.size(), [&](std::size_t i) {
       made[i].mesh = readPly(ctx_.resolve(meshFile(missing[i])));
       made[i].collision = std::make_unique<CollisionObject>(made[i].mesh, options_.voxel,
                                                             std::max(options_.penetrationDepth, options_.overlapDepth));

@@ -1,7 +1,6 @@
 #include "stages/synthesize/rgbd_scan.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -9,6 +8,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/hash.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/spatial/ray_caster.h"
 #include "pipeline/spatial/tsdf_fusion.h"
 
@@ -70,7 +70,7 @@ Mesh scanRoom(const Mesh& cad, const Vec3d& extent, const ScanOptions& o, std::u
     const Vec3d right = forward.cross(Vec3d::UnitZ()).normalized();
     const Vec3d down = forward.cross(right);
     const Vec3f origin = eye.cast<float>();
-    tbb::parallel_for(tbb::blocked_range<int>(0, o.height, 8), [&](const tbb::blocked_range<int>& rows) {
+    parallelFor(tbb::blocked_range<int>(0, o.height, 8), [&](const tbb::blocked_range<int>& rows) {
       for (int j = rows.begin(); j != rows.end(); ++j)
         for (int i = 0; i < o.width; ++i) {
           const double x = (i + 0.5 - 0.5 * o.width) / focal, y = (j + 0.5 - 0.5 * o.height) / focal;

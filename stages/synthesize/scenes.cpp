@@ -1,7 +1,6 @@
 #include "stages/synthesize/scenes.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -10,6 +9,7 @@
 #include <random>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/groundtruth_json.h"
@@ -22,7 +22,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kKinds = {"kitchen", "office", "living_room", "bedroom"};
+// The kinds a config may name; a garage (with the library's motorbike: Ride) only where it is named,
+// so that the default rooms of a seed stay what they were.
+const std::vector<std::string> kKinds = {"kitchen", "office", "living_room", "bedroom", "garage"};
+const std::vector<std::string> kDefaultKinds = {"kitchen", "office", "living_room", "bedroom"};
 
 struct Box {
   std::string name;
@@ -133,12 +136,16 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
     pieces = {{"sofa", 2.0, 0.9, 0.45, "Sit", false, {90, 110, 150, 255}},
               {"coffee-table", 1.0, 0.6, 0.45, "Place", true, {110, 70, 40, 255}},
               {"shelf", 1.2, 0.35, 1.6, "Place", false, {130, 90, 60, 255}}};
+  else if (room.kind == "garage")
+    pieces = {{"workbench", 1.5, 0.6, 0.9, "Place", true, {150, 150, 140, 255}},
+              {"shelf", 1.0, 0.4, 1.8, "Place", false, {110, 110, 115, 255}},
+              {"stool", 0.35, 0.35, 0.65, "Sit", false, {60, 60, 70, 255}}};
   else
     pieces = {{"bed", 1.6, 2.0, 0.5, "Sit", false, {200, 180, 170, 255}},
               {"nightstand", 0.45, 0.4, 0.55, "Place", false, {120, 80, 50, 255}},
               {"desk", 1.2, 0.6, 0.74, "Place", true, {170, 130, 90, 255}}};
-  // With a library: a sink with its tap in kitchens, a coat rack in living rooms and bedrooms, and
-  // the kitchen's stool is the library's.
+  // With a library: a sink with its tap in kitchens, a coat rack in living rooms and bedrooms, a
+  // motorbike in garages (placed first: it needs the most floor), and the stools are the library's.
   auto libraryPiece = [&](const std::string& object, const std::string& affordance) {
     const Vec3d e = extentOf(library.at(object));
     return Piece{object, e.x(), e.y(), e.z(), affordance, false, {}, true};
@@ -146,6 +153,8 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
   if (library.count("sink-with-tap") && room.kind == "kitchen") pieces.push_back(libraryPiece("sink-with-tap", "Fill"));
   if (library.count("hanging-rack") && (room.kind == "living_room" || room.kind == "bedroom"))
     pieces.push_back(libraryPiece("hanging-rack", "Hang"));
+  if (library.count("motorbike") && room.kind == "garage")
+    pieces.insert(pieces.begin(), libraryPiece("motorbike", "Ride"));
   if (library.count("stool"))
     for (auto& piece : pieces)
       if (piece.name == "stool") piece = libraryPiece("stool", "Sit");
@@ -295,7 +304,10 @@ void SyntheticScenes::declareOptions(OptionTable& o) {
       .atLeast(9000)
       .atMost(9999)
       .selectsItems();
-  o.add("room_kinds", &kinds_, kKinds, "Room kinds to draw from.").oneOf(kKinds).nonEmpty();
+  o.add("room_kinds", &kinds_, kDefaultKinds,
+        "Room kinds to draw from (garage, with a motorbike for Ride, only when named).")
+      .oneOf(kKinds)
+      .nonEmpty();
   o.add("room_size", &roomSize_, {3.0, 8.0}, "Smallest and largest room side in metres, [min, max].")
       .atLeast(2.0)
       .atMost(20.0);
@@ -351,7 +363,7 @@ void SyntheticScenes::process(StageContext& ctx) {
   Library library;
   Hasher libraryKey = ctx.keyFor("library");
   std::vector<std::string> wanted = props_;
-  for (const char* fixed : {"sink-with-tap", "hanging-rack", "stool"}) wanted.push_back(fixed);
+  for (const char* fixed : {"sink-with-tap", "hanging-rack", "stool", "motorbike"}) wanted.push_back(fixed);
   for (const auto& in : ctx.inputs())
     for (const auto& name : wanted) {
       const ItemRecord* item = in.item(name);
@@ -367,19 +379,18 @@ void SyntheticScenes::process(StageContext& ctx) {
   const std::vector<std::size_t> mine = ctx.shardOf(std::move(all));
   Progress progress("[" + tag() + "] scenes", mine.size());
   // Grain 1: a scene takes seconds.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mine.size(), 1),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t r = range.begin(); r != range.end(); ++r) {
-                        char id[32];
-                        std::snprintf(id, sizeof id, "scene%04d_00", int(firstId_ + std::int64_t(mine[r])));
-                        const std::string scene = id;
-                        ctx.guard(scene, [&] {
-                          const std::string key = ctx.keyFor(scene).text(libraryHash).hex();
-                          if (!ctx.reuse(scene, key)) writeScene(ctx, library, scene, key);
-                        });
-                        progress.advance();
-                      }
-                    });
+  parallelFor(tbb::blocked_range<std::size_t>(0, mine.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t r = range.begin(); r != range.end(); ++r) {
+      char id[32];
+      std::snprintf(id, sizeof id, "scene%04d_00", int(firstId_ + std::int64_t(mine[r])));
+      const std::string scene = id;
+      ctx.guard(scene, [&] {
+        const std::string key = ctx.keyFor(scene).text(libraryHash).hex();
+        if (!ctx.reuse(scene, key)) writeScene(ctx, library, scene, key);
+      });
+      progress.advance();
+    }
+  });
 }
 
 void SyntheticScenes::writeScene(StageContext& ctx, const std::map<std::string, Mesh>& library,

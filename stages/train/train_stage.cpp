@@ -1,7 +1,5 @@
 #include "stages/train/train_stage.h"
 
-#include <tbb/parallel_for.h>
-
 #include <chrono>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -9,6 +7,7 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/names.h"
+#include "pipeline/core/parallel.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/descriptor_io.h"
@@ -176,7 +175,7 @@ void TrainStage::process(StageContext& ctx) {
   Progress progress("[" + tag() + "] pairs", todo.size());
   // Per-pair timings go to timings.json beside the outputs, not into them, which stay byte-identical.
   std::vector<double> timings(todo.size(), -1.0);
-  tbb::parallel_for(std::size_t(0), todo.size(), [&](std::size_t i) {
+  parallelFor(std::size_t(0), todo.size(), [&](std::size_t i) {
     ctx.guard(todo[i]->name, [&] { timings[i] = trainPair(ctx, *objects, *todo[i]); });
     progress.advance();
   });

@@ -1,9 +1,9 @@
 // The Embree nearest-neighbour index against brute force: every answer, on random and clustered
 // point sets, with radius limits, ties and the empty set.
 #include "pipeline/spatial/nn_index.h"
+#include "pipeline/core/parallel.h"
 
 #include <gtest/gtest.h>
-#include <tbb/parallel_for.h>
 
 #include <random>
 
@@ -39,7 +39,7 @@ TEST(NearestNeighbourIndex, EqualsBruteForceOnRandomPoints) {
   const auto queries = randomPoints(2000, 2, 2.5f);
   std::vector<NearestNeighbourIndex::Hit> hits(queries.size());
   // Queries run in parallel, as prediction will run them.
-  tbb::parallel_for(std::size_t(0), queries.size(), [&](std::size_t i) { hits[i] = index.nearest(queries[i]); });
+  parallelFor(std::size_t(0), queries.size(), [&](std::size_t i) { hits[i] = index.nearest(queries[i]); });
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const auto want = bruteForce(points, queries[i], std::numeric_limits<float>::infinity());
     ASSERT_TRUE(hits[i].found);

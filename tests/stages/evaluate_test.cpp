@@ -1,8 +1,9 @@
 // The evaluation on hand-built cases with known answers: the oracle's verdicts for an object standing
 // on a table, floating above it, sunk into it, under a shelf board, a container under a tap or not
 // (or under a board, which is no tap),
-// a ring hung on a bar or not; the baseline comparison on hand-made prediction tables with known
-// precision and recall; the ROC of scores that sort the verdicts perfectly; and the stage end to end.
+// a ring hung on a bar or not, a cap on a peg or on a wall's top, a rider with a seat and both feet on pegs or not; the
+// baseline comparison on hand-made prediction tables with known precision and recall; the ROC of scores that sort the
+// verdicts perfectly; and the stage end to end.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -117,7 +118,7 @@ TEST(Oracle, FillNeedsATapAboveTheOpening) {
   EXPECT_EQ(seat.outletSectors, 8);
 }
 
-TEST(Oracle, HangNeedsABarThroughTheUpperPart) {
+TEST(Oracle, HangNeedsABarThroughTheHook) {
   // A ring standing upright (its hole along Y): the tube 1.5 cm thick around a 5 cm circle, spanning
   // z 1.37 .. 1.50 when posed; the hole's top at 1.47. A bar along Y rests 5 mm under it.
   static const OracleObject ring(
@@ -141,6 +142,80 @@ TEST(Oracle, HangNeedsABarThroughTheUpperPart) {
   EXPECT_STREQ(SceneOracle(through, OracleOptions{}).judge(ring, pose, "Hang").reason, reason::kPenetration);
 }
 
+TEST(Oracle, HangIsHeldFromAboveWithFreeSpaceUnder) {
+  // A cap: a dome 1 cm thick, 10 cm high, open at the bottom; posed with its rim at z = 1.
+  static const OracleObject cap(
+      meshCsg(test::csgFromYaml("{difference: [{sphere: {radius: 0.1}}, {sphere: {radius: 0.09}}, "
+                                "{box: {size: [0.3, 0.3, 0.2], center: [0, 0, -0.1]}}]}"),
+              0.002),
+      OracleOptions{});
+  const Mat4d pose = at(0.5, 0.5, 1.0);
+  // A peg under the crown, inside it (its wall out of the picture): held from above, nothing under it.
+  std::vector<Vec3f> peg;
+  for (int k = -30; k <= 30; ++k) peg.emplace_back(0.5f, 0.5f + 0.001f * k, 1.08f);
+  const Verdict onPeg = SceneOracle(peg, OracleOptions{}).judge(cap, pose, "Hang");
+  EXPECT_TRUE(onPeg.valid()) << onPeg.reason;
+  EXPECT_GE(onPeg.bar, 61u);  // the peg's points under the crown
+  EXPECT_EQ(onPeg.under, 0u);
+  // A rail 2.5 cm thick across the opening, its top 1 mm under the rim: it rests on the rail.
+  std::vector<Vec3f> rail;
+  for (float y = 0.3f; y <= 0.7f; y += 0.005f)
+    for (float a = 0; a < 6.28f; a += 0.3f)
+      rail.emplace_back(0.5f + 0.0125f * std::cos(a), y, 0.9865f + 0.0125f * std::sin(a));
+  const Verdict onRail = SceneOracle(rail, OracleOptions{}).judge(cap, pose, "Hang");
+  EXPECT_TRUE(onRail.valid()) << onRail.reason;
+  EXPECT_GT(onRail.bar, 0u);
+  // A wall's top edge under the crown holds it from above too, but the wall goes on down: propped.
+  std::vector<Vec3f> wall;
+  for (float y = 0.3f; y <= 0.7f; y += 0.01f)
+    for (float z = 0.5f; z <= 1.075f; z += 0.01f) wall.emplace_back(0.5f, y, z);
+  const Verdict onWall = SceneOracle(wall, OracleOptions{}).judge(cap, pose, "Hang");
+  EXPECT_STREQ(onWall.reason, reason::kPropped);
+  EXPECT_GT(onWall.bar, 0u);
+  EXPECT_GE(onWall.under, 80u);  // 17 cm of the wall across the footprint, 5 to 10 cm under the rim, on a 1 cm grid
+  // Beside a wall, with nothing under the crown: nothing to hang from.
+  std::vector<Vec3f> beside;
+  for (float y = 0.3f; y <= 0.7f; y += 0.01f)
+    for (float z = 0.5f; z <= 1.2f; z += 0.01f) beside.emplace_back(0.61f, y, z);
+  EXPECT_STREQ(SceneOracle(beside, OracleOptions{}).judge(cap, pose, "Hang").reason, reason::kNoBar);
+}
+
+TEST(Oracle, RideNeedsASeatAndBothFeetOnSomething) {
+  // A rider: two feet (soles 25 cm long at z = 0, x = +-0.25) under a body whose underside, 30 cm up,
+  // sits on the seat.
+  static const OracleObject rider(
+      meshCsg(test::csgFromYaml("{union: [{box: {size: [0.08, 0.25, 0.05], center: [0.25, 0, 0.025]}}, "
+                                "{box: {size: [0.08, 0.25, 0.05], center: [-0.25, 0, 0.025]}}, "
+                                "{box: {size: [0.6, 0.3, 0.4], center: [0, 0, 0.5]}}]}"),
+              0.004),
+      OracleOptions{});
+  const Mat4d pose = at(1, 1, 0.4);
+  const std::vector<Vec3f> seat = board(0.9f, 1.1f, 0.9f, 1.1f, 0.695f);
+  auto with = [&](std::vector<std::vector<Vec3f>> parts) {
+    std::vector<Vec3f> points = seat;
+    for (const auto& p : parts) points.insert(points.end(), p.begin(), p.end());
+    return points;
+  };
+  // Pegs: 3 cm wide strips across the middle of each sole, 5 mm under it.
+  const std::vector<Vec3f> left = board(0.7f, 0.8f, 0.99f, 1.01f, 0.395f),
+                           right = board(1.2f, 1.3f, 0.99f, 1.01f, 0.395f);
+  const std::vector<Vec3f> pegs = with({left, right});
+  const Verdict riding = SceneOracle(pegs, OracleOptions{}).judge(rider, pose, "Ride");
+  EXPECT_TRUE(riding.valid()) << riding.reason;
+  EXPECT_GT(riding.seat, 0u);
+  // The same pegs fall far short of a Place object's support (most of the base).
+  EXPECT_LT(double(riding.support), 0.6 * double(rider.base().size()));
+  // One foot on a peg, the other in the air; no pegs at all; the feet on pegs with no seat.
+  EXPECT_STREQ(SceneOracle(with({left}), OracleOptions{}).judge(rider, pose, "Ride").reason, reason::kNoSupport);
+  EXPECT_STREQ(SceneOracle(seat, OracleOptions{}).judge(rider, pose, "Ride").reason, reason::kNoSupport);
+  std::vector<Vec3f> pegsOnly = left;
+  pegsOnly.insert(pegsOnly.end(), right.begin(), right.end());
+  EXPECT_STREQ(SceneOracle(pegsOnly, OracleOptions{}).judge(rider, pose, "Ride").reason, reason::kNoSeat);
+  // Both feet on the ground under the seat rides too.
+  const std::vector<Vec3f> ground = with({board(0.6f, 1.4f, 0.8f, 1.2f, 0.398f)});
+  EXPECT_TRUE(SceneOracle(ground, OracleOptions{}).judge(rider, pose, "Ride").valid());
+}
+
 TEST(Oracle, TheNearFieldComparesTheSceneWithTheTrainingRelation) {
   // Trained standing on a slab: the near field is the cube's bottom.
   const Mesh slab = meshCsg(test::csgFromYaml("{box: {size: [0.6, 0.6, 0.04], center: [0, 0, -0.02]}}"), 0.004);
@@ -162,6 +237,14 @@ TEST(Oracle, TheNearFieldComparesTheSceneWithTheTrainingRelation) {
 }
 
 TEST(Oracle, OptionsOutsideTheirRangesAreRefusedByName) {
+  OracleOptions bar;
+  bar.barThickness = 0.2;
+  try {
+    bar.check();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "oracle options: bar_thickness (0.2) must be less than hang_clearance (0.1)");
+  }
   OracleOptions o;
   o.supportGap = -1;
   try {

@@ -221,6 +221,52 @@ TEST_F(Synthesize, LibraryObjectsAreFurnishedScannedAndListed) {
   EXPECT_TRUE(affordances.count("Fill") || affordances.count("Hang") || affordances.count("Sit"));
 }
 
+TEST_F(Synthesize, GaragesHaveTheMotorbikeAndOnlyWhenNamed) {
+  auto config = [&](const std::string& name, const std::string& kinds) {
+    return "version: 1\nrun: {output: '" + (dir_ / name).string() +
+           "', seed: 5}\nstages:\n  - tag: objects\n    type: assets.objects\n"
+           "    options: {library: '" AFF_SOURCE_DIR
+           "/configs/objects', objects: [motorbike, stool, mug], source: procedural}\n"
+           "  - tag: scenes\n    type: synthesize.scenes\n    inputs: [objects]\n"
+           "    options: {count: 4, room_size: [3, 5], scan: false, resolution: 0.2" +
+           kinds + "}\n";
+  };
+  auto kindsAndBikes = [&](const std::string& name) {
+    std::vector<std::pair<std::string, int>> out;
+    for (int id = 9000; id < 9004; ++id) {
+      const std::string scene = "scene" + std::to_string(id) + "_00";
+      const auto truth =
+          nlohmann::json::parse(readFile(dir_ / (name + "/scenes/" + scene + "/" + scene + "_groundtruth.json")));
+      int bikes = 0;
+      for (const auto& p : truth["library_objects"]) {
+        if (p["object"] != "motorbike") continue;
+        ++bikes;
+        EXPECT_EQ(p["affordance"], "Ride");
+        EXPECT_EQ(p["on"], "floor");
+        // Inside the room, 20 cm from its walls.
+        EXPECT_GE(p["min"][0].get<double>(), 0.2 - 1e-9);
+        EXPECT_GE(p["min"][1].get<double>(), 0.2 - 1e-9);
+        EXPECT_LE(p["max"][0].get<double>(), truth["room"]["width"].get<double>() - 0.2 + 1e-9);
+        EXPECT_LE(p["max"][1].get<double>(), truth["room"]["depth"].get<double>() - 0.2 + 1e-9);
+      }
+      out.emplace_back(truth["scene_type"].get<std::string>(), bikes);
+    }
+    return out;
+  };
+  Plan garages = makePlan(parseConfig(config("garage", ", room_kinds: [garage]"), "t.yaml"), registry_);
+  ASSERT_EQ(runPlan(garages, RunOptions{}), kExitOk);
+  for (const auto& [kind, bikes] : kindsAndBikes("garage")) {
+    EXPECT_EQ(kind, "garage");
+    EXPECT_EQ(bikes, 1);
+  }
+  Plan defaults = makePlan(parseConfig(config("default", ""), "t.yaml"), registry_);
+  ASSERT_EQ(runPlan(defaults, RunOptions{}), kExitOk);
+  for (const auto& [kind, bikes] : kindsAndBikes("default")) {
+    EXPECT_NE(kind, "garage");
+    EXPECT_EQ(bikes, 0);
+  }
+}
+
 TEST_F(Synthesize, ShardsSplitTheScenesAndMatchAnUnshardedRun) {
   ASSERT_EQ(run("whole", 2, ", count: 5"), kExitOk);
   ASSERT_EQ(run("sharded", 1, ", count: 5", {0, 2}), kExitOk);
