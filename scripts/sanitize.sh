@@ -5,7 +5,8 @@
 #       AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/): every test of scripts/test.sh.
 #   scripts/sanitize.sh thread [--bounded] [ctest arguments]
 #       ThreadSanitizer (build-tsan/, the unit tests only): the tests of the parallel code (prediction,
-#       nearest neighbours, the runner, shards and locks, training, agglomeration, rendering).
+#       nearest neighbours, the runner, shards and locks, training, pairs, agglomeration, synthesis,
+#       rendering, the evaluation), with the suppressions of tests/tsan.supp (inside Embree, TBB and OpenVDB).
 # --bounded leaves out the tests that take longest under the sanitizer (runs of the whole pipeline
 # over and over: sharding, SLURM, kills, every shipped pair; listed below), so that CI (.ci/run) stays
 # within its time: the rest take about 10 minutes here. Without it the whole set runs (about an hour
