@@ -22,6 +22,12 @@ struct PairFocus {
   // radius 0: none.
   Vec3d streamTop = Vec3d::Zero();
   double streamRadius = 0;
+  // Hang, an object that rests on top of the bar (a cap): the free space it needs under the bar, a
+  // vertical cylinder of this radius from `probeTop` (below the bar; scene object frame) down
+  // `probeLength`, sampled as part of the query at training, with `probeShare` of the keypoints
+  // drawn from the IBS points nearest it; radius 0: none.
+  Vec3d probeTop = Vec3d::Zero();
+  double probeRadius = 0, probeLength = 0, probeShare = 0;
 };
 
 struct PairPose {
@@ -36,6 +42,7 @@ struct PairPose {
   std::string sourceFile;          // the pair YAML
   std::optional<Vec3d> reference;  // the pair's reference point, when its YAML sets one
   std::optional<PairFocus> focus;  // the pair's focus, when its YAML sets one
+  bool floor = false;              // training adds the floor the scene object stands on (Sit: the feet)
 };
 
 }  // namespace aff

@@ -31,6 +31,12 @@ std::string formatPairPose(const PairPose& p) {
   if (p.focus && p.focus->streamRadius > 0)
     j["focus"]["stream"] = {{"top", {p.focus->streamTop.x(), p.focus->streamTop.y(), p.focus->streamTop.z()}},
                             {"radius", p.focus->streamRadius}};
+  if (p.focus && p.focus->probeRadius > 0)
+    j["focus"]["probe"] = {{"top", {p.focus->probeTop.x(), p.focus->probeTop.y(), p.focus->probeTop.z()}},
+                           {"length", p.focus->probeLength},
+                           {"radius", p.focus->probeRadius},
+                           {"share", p.focus->probeShare}};
+  if (p.floor) j["floor"] = true;
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
@@ -75,8 +81,20 @@ PairPose readPairPose(const std::filesystem::path& path) {
       if (!(f.streamRadius > 0))
         stream.at("radius").fail("expected a radius > 0, got " + std::to_string(f.streamRadius));
     }
+    if (focus.has("probe")) {
+      const JsonField probe = focus.at("probe");
+      f.probeTop = probe.at("top").vector<3>();
+      f.probeLength = probe.at("length").number();
+      f.probeRadius = probe.at("radius").number();
+      f.probeShare = probe.at("share").number();
+      if (!(f.probeLength > 0)) probe.at("length").fail("expected a length > 0, got " + std::to_string(f.probeLength));
+      if (!(f.probeRadius > 0)) probe.at("radius").fail("expected a radius > 0, got " + std::to_string(f.probeRadius));
+      if (!(f.probeShare > 0 && f.share + f.probeShare < 1))
+        probe.at("share").fail("expected 0 < share and share + focus.share < 1, got " + std::to_string(f.probeShare));
+    }
     p.focus = f;
   }
+  if (top.has("floor")) p.floor = top.at("floor").boolean();
   return p;
 }
 

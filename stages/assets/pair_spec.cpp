@@ -63,7 +63,11 @@ void readFocus(const ConfigNode& node, const std::string& context, Diagnostics& 
         "end in the sphere.")
       .greaterThan(0)
       .atMost(0.9);
-  ConfigNode stream;
+  ConfigNode stream, probe;
+  t.add("probe", &probe,
+        "Hang, an object resting on top of the bar: the free space it needs under the bar, a vertical cylinder "
+        "sampled as part of the query at training, with a share of the keypoints.")
+      .describedAs("a map of top, length, radius, share");
   t.add("stream", &stream,
         "Fill: the water stream, a vertical cylinder from its top (below the outlet) down to the query's top, "
         "sampled as part of the query at training.")
@@ -84,6 +88,31 @@ void readFocus(const ConfigNode& node, const std::string& context, Diagnostics& 
   } else if (t.given("stream")) {
     diag.error(t.locationOf("stream"), context + ": focus.stream: " + stream.describe() + " is " + stream.kindName() +
                                            ", not a map (allowed: a map of top, radius)");
+  }
+  if (probe.isMap()) {
+    std::vector<double> top;
+    OptionTable pt;
+    pt.add("top", &top, {}, "The probe's top [x, y, z] in the scene object frame (below the bar), metres.")
+        .required()
+        .sizeBetween(3, 3)
+        .atLeast(-10)
+        .atMost(10);
+    pt.add("length", &focus.probeLength, 0.1, "How far the probe reaches down from its top, metres.")
+        .greaterThan(0)
+        .atMost(1);
+    pt.add("radius", &focus.probeRadius, 0.01, "The probe's radius, metres.").greaterThan(0).atMost(0.05);
+    pt.add("share", &focus.probeShare, 0.2, "The share of the keypoints drawn from the IBS points nearest the probe.")
+        .greaterThan(0)
+        .atMost(0.5);
+    pt.apply(probe, probe.loc, context, diag, "focus.probe", "key");
+    if (top.size() == 3) focus.probeTop = vec(top);
+    if (pt.valid("share") && t.valid("share") && focus.share + focus.probeShare > 0.9)
+      diag.error(pt.locationOf("share"), context + ": focus.probe.share: " + std::to_string(focus.probeShare) +
+                                             " and focus.share " + std::to_string(focus.share) +
+                                             " leave too few keypoints to the rest (allowed: together <= 0.9)");
+  } else if (t.given("probe")) {
+    diag.error(t.locationOf("probe"), context + ": focus.probe: " + probe.describe() + " is " + probe.kindName() +
+                                          ", not a map (allowed: a map of top, length, radius, share)");
   }
 }
 
@@ -126,6 +155,9 @@ PairSpec loadPairSpec(const fs::path& file) {
         "The part of the scene object that makes the affordance (Fill: the tap's outlet, Hang: the bar) and the "
         "share of keypoints drawn from it (not in the paper).")
       .describedAs("a map of center, radius, share");
+  t.add("floor", &spec.floor, false,
+        "The scene object stands on a floor that the query rests on too (Sit: the feet); training adds the floor "
+        "to the scene object (not in the paper).");
   t.apply(root, root.loc, context, diag, "", "key");
   if (!spec.pair.empty() && spec.pair != stem)
     diag.error(t.locationOf("pair"),

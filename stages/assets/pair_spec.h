@@ -40,6 +40,8 @@ struct PairSpec {
   std::optional<std::pair<double, double>> contactHeights;
   // The part of the scene object that defines the affordance and the share of keypoints drawn there.
   std::optional<PairFocus> focus;
+  // The scene object stands on a floor that the query rests on too (Sit: the feet); training adds it.
+  bool floor = false;
 };
 
 /// Loads and checks a pair YAML. Throws ConfigError listing every problem with file:line:col.

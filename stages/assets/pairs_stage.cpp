@@ -134,6 +134,7 @@ std::vector<std::pair<std::string, fs::path>> writePairOutputs(const fs::path& d
   record.sourceFile = w.file.generic_string();
   record.reference = spec.reference;
   record.focus = spec.focus;
+  record.floor = spec.floor;
   const fs::path jsonPath = dir / (w.name + ".json"), plyPath = dir / (w.name + ".ply");
   writePairPose(jsonPath, record);
   Mesh both = scene;

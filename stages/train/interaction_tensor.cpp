@@ -34,10 +34,11 @@ Mesh sceneNear(const Mesh& scene, const Vec3d& center, double radius) {
 
 // N distinct indices, with probability proportional to weight (Efraimidis-Spirakis keys u^(1/w)),
 // or uniformly; ties in the keys are broken by index, so the choice depends on the seed only. With
-// `inFocus`, `nFocus` of them come from the indices it marks and the rest from the others.
+// `group` (0, 1, 2, ... per index), counts[g - 1] of them come from the indices of group g and the
+// rest from group 0.
 std::vector<std::uint32_t> chooseKeypoints(const std::vector<float>& weights, std::size_t n, bool weighted,
-                                           std::uint64_t seed, const std::vector<char>* inFocus = nullptr,
-                                           std::size_t nFocus = 0) {
+                                           std::uint64_t seed, const std::vector<char>* group = nullptr,
+                                           const std::vector<std::size_t>& counts = {}) {
   std::mt19937_64 rng(seed);
   std::vector<std::pair<double, std::uint32_t>> keys(weights.size());
   for (std::size_t i = 0; i < weights.size(); ++i) {
@@ -55,13 +56,17 @@ std::vector<std::uint32_t> chooseKeypoints(const std::vector<float>& weights, st
     for (std::size_t i = 0; i < m; ++i) out.push_back(k[i].second);
   };
   std::vector<std::uint32_t> chosen;
-  if (!inFocus) {
+  if (!group) {
     best(keys, n, chosen);
   } else {
-    std::vector<std::pair<double, std::uint32_t>> focusKeys, otherKeys;
-    for (const auto& k : keys) ((*inFocus)[k.second] ? focusKeys : otherKeys).push_back(k);
-    best(focusKeys, nFocus, chosen);
-    best(otherKeys, n - std::min(n, nFocus), chosen);
+    std::vector<std::vector<std::pair<double, std::uint32_t>>> byGroup(counts.size() + 1);
+    for (const auto& k : keys) byGroup[std::size_t((*group)[k.second])].push_back(k);
+    std::size_t taken = 0;
+    for (std::size_t g = 1; g < byGroup.size(); ++g) {
+      best(byGroup[g], counts[g - 1], chosen);
+      taken += counts[g - 1];
+    }
+    best(byGroup[0], n - std::min(n, taken), chosen);
   }
   std::sort(chosen.begin(), chosen.end());
   return chosen;
@@ -79,24 +84,54 @@ Mesh facesBeyond(const Mesh& scene, const Mesh& near, const Vec3d& center, doubl
   return extra;
 }
 
-// The water stream of a Fill pair: points on a vertical tube from its top down to the query's top,
-// as many per square metre as the query's own samples; none where the query reaches higher (a
-// bucket: it comes nearer the outlet than the stream would).
-std::vector<Vec3f> streamSamples(const PairFocus& f, const Aabb& queryBox, const Mesh& query, std::size_t querySamples,
-                                 std::uint64_t seed) {
-  const double top = f.streamTop.z(), bottom = queryBox.max.z();
-  if (!(top > bottom)) return {};
+// Points on a vertical tube round (axis x, y) from `bottom` up to `top`, as many per square metre
+// as the query's own samples.
+std::vector<Vec3f> tubeSamples(const Vec3d& axis, double radius, double top, double bottom, const Mesh& query,
+                               std::size_t querySamples, std::uint64_t seed) {
   const double queryArea = measure(query).area;
-  const double area = 2 * M_PI * f.streamRadius * (top - bottom);
+  const double area = 2 * M_PI * radius * (top - bottom);
   const auto n = std::size_t(std::llround(double(querySamples) * area / std::max(queryArea, 1e-12)));
   std::mt19937_64 rng(seed);
   std::vector<Vec3f> out;
   out.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double z = bottom + (top - bottom) * unit(rng), a = 2 * M_PI * unit(rng);
-    out.push_back(
-        Vec3d(f.streamTop.x() + f.streamRadius * std::cos(a), f.streamTop.y() + f.streamRadius * std::sin(a), z)
-            .cast<float>());
+    out.push_back(Vec3d(axis.x() + radius * std::cos(a), axis.y() + radius * std::sin(a), z).cast<float>());
+  }
+  return out;
+}
+
+// The water stream of a Fill pair: a tube from its top down to the query's top; none where the
+// query reaches higher (a bucket: it comes nearer the outlet than the stream would).
+std::vector<Vec3f> streamSamples(const PairFocus& f, const Aabb& queryBox, const Mesh& query, std::size_t querySamples,
+                                 std::uint64_t seed) {
+  const double top = f.streamTop.z(), bottom = queryBox.max.z();
+  if (!(top > bottom)) return {};
+  return tubeSamples(f.streamTop, f.streamRadius, top, bottom, query, querySamples, seed);
+}
+
+// A floor pair's floor (Sit: the feet rest on it): a horizontal square at the scene object's lowest
+// point, under the query's footprint and a tenth of its diagonal round it, sampled as densely as the
+// scene object (at most 4 times its samples). Only the part the query reaches matters: further out
+// the IBS is far from the query, its weights small.
+std::vector<Vec3f> floorSamples(const Aabb& queryBox, double diagonal, const Mesh& scene, const Mesh& near,
+                                std::size_t sceneSamples, std::uint64_t seed) {
+  const double floorZ = boundsOf(scene).min.z(), lowest = queryBox.min.z();
+  if (lowest < floorZ - 0.002 || lowest > floorZ + 0.05)
+    throw Error("floor: the query's lowest point is " + std::to_string(lowest - floorZ) +
+                " m above the scene object's lowest point, the floor (allowed: -0.002 to 0.05; a floor pair's query "
+                "rests on it)");
+  const double margin = 0.1 * diagonal;
+  const Vec3d lo(queryBox.min.x() - margin, queryBox.min.y() - margin, floorZ);
+  const Vec3d hi(queryBox.max.x() + margin, queryBox.max.y() + margin, floorZ);
+  const double area = (hi.x() - lo.x()) * (hi.y() - lo.y()), nearArea = measure(near).area;
+  const auto n = std::size_t(std::llround(double(sceneSamples) * std::min(area / std::max(nearArea, 1e-12), 4.0)));
+  std::mt19937_64 rng(seed);
+  std::vector<Vec3f> out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = lo.x() + (hi.x() - lo.x()) * unit(rng), y = lo.y() + (hi.y() - lo.y()) * unit(rng);
+    out.push_back(Vec3d(x, y, floorZ).cast<float>());
   }
   return out;
 }
@@ -129,24 +164,48 @@ void addFocus(const PairFocus& focus, const Mesh& query, const Aabb& queryBox, c
     it.streamSamples = stream.size();
     querySide.insert(querySide.end(), stream.begin(), stream.end());
   }
+  if (focus.probeRadius > 0) {
+    const auto probe = tubeSamples(focus.probeTop, focus.probeRadius, focus.probeTop.z(),
+                                   focus.probeTop.z() - focus.probeLength, query, querySamples,
+                                   deriveSeed(o.seed, "probe"));
+    it.probeStart = querySide.size();
+    it.probeSamples = probe.size();
+    querySide.insert(querySide.end(), probe.begin(), probe.end());
+  }
 }
 
-// round(share x N) keypoints from the IBS points whose provenance vectors end in the focus sphere,
-// the rest from the others.
+// round(probe share x N) keypoints from the IBS points nearest the probe (of the query's side),
+// round(share x N) from the other IBS points whose provenance vectors end in the focus sphere, the
+// rest from the others.
 std::vector<std::uint32_t> chooseFocusedKeypoints(const PairFocus& focus, const TrainOptions& o,
-                                                  InteractionTensor& it) {
-  std::vector<char> inFocus(it.ibs.size(), 0);
+                                                  const std::vector<Vec3f>& querySide, InteractionTensor& it) {
+  std::vector<char> group(it.ibs.size(), 0);
   const Vec3f c = focus.center.cast<float>();
   for (std::size_t i = 0; i < it.ibs.size(); ++i)
-    if (double((it.ibs[i] + it.provenance[i] - c).norm()) <= focus.radius) inFocus[i] = 1, ++it.focusPoints;
+    if (double((it.ibs[i] + it.provenance[i] - c).norm()) <= focus.radius) group[i] = 1, ++it.focusPoints;
   const auto nFocus = std::size_t(std::llround(focus.share * double(o.keypoints)));
+  std::vector<std::size_t> counts = {nFocus};
+  if (it.probeSamples > 0) {
+    const NearestNeighbourIndex side(querySide);
+    std::size_t inFocus = 0;
+    for (std::size_t i = 0; i < it.ibs.size(); ++i)
+      if (side.nearest(it.ibs[i]).index >= it.probeStart) inFocus += std::size_t(group[i] == 1), group[i] = 2, ++it.probePoints;
+    it.focusPoints -= inFocus;
+    counts.push_back(std::size_t(std::llround(focus.probeShare * double(o.keypoints))));
+    if (it.probePoints < counts[1])
+      throw Error("focus: probe: " + std::to_string(it.probePoints) + " IBS points lie nearest the probe, fewer than " +
+                  "its share's " + std::to_string(counts[1]) + " keypoints");
+  }
   if (it.focusPoints < nFocus)
     throw Error("focus: " + std::to_string(it.focusPoints) + " IBS points have provenance vectors ending within " +
                 std::to_string(focus.radius) + " m of the focus centre, fewer than the share's " +
                 std::to_string(nFocus) + " keypoints");
   auto chosen =
-      chooseKeypoints(it.weights, o.keypoints, o.weightedSampling, deriveSeed(o.seed, "keypoints"), &inFocus, nFocus);
-  for (const auto i : chosen) it.focusKeypoints += std::size_t(inFocus[i]);
+      chooseKeypoints(it.weights, o.keypoints, o.weightedSampling, deriveSeed(o.seed, "keypoints"), &group, counts);
+  for (const auto i : chosen) {
+    it.focusKeypoints += std::size_t(group[i] == 1);
+    it.probeKeypoints += std::size_t(group[i] == 2);
+  }
   return chosen;
 }
 
@@ -172,12 +231,15 @@ void TrainOptions::declare(OptionTable& o) {
   o.bind("focus", &focus,
          "Honour the pairs' focus (the part of the scene object that makes Fill and Hang, with a share of the "
          "keypoints; not in the paper); false: train every pair as the paper does.");
+  o.bind("floor", &floor,
+         "Honour the pairs' floor (Sit: the floor the feet rest on, sampled as part of the scene object; not in "
+         "the paper); false: the scene object alone, as the paper.");
 }
 
 void TrainOptions::check() const { checkBoundOptions(*this, "train options"); }
 
 InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene, const TrainOptions& o,
-                                           const Vec3f* reference, const PairFocus* focus) {
+                                           const Vec3f* reference, const PairFocus* focus, bool floor) {
   o.check();
   if (query.faces.empty()) throw Error("the query object's mesh has no faces");
   if (scene.faces.empty()) throw Error("the scene object's mesh has no faces");
@@ -203,16 +265,25 @@ InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene,
   if (!o.focus) focus = nullptr;
   std::vector<Vec3f> querySide = qs.positions;  // the query's samples in the IBS, with the stream's
   if (focus) addFocus(*focus, query, qbox, scene, near, o, querySide, ss, ibsOptions, it);
+  // The reference point is on the scene object: the floor's samples come after its own.
+  const std::size_t objectSamples = ss.positions.size();
+  if (floor && o.floor) {
+    const auto f = floorSamples(qbox, it.queryDiagonal, scene, near, o.sceneSamples, deriveSeed(o.seed, "floor"));
+    it.floorSamples = f.size();
+    ss.positions.insert(ss.positions.end(), f.begin(), f.end());
+  }
   it.ibs = interactionBisectorSurface(querySide, ss.positions, ibsOptions);
 
   // Provenance vectors: from each IBS point to its nearest scene sample.
   const NearestNeighbourIndex sceneIndex(ss.positions);
   it.provenance.resize(it.ibs.size());
   std::vector<float> lengths(it.ibs.size());
+  std::vector<char> onFloor(it.ibs.size(), 0);
   for (std::size_t i = 0; i < it.ibs.size(); ++i) {
     const auto hit = sceneIndex.nearest(it.ibs[i]);
     it.provenance[i] = ss.positions[hit.index] - it.ibs[i];
     lengths[i] = hit.distance;
+    onFloor[i] = char(hit.index >= objectSamples);
   }
   it.minProvenance = *std::min_element(lengths.begin(), lengths.end());
   it.maxProvenance = *std::max_element(lengths.begin(), lengths.end());
@@ -226,7 +297,7 @@ InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene,
   } else {
     const NearestNeighbourIndex queryIndex(qs.positions);
     float best = std::numeric_limits<float>::infinity();
-    for (std::size_t i = 0; i < ss.positions.size(); ++i) {
+    for (std::size_t i = 0; i < objectSamples; ++i) {
       const auto hit = queryIndex.nearest(ss.positions[i], best);
       if (hit.found && hit.distance < best) {
         best = hit.distance;
@@ -235,8 +306,9 @@ InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene,
     }
   }
 
-  it.selected = focus ? chooseFocusedKeypoints(*focus, o, it)
+  it.selected = focus ? chooseFocusedKeypoints(*focus, o, querySide, it)
                       : chooseKeypoints(it.weights, o.keypoints, o.weightedSampling, deriveSeed(o.seed, "keypoints"));
+  for (const auto i : it.selected) it.floorKeypoints += std::size_t(onFloor[i]);
   it.orientations = o.orientations;
   it.keypoints.reserve(std::size_t(o.orientations) * it.selected.size());
   for (int k = 0; k < o.orientations; ++k) {

@@ -24,6 +24,7 @@ struct TrainOptions {
   bool weightedSampling = true;       // keypoints drawn with probability proportional to weight
   double radiusScale = 1.0;           // RAD = radiusScale * the query's bounding-box diagonal
   bool focus = true;                  // honour the pairs' focus regions (false: the paper's training)
+  bool floor = true;                  // honour the pairs' floor (false: the scene object alone, as the paper)
   std::uint64_t seed = 0;             // not an option: the stage derives it from the run seed and the pair
 
   /// Binds every field but the seed to `table` as an option (name, help, allowed values), with the
@@ -51,6 +52,11 @@ struct InteractionTensor {
   double focusClip = 0;
   std::size_t focusPoints = 0, focusKeypoints = 0;
   std::size_t streamSamples = 0;  // Fill: samples of the water stream added to the query's
+  // Hang on top of a bar: the probe's samples (from probeStart on the query's side), the IBS points
+  // nearest them and the keypoints drawn from those.
+  std::size_t probeStart = 0, probeSamples = 0, probePoints = 0, probeKeypoints = 0;
+  std::size_t floorSamples = 0;   // a floor pair: samples of the floor added to the scene's
+  std::size_t floorKeypoints = 0;  // and the keypoints whose provenance vectors end on the floor
 };
 
 /// Trains on `query` (already posed in the scene object's frame) and `scene`. `reference`, when
@@ -60,11 +66,19 @@ struct InteractionTensor {
 /// the same density) and draws round(share * keypoints) of the keypoints from the IBS points whose
 /// provenance vectors end in the sphere, the rest from the others, each by the same sampling rule.
 /// A focus with a stream (Fill) adds samples of a vertical tube from the stream's top down to the
-/// query's top to the query's side of the IBS (none where the query reaches higher).
+/// query's top to the query's side of the IBS (none where the query reaches higher). A focus with a
+/// probe (Hang, an object resting on top of the bar) adds samples of a vertical tube under the bar
+/// to the query's side and draws round(probe share * keypoints) of the keypoints from the IBS points
+/// nearest them (before the focus's share, from the others).
+/// `floor` (and options.floor) adds to the scene's side the floor the scene object stands on (a
+/// horizontal square at its lowest point under the query's footprint, sampled as densely as the
+/// scene object): for a query that rests on it too (Sit: the feet), whose lowest point must lie
+/// within 5 cm above it. The reference point stays on the scene object.
 /// Throws aff::Error for degenerate input (empty or flat meshes, objects too far apart, a focus
 /// that holds no part of the scene object or too few IBS points).
 InteractionTensor computeInteractionTensor(const Mesh& query, const Mesh& scene, const TrainOptions& options,
-                                           const Vec3f* reference = nullptr, const PairFocus* focus = nullptr);
+                                           const Vec3f* reference = nullptr, const PairFocus* focus = nullptr,
+                                           bool floor = false);
 
 /// The descriptor of a trained pair (pipeline/core/descriptor.h; its file: pipeline/io/descriptor_io.h).
 Descriptor descriptorOf(const InteractionTensor& it, const std::string& pair, const std::string& category,

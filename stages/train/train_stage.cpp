@@ -45,6 +45,7 @@ struct PairInputs {
   Mat4d pose = Mat4d::Identity();
   std::optional<Vec3f> reference;
   std::optional<PairFocus> focus;
+  bool floor = false;
   const FileRecord* queryMesh = nullptr;
   const FileRecord* sceneMesh = nullptr;
 };
@@ -58,6 +59,7 @@ PairInputs pairInputs(const StageContext& ctx, const StageResult& objects, const
   in.pose = pose.pose;
   if (pose.reference) in.reference = pose.reference->cast<float>();
   in.focus = pose.focus;
+  in.floor = pose.floor;
   auto meshOf = [&](const std::string& name) {
     const ItemRecord* o = objects.item(name);
     if (!o || !o->ok() || !o->file("mesh"))
@@ -113,7 +115,8 @@ double TrainStage::trainPair(StageContext& ctx, const StageResult& objects, cons
   TrainOptions options = train_;
   options.seed = deriveSeed(ctx.seed(), item.name);
   const InteractionTensor it =
-      computeInteractionTensor(q, s, options, in.reference ? &*in.reference : nullptr, in.focus ? &*in.focus : nullptr);
+      computeInteractionTensor(q, s, options, in.reference ? &*in.reference : nullptr, in.focus ? &*in.focus : nullptr,
+                               in.floor);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const fs::path desc = ctx.dir() / (item.name + ".desc"), kp = ctx.dir() / (item.name + "_keypoints.ply"),
@@ -151,6 +154,15 @@ double TrainStage::trainPair(StageContext& ctx, const StageResult& objects, cons
                         {"ibs_points", it.focusPoints},
                         {"keypoints", it.focusKeypoints},
                         {"stream_samples", it.streamSamples}};
+  if (it.probeSamples > 0)
+    summary["focus"]["probe"] = {{"top", {in.focus->probeTop.x(), in.focus->probeTop.y(), in.focus->probeTop.z()}},
+                                 {"length", in.focus->probeLength},
+                                 {"radius", in.focus->probeRadius},
+                                 {"share", in.focus->probeShare},
+                                 {"samples", it.probeSamples},
+                                 {"ibs_points", it.probePoints},
+                                 {"keypoints", it.probeKeypoints}};
+  if (it.floorSamples > 0) summary["floor"] = {{"samples", it.floorSamples}, {"keypoints", it.floorKeypoints}};
   writeFileAtomic(meta, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   ctx.done(item.name, key, {{"descriptor", desc}, {"keypoints", kp}, {"tensor", full}, {"summary", meta}});
   char line[300];
@@ -160,6 +172,12 @@ double TrainStage::trainPair(StageContext& ctx, const StageResult& objects, cons
   if (it.focusClip > 0)
     std::snprintf(line + std::strlen(line), sizeof line - std::strlen(line),
                   "; focus: %zu keypoints of %zu IBS points there", it.focusKeypoints, it.focusPoints);
+  if (it.probeSamples > 0)
+    std::snprintf(line + std::strlen(line), sizeof line - std::strlen(line), "; probe: %zu keypoints of %zu IBS points",
+                  it.probeKeypoints, it.probePoints);
+  if (it.floorSamples > 0)
+    std::snprintf(line + std::strlen(line), sizeof line - std::strlen(line), "; floor: %zu keypoints on it",
+                  it.floorKeypoints);
   info(line);
   return seconds;
 }

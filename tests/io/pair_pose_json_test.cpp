@@ -27,6 +27,11 @@ TEST(PairPoseJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   p.sourceFile = "configs/affordances/Hang-cap.yaml";
   p.reference = Vec3d(0.1, -0.2, 1.5);
   p.focus = PairFocus{Vec3d(0, 0.03, 1.135), 0.03, 0.3, Vec3d(0, 0.03, 1.05), 0.006};
+  p.focus->probeTop = Vec3d(0, 0.002, 1.184);
+  p.focus->probeLength = 0.1;
+  p.focus->probeRadius = 0.01;
+  p.focus->probeShare = 0.2;
+  p.floor = true;
   writePairPose(dir / "p.json", p);
   const PairPose back = readPairPose(dir / "p.json");
   EXPECT_EQ(back.pair, p.pair);
@@ -47,6 +52,11 @@ TEST(PairPoseJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   EXPECT_EQ(back.focus->share, p.focus->share);
   EXPECT_EQ(back.focus->streamTop, p.focus->streamTop);
   EXPECT_EQ(back.focus->streamRadius, p.focus->streamRadius);
+  EXPECT_EQ(back.focus->probeTop, p.focus->probeTop);
+  EXPECT_EQ(back.focus->probeLength, p.focus->probeLength);
+  EXPECT_EQ(back.focus->probeRadius, p.focus->probeRadius);
+  EXPECT_EQ(back.focus->probeShare, p.focus->probeShare);
+  EXPECT_TRUE(back.floor);
   EXPECT_EQ(formatPairPose(back), readFile(dir / "p.json"));
   std::string text = readFile(dir / "p.json");
   text.replace(text.find("\"scene\""), 7, "\"scen\"");
@@ -61,6 +71,17 @@ TEST(PairPoseJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   text.replace(text.find("\"share\": 0.3"), 12, "\"share\": 1.5");
   test::writeText(dir / "share.json", text);
   EXPECT_EQ(test::errorOf(readPairPose, dir / "share.json"), ": focus.share: expected 0 < share < 1, got 1.500000");
+  text = readFile(dir / "p.json");
+  text.replace(text.find("\"length\": 0.1"), 13, "\"length\": -1");
+  test::writeText(dir / "probe.json", text);
+  EXPECT_EQ(test::errorOf(readPairPose, dir / "probe.json"),
+            ": focus.probe.length: expected a length > 0, got -1.000000");
+  text = readFile(dir / "p.json");
+  text.replace(text.find("\"floor\": true"), 13, "\"floor\": 1");
+  test::writeText(dir / "floor.json", text);
+  EXPECT_EQ(test::errorOf(readPairPose, dir / "floor.json"), ": floor: expected true or false, got a number");
+  p.floor = false;  // written only when set: older files read as before
+  EXPECT_EQ(formatPairPose(p).find("floor"), std::string::npos);
   test::writeText(dir / "pose.json", "{\"pose\": [1, 2]}");
   EXPECT_EQ(test::errorOf(readPairPose, dir / "pose.json"), ": pair: missing");
 }

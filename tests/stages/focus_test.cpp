@@ -3,6 +3,7 @@
 // the block; with one, exactly round(share x N) keypoints do, each ending on it; the water stream
 // adds IBS points between its top and the block (none where the query reaches higher); switching the focus off trains
 // as the paper does, bit for bit; a focus on nothing, or one too small for its share, is an error that says so.
+// And a ball on top of a bar: the probe under the bar gives its share of keypoints from the IBS there.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -136,6 +137,66 @@ TEST(Focus, AStreamBelowTheQuerysTopAddsNothing) {
   EXPECT_EQ(a.streamSamples, 0u);
   EXPECT_EQ(a.ibs, b.ibs);
   EXPECT_EQ(a.selected, b.selected);
+}
+
+}  // namespace
+}  // namespace aff
+
+namespace aff {
+namespace {
+
+// A ball resting on top of a bar (Hang: a cap on a rail): the probe, the free space under the bar,
+// gives its share of keypoints from the IBS under the bar, whose provenance vectors end on the bar.
+TEST(Focus, TheProbeDrawsKeypointsFromTheFreeSpaceUnderTheBar) {
+  const CsgNode barShape = test::csgFromYaml("{box: {size: [0.4, 0.025, 0.025], center: [0, 0, 0.5]}}");
+  const Mesh bar = meshCsg(barShape, 0.002);  // its underside at z = 0.4875, its top at 0.5125
+  const Mesh ball = meshCsg(test::csgFromYaml("{sphere: {radius: 0.05, center: [0, 0, 0.5635]}}"), 0.002);
+  TrainOptions options;
+  options.querySamples = 4000;
+  options.sceneSamples = 8000;
+  options.keypoints = 256;
+  options.seed = 11;
+  PairFocus focus;
+  focus.center = Vec3d(0, 0, 0.5);
+  focus.radius = 0.06;
+  focus.share = 0.25;
+  const InteractionTensor plain = computeInteractionTensor(ball, bar, options, nullptr, &focus);
+  PairFocus probed = focus;
+  probed.probeTop = Vec3d(0, 0, 0.4475);  // 4 cm under the bar
+  probed.probeLength = 0.1;
+  probed.probeRadius = 0.01;
+  probed.probeShare = 0.2;
+  const InteractionTensor it = computeInteractionTensor(ball, bar, options, nullptr, &probed);
+  const double ballArea = 4 * M_PI * 0.05 * 0.05, tube = 2 * M_PI * 0.01 * 0.1;
+  EXPECT_NEAR(double(it.probeSamples), 4000 * tube / ballArea, 0.05 * 4000 * tube / ballArea);
+  EXPECT_EQ(it.probeKeypoints, 51u);  // round(0.2 x 256)
+  EXPECT_EQ(it.focusKeypoints, 64u);
+  ASSERT_EQ(it.selected.size(), 256u);
+  auto under = [&](const InteractionTensor& t) {
+    std::size_t n = 0;
+    for (const auto i : t.selected) {
+      if (t.ibs[i].z() >= 0.4875f) continue;
+      ++n;
+      // Under the bar, looking up at it.
+      EXPECT_LT(std::abs(barShape.distance((t.ibs[i] + t.provenance[i]).cast<double>())), 1e-3) << i;
+      EXPECT_GT(t.provenance[i].z(), 0.0f) << i;
+    }
+    return n;
+  };
+  EXPECT_GE(under(it), 51u);
+  EXPECT_LT(under(plain), 10u);
+  // The ball's reference point and its own keypoints stay: the same reference as without the probe.
+  EXPECT_EQ(it.reference, plain.reference);
+
+  PairFocus far = probed;
+  far.probeTop = Vec3d(0, 0, -2);  // beyond the clip sphere: no IBS point is nearest it
+  try {
+    computeInteractionTensor(ball, bar, options, nullptr, &far);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "focus: probe: 0 IBS points lie nearest the probe, fewer than its share's 51 keypoints");
+  }
 }
 
 }  // namespace

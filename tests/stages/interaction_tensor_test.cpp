@@ -168,3 +168,63 @@ TEST(InteractionTensor, OptionsOutsideTheStageRangesAreRefusedByName) {
 
 }  // namespace
 }  // namespace aff
+
+namespace aff {
+namespace {
+
+// A floor pair: a ball resting 1 mm above the floor that a box beside it (5 cm away) stands on.
+TEST(InteractionTensor, AFloorPairTrainsAgainstTheFloorUnderTheQuery) {
+  const Mesh box = meshCsg(test::csgFromYaml("{box: {size: [0.2, 0.2, 0.3], center: [0, 0, 0.15]}}"), 0.002);
+  const Mesh ball = meshCsg(test::csgFromYaml("{sphere: {radius: 0.05, center: [0.2, 0, 0.051]}}"), 0.002);
+  TrainOptions o;
+  o.querySamples = 4000;
+  o.sceneSamples = 8000;
+  o.keypoints = 256;
+  o.seed = 5;
+  // IBS points right under the ball, below 1 cm: only the floor can put them there.
+  auto underTheBall = [](const InteractionTensor& it) {
+    std::size_t n = 0;
+    for (const auto& p : it.ibs)
+      if (std::hypot(p.x() - 0.2f, p.y()) < 0.02f && p.z() < 0.01f) ++n;
+    return n;
+  };
+  const InteractionTensor without = computeInteractionTensor(ball, box, o);
+  const InteractionTensor with = computeInteractionTensor(ball, box, o, nullptr, nullptr, true);
+  EXPECT_EQ(without.floorSamples, 0u);
+  EXPECT_EQ(without.floorKeypoints, 0u);
+  EXPECT_EQ(underTheBall(without), 0u);
+  EXPECT_GT(with.floorSamples, 100u);
+  EXPECT_GT(underTheBall(with), 5u);
+  // The keypoints counted as the floor's end on it (z = 0 beyond the box's footprint); the weights
+  // favour them, the ball being nearer the floor than the box.
+  std::size_t onFloor = 0;
+  for (const auto i : with.selected) {
+    const Vec3f tip = with.ibs[i] + with.provenance[i];
+    if (std::abs(tip.z()) < 1e-6f && tip.x() > 0.1f + 1e-3f) ++onFloor;
+  }
+  EXPECT_EQ(onFloor, with.floorKeypoints);
+  EXPECT_GT(with.floorKeypoints, with.selected.size() / 4);
+  // The reference point stays on the box (its side facing the ball), not under the ball on the floor.
+  for (const auto* it : {&without, &with}) {
+    EXPECT_NEAR(it->reference.x(), 0.1f, 2e-3f);
+    EXPECT_GT(it->reference.z(), 0.01f);
+  }
+  // options.floor = false trains as the paper: the same IBS as without the pair's floor.
+  o.floor = false;
+  const InteractionTensor off = computeInteractionTensor(ball, box, o, nullptr, nullptr, true);
+  EXPECT_EQ(off.ibs, without.ibs);
+  EXPECT_EQ(off.selected, without.selected);
+  // A query that does not rest on the floor is refused, by name.
+  o.floor = true;
+  Mesh raised = ball;
+  for (auto& p : raised.positions) p.z() += 0.1f;
+  try {
+    computeInteractionTensor(raised, box, o, nullptr, nullptr, true);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("floor: the query's lowest point is 0.10", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace aff

@@ -104,6 +104,17 @@ TEST(PairSpec, ErrorsNameTheKeyAndWhatIsAllowed) {
                       "focus: [0, 0, 1.2]\n"),
             "F:6:8: error: pair 'Hang-cap': focus: [0, 0, 1.2] is a list, not a map (allowed: a map of center, "
             "radius, share)");
+  EXPECT_EQ(pairError("Hang-cap",
+                      "pair: Hang-cap\ncategory: Hang\nquery: cap\nscene: hanging-rack\npose: {}\n"
+                      "focus: {center: [0, 0, 1.2], share: 0.5, probe: {top: [0, 0, 1.1], share: 0.5, lenght: 1}}\n"),
+            "F:6:80: error: pair 'Hang-cap': focus.probe.lenght: unknown key 'lenght' (allowed: top, length, radius, "
+            "share); did you mean 'length'?\n"
+            "F:6:75: error: pair 'Hang-cap': focus.probe.share: 0.500000 and focus.share 0.500000 leave too few "
+            "keypoints to the rest (allowed: together <= 0.9)");
+  EXPECT_EQ(pairError("Sit-human-sitting",
+                      "pair: Sit-human-sitting\ncategory: Sit\nquery: human-sitting\nscene: stool\npose: {}\n"
+                      "floor: yes please\n"),
+            "F:6:8: error: pair 'Sit-human-sitting': floor: 'yes please' is not a boolean (allowed: true or false)");
   const PairSpec ok = [] {
     test::TempDir dir;
     test::writeText(dir / "Fill-cup.yaml",
@@ -112,6 +123,7 @@ TEST(PairSpec, ErrorsNameTheKeyAndWhatIsAllowed) {
     return loadPairSpec(dir / "Fill-cup.yaml");
   }();
   EXPECT_TRUE(ok.pose.heightGiven);
+  EXPECT_FALSE(ok.floor);
   EXPECT_EQ(ok.pose.rotateDegrees, Vec3d(0, 0, 90));
   EXPECT_EQ(ok.pose.gap, 0.002);
   EXPECT_EQ(ok.tolerance, 0.005);
