@@ -18,3 +18,11 @@ focus:
   center: [0, 0, 1.2365]
   radius: 0.08
   share: 0.3
+  # It lies on the rail with free space under it, as a wall's top or a shelf's edge would not give:
+  # a probe of that space (4 cm under the bar, 10 cm down) is part of the query at training, and a
+  # fifth of the keypoints come from the IBS round it, looking up at the bar's underside.
+  probe:
+    top: [0, 0.002, 1.184]
+    length: 0.1
+    radius: 0.01
+    share: 0.3
