@@ -165,9 +165,9 @@ void addFocus(const PairFocus& focus, const Mesh& query, const Aabb& queryBox, c
     querySide.insert(querySide.end(), stream.begin(), stream.end());
   }
   if (focus.probeRadius > 0) {
-    const auto probe = tubeSamples(focus.probeTop, focus.probeRadius, focus.probeTop.z(),
-                                   focus.probeTop.z() - focus.probeLength, query, querySamples,
-                                   deriveSeed(o.seed, "probe"));
+    const auto probe =
+        tubeSamples(focus.probeTop, focus.probeRadius, focus.probeTop.z(), focus.probeTop.z() - focus.probeLength,
+                    query, querySamples, deriveSeed(o.seed, "probe"));
     it.probeStart = querySide.size();
     it.probeSamples = probe.size();
     querySide.insert(querySide.end(), probe.begin(), probe.end());
@@ -189,7 +189,8 @@ std::vector<std::uint32_t> chooseFocusedKeypoints(const PairFocus& focus, const 
     const NearestNeighbourIndex side(querySide);
     std::size_t inFocus = 0;
     for (std::size_t i = 0; i < it.ibs.size(); ++i)
-      if (side.nearest(it.ibs[i]).index >= it.probeStart) inFocus += std::size_t(group[i] == 1), group[i] = 2, ++it.probePoints;
+      if (side.nearest(it.ibs[i]).index >= it.probeStart)
+        inFocus += std::size_t(group[i] == 1), group[i] = 2, ++it.probePoints;
     it.focusPoints -= inFocus;
     counts.push_back(std::size_t(std::llround(focus.probeShare * double(o.keypoints))));
     if (it.probePoints < counts[1])

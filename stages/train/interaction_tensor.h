@@ -55,7 +55,7 @@ struct InteractionTensor {
   // Hang on top of a bar: the probe's samples (from probeStart on the query's side), the IBS points
   // nearest them and the keypoints drawn from those.
   std::size_t probeStart = 0, probeSamples = 0, probePoints = 0, probeKeypoints = 0;
-  std::size_t floorSamples = 0;   // a floor pair: samples of the floor added to the scene's
+  std::size_t floorSamples = 0;    // a floor pair: samples of the floor added to the scene's
   std::size_t floorKeypoints = 0;  // and the keypoints whose provenance vectors end on the floor
 };
 

@@ -114,9 +114,8 @@ double TrainStage::trainPair(StageContext& ctx, const StageResult& objects, cons
   const Mesh s = readPly(ctx.resolve(*in.sceneMesh));
   TrainOptions options = train_;
   options.seed = deriveSeed(ctx.seed(), item.name);
-  const InteractionTensor it =
-      computeInteractionTensor(q, s, options, in.reference ? &*in.reference : nullptr, in.focus ? &*in.focus : nullptr,
-                               in.floor);
+  const InteractionTensor it = computeInteractionTensor(q, s, options, in.reference ? &*in.reference : nullptr,
+                                                        in.focus ? &*in.focus : nullptr, in.floor);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const fs::path desc = ctx.dir() / (item.name + ".desc"), kp = ctx.dir() / (item.name + "_keypoints.ply"),
