@@ -187,11 +187,12 @@ std::vector<std::uint32_t> chooseFocusedKeypoints(const PairFocus& focus, const 
   std::vector<std::size_t> counts = {nFocus};
   if (it.probeSamples > 0) {
     const NearestNeighbourIndex side(querySide);
-    std::size_t inFocus = 0;
-    for (std::size_t i = 0; i < it.ibs.size(); ++i)
-      if (side.nearest(it.ibs[i]).index >= it.probeStart)
-        inFocus += std::size_t(group[i] == 1), group[i] = 2, ++it.probePoints;
-    it.focusPoints -= inFocus;
+    for (std::size_t i = 0; i < it.ibs.size(); ++i) {
+      if (side.nearest(it.ibs[i]).index < it.probeStart) continue;
+      if (group[i] == 1) --it.focusPoints;  // the probe's share takes it
+      group[i] = 2;
+      ++it.probePoints;
+    }
     counts.push_back(std::size_t(std::llround(focus.probeShare * double(o.keypoints))));
     if (it.probePoints < counts[1])
       throw Error("focus: probe: " + std::to_string(it.probePoints) + " IBS points lie nearest the probe, fewer than " +
