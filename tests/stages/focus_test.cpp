@@ -151,11 +151,7 @@ TEST(Focus, TheProbeDrawsKeypointsFromTheFreeSpaceUnderTheBar) {
   const CsgNode barShape = test::csgFromYaml("{box: {size: [0.4, 0.025, 0.025], center: [0, 0, 0.5]}}");
   const Mesh bar = meshCsg(barShape, 0.002);  // its underside at z = 0.4875, its top at 0.5125
   const Mesh ball = meshCsg(test::csgFromYaml("{sphere: {radius: 0.05, center: [0, 0, 0.5635]}}"), 0.002);
-  TrainOptions options;
-  options.querySamples = 4000;
-  options.sceneSamples = 8000;
-  options.keypoints = 256;
-  options.seed = 11;
+  const TrainOptions options = FocusFixture().options;
   PairFocus focus;
   focus.center = Vec3d(0, 0, 0.5);
   focus.radius = 0.06;

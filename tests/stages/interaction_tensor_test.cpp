@@ -176,11 +176,7 @@ namespace {
 TEST(InteractionTensor, AFloorPairTrainsAgainstTheFloorUnderTheQuery) {
   const Mesh box = meshCsg(test::csgFromYaml("{box: {size: [0.2, 0.2, 0.3], center: [0, 0, 0.15]}}"), 0.002);
   const Mesh ball = meshCsg(test::csgFromYaml("{sphere: {radius: 0.05, center: [0.2, 0, 0.051]}}"), 0.002);
-  TrainOptions o;
-  o.querySamples = 4000;
-  o.sceneSamples = 8000;
-  o.keypoints = 256;
-  o.seed = 5;
+  TrainOptions o = Fixture().options;
   // IBS points right under the ball, below 1 cm: only the floor can put them there.
   auto underTheBall = [](const InteractionTensor& it) {
     std::size_t n = 0;
