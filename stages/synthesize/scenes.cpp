@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -39,6 +40,7 @@ struct Surface {
   std::string affordance;
   double height;
   Vec3d min, max;
+  double clearance = std::numeric_limits<double>::infinity();  // free height above it (a shelf's next board)
 };
 
 // A library object placed in the room: on the floor (a sink, a rack, a stool) or on a surface.
@@ -80,6 +82,52 @@ bool overlaps(const Box& a, const Box& b, double gap) {
   for (int k = 0; k < 2; ++k)
     if (a.max[k] + gap <= b.min[k] || b.max[k] + gap <= a.min[k]) return false;
   return true;
+}
+
+// An open shelf (a bookcase) on the footprint lo..hi: a plinth, two sides, a back on the side
+// nearer a wall, a top and boards about 40 cm apart between; each board's top and the top are
+// Place surfaces. A solid box would afford only its top, above the scanner's eye, where no scan
+// sees it.
+void addShelf(std::vector<Box>& out, std::vector<Surface>& surfaces, const std::string& name, const Vec3d& lo,
+              const Vec3d& hi, double roomWidth, double roomDepth, Rgba8 color) {
+  const double panel = 0.02, plinth = 0.08, top = hi.z();
+  const int along = (hi.x() - lo.x()) >= (hi.y() - lo.y()) ? 0 : 1, across = 1 - along;
+  const double roomAcross = across == 0 ? roomWidth : roomDepth;
+  const bool backHigh = roomAcross - hi[across] < lo[across];  // the back against the nearer wall
+  auto box = [&](Vec3d a, Vec3d b) { out.push_back({name, a, b, color}); };
+  Vec3d innerLo = lo, innerHi = hi;  // the space between the sides, in front of the back
+  innerLo[along] += panel;
+  innerHi[along] -= panel;
+  (backHigh ? innerHi : innerLo)[across] += backHigh ? -panel : panel;
+  for (int side = 0; side < 2; ++side) {
+    Vec3d a = lo, b = hi;
+    if (side == 0)
+      b[along] = innerLo[along];
+    else
+      a[along] = innerHi[along];
+    box(a, b);
+  }
+  Vec3d backLo = lo, backHi = hi;
+  if (backHigh)
+    backLo[across] = innerHi[across];
+  else
+    backHi[across] = innerLo[across];
+  backLo[along] = innerLo[along];
+  backHi[along] = innerHi[along];
+  box(backLo, backHi);
+  const int compartments = std::max(1, int(std::lround((top - plinth) / 0.4)));
+  const double spacing = (top - plinth) / compartments;
+  for (int k = 0; k <= compartments; ++k) {
+    // The plinth under the lowest board, a board's thickness under the others, and a top twice as
+    // thick (as a bookcase's, and so a scan from below its height still finds its front edge).
+    const double z = plinth + k * spacing;
+    const double under = k == 0 ? z : k == compartments ? 2 * panel : panel;
+    box(Vec3d(innerLo.x(), innerLo.y(), z - under), Vec3d(innerHi.x(), innerHi.y(), z));
+    Surface s{name, "Place", z, Vec3d(innerLo.x(), innerLo.y(), z), Vec3d(innerHi.x(), innerHi.y(), z)};
+    if (k < compartments) s.clearance = spacing - (k + 1 == compartments ? 2 * panel : panel);
+    if (k == compartments) s.min = lo, s.max = hi, s.min.z() = s.max.z() = z;
+    surfaces.push_back(s);
+  }
 }
 
 // Four legs and a top; `top` is the height of the top surface.
@@ -178,6 +226,10 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
         room.placed.push_back(std::move(p));
         break;
       }
+      if (piece.name == "shelf") {
+        addShelf(room.boxes, room.surfaces, piece.name, lo, footprint.max, room.width, room.depth, piece.color);
+        break;
+      }
       if (piece.table)
         addTable(room.boxes, piece.name, lo, Vec3d(sx, sy, 0), piece.top, 0.04, piece.color);
       else
@@ -198,6 +250,7 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
       for (int attempt = 0; attempt < 20; ++attempt) {
         const std::string& name = available[std::size_t(unit(rng) * double(available.size())) % available.size()];
         const Vec3d e = extentOf(library.at(name));
+        if (e.z() > surface.clearance - 0.05) continue;  // it would not fit under the next board
         const double radius = 0.5 * std::hypot(e.x(), e.y()) + 0.02;
         const double sx = surface.max.x() - surface.min.x(), sy = surface.max.y() - surface.min.y();
         if (2 * radius > sx || 2 * radius > sy) continue;

@@ -97,7 +97,7 @@ TEST_F(Synthesize, GroundTruthSurfacesHaveMeshVerticesOnThem) {
         near += std::abs(p.z() - h) < 0.01 && p.x() >= s["min"][0].get<double>() &&
                 p.x() <= s["max"][0].get<double>() && p.y() >= s["min"][1].get<double>() &&
                 p.y() <= s["max"][1].get<double>();
-      EXPECT_GT(near, 4) << scene << " " << s["object"];
+      EXPECT_GT(near, 4) << scene << " " << s["object"] << " at " << h;
     }
   }
 }
@@ -265,6 +265,65 @@ TEST_F(Synthesize, GaragesHaveTheMotorbikeAndOnlyWhenNamed) {
     EXPECT_NE(kind, "garage");
     EXPECT_EQ(bikes, 0);
   }
+}
+
+// A shelf is open: boards about 40 cm apart, each a Place surface, the space between them free
+// but for the props on them, which fit under the next board; the scanner (eyes at 1.3-1.6 m) sees
+// the boards below its eyes, where a solid box afforded only its top at 1.6-1.8 m.
+TEST_F(Synthesize, ShelvesAreOpenWithBoardsTheScanSees) {
+  const std::string text =
+      "version: 1\nrun: {output: '" + (dir_ / "shelf").string() +
+      "', seed: 5}\nstages:\n  - tag: objects\n    type: assets.objects\n"
+      "    options: {library: '" AFF_SOURCE_DIR
+      "/configs/objects', objects: [mug, bowl, book], source: procedural}\n"
+      "  - tag: scenes\n    type: synthesize.scenes\n    inputs: [objects]\n"
+      "    options: {count: 2, room_size: [3, 4], room_kinds: [office], props_per_surface: 2, frames: 48, "
+      "frame_width: 128, tsdf_voxel: 0.01}\n  - tag: read\n    type: readers.scannet\n"
+      "    options: {voxel_size: 0.01}\n";
+  Plan plan = makePlan(parseConfig(text, "t.yaml"), registry_);
+  ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
+  int propsOnBoards = 0;
+  for (int id = 9000; id < 9002; ++id) {
+    const std::string scene = "scene" + std::to_string(id) + "_00";
+    const auto truth =
+        nlohmann::json::parse(readFile(dir_ / ("shelf/scenes/" + scene + "/" + scene + "_groundtruth.json")));
+    const Mesh mesh = readPly(dir_ / ("shelf/read/" + scene + "_mesh.ply"));
+    std::vector<nlohmann::json> boards;
+    for (const auto& s : truth["surfaces"])
+      if (s["object"] == "shelf") boards.push_back(s);
+    ASSERT_GE(boards.size(), 4u) << scene;
+    EXPECT_NEAR(boards.front()["height"].get<double>(), 0.08, 1e-9) << scene;
+    EXPECT_NEAR(boards.back()["height"].get<double>(), 1.8, 1e-9) << scene;
+    for (std::size_t k = 0; k + 1 < boards.size(); ++k) {
+      const double h = boards[k]["height"], next = boards[k + 1]["height"];
+      const double underside = next - (k + 2 == boards.size() ? 0.04 : 0.02);  // of the board above
+      EXPECT_GT(next - h, 0.3) << scene;
+      EXPECT_LT(next - h, 0.5) << scene;
+      // The compartment above the board (1 cm in from its sides) holds no furniture box.
+      const Vec3d lo(boards[k]["min"][0].get<double>() + 0.01, boards[k]["min"][1].get<double>() + 0.01, h + 0.01);
+      const Vec3d hi(boards[k]["max"][0].get<double>() - 0.01, boards[k]["max"][1].get<double>() - 0.01,
+                     underside - 0.01);
+      for (const auto& o : truth["objects"]) {
+        const bool apart = o["max"][0].get<double>() <= lo.x() || o["min"][0].get<double>() >= hi.x() ||
+                           o["max"][1].get<double>() <= lo.y() || o["min"][1].get<double>() >= hi.y() ||
+                           o["max"][2].get<double>() <= lo.z() || o["min"][2].get<double>() >= hi.z();
+        EXPECT_TRUE(apart) << scene << ": a box in the compartment above the board at " << h;
+      }
+      // Props on the board stand on it and end under the next board (2 cm thick, the top 4 cm).
+      for (const auto& p : truth["library_objects"]) {
+        if (p["on"] != "shelf" || std::abs(p["min"][2].get<double>() - h) > 1e-6) continue;
+        ++propsOnBoards;
+        EXPECT_LT(p["max"][2].get<double>(), underside) << scene << " " << p["object"];
+      }
+      // The scan saw the boards well below its eyes.
+      if (h > 1.2) continue;
+      int seen = 0;
+      for (const auto& v : mesh.positions)
+        seen += std::abs(v.z() - h) < 0.01 && v.x() > lo.x() && v.x() < hi.x() && v.y() > lo.y() && v.y() < hi.y();
+      EXPECT_GT(seen, 20) << scene << ": the board at " << h;
+    }
+  }
+  EXPECT_GT(propsOnBoards, 0);
 }
 
 TEST_F(Synthesize, ShardsSplitTheScenesAndMatchAnUnshardedRun) {
