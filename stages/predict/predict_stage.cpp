@@ -72,6 +72,12 @@ void PredictStage::declareOptions(OptionTable& o) {
       .atLeast(0)
       .atMost(1);
   score_.declare(o);
+  o.add("search_region", &searchRegion_, "reach",
+        "reach: the search region is the larger of search_radius_scale x the largest query diagonal and 1.1 x the "
+        "farthest scene point any keypoint expects (centroid plus provenance), so that no keypoint is scored "
+        "against a nearer point than the one it needs (Sit's feet on the floor lie a metre from the seat); "
+        "diagonal: search_radius_scale x the largest query diagonal alone (the authors' code).")
+      .oneOf({"reach", "diagonal"});
   collision_.declare(o);
   o.add("backend", &backend_, "delaunay",
         "Nearest-neighbour search for the test vectors, all exact: delaunay (a walk on the scene's Delaunay graph "
@@ -188,6 +194,14 @@ PredictStage::Model PredictStage::loadModel(StageContext& ctx) const {
       }
       model.searchRadius = float(score.radiusScale * diagonal);
     }
+  }
+  if (searchRegion_ == "reach") {
+    // One region for every pair and both modes (as the diagonal's), reaching the farthest keypoint.
+    float reach = 0;
+    for (const auto& m : model.models)
+      for (const SearchReach& r : searchReachOf(m)) reach = std::max(reach, r.reach);
+    model.searchRadius = std::max(model.searchRadius, 1.1f * reach);
+    for (auto& m : model.models) m.searchRadius = model.searchRadius;
   }
   for (const auto& p : model.pairs) {
     model.slotOffset.push_back(model.slots);

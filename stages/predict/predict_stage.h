@@ -57,7 +57,8 @@ class PredictStage : public Stage {
   double testFraction_ = 0.01;      // of the scene points
   std::int64_t testPoints_ = 0;     // > 0: this many instead
   double threshold_ = 0.7;
-  ScoreOptions score_;  // kernel, normaliser, paper_min_sigma, search_radius_scale
+  ScoreOptions score_;        // kernel, normaliser, paper_min_sigma, search_radius_scale
+  std::string searchRegion_;  // reach | diagonal
   CollisionOptions collision_;
   std::string backend_;  // delaunay | embree | brute_force | kdtree
   bool writeAllScores_ = false;

@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/engine/log.h"
 #include "pipeline/engine/runner.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/descriptor_io.h"
 #include "pipeline/io/groundtruth_json.h"
 #include "pipeline/io/predictions_csv.h"
 #include "pipeline/io/vdb_store.h"
@@ -157,6 +159,34 @@ TEST_F(PredictStageTest, MoreTestPointsThanTheSceneHasAndNoMatchesAreWarnings) {
       capture.text().find("scene9000_00: no (pair, orientation) scored at or above the threshold 1.00 at any of " + n +
                           " test points"),
       std::string::npos);
+}
+
+// search_region: reach (the default) widens the authors' ball (0.5 x the query diagonal) to 1.1 x
+// the farthest scene point a keypoint expects, in both modes, so none is scored against a nearer
+// point; diagonal keeps the authors' ball and warns about the keypoints beyond it.
+TEST_F(PredictStageTest, TheSearchRegionReachesEveryKeypoint) {
+  auto radiusOf = [&](const std::string& run, const std::string& stage) {
+    return nlohmann::json::parse(readFile(dir_ / (run + "/" + stage + "/scene9000_00.json")))["search_radius"]
+        .get<double>();
+  };
+  log::Capture reachLog;
+  ASSERT_EQ(run("reach", 0), kExitOk);
+  const Descriptor d = readDescriptor(dir_ / "reach/train/Place-mug.desc");
+  float farthest = 0;
+  for (const auto& k : d.keypoints) farthest = std::max(farthest, (k.position + k.provenance).norm());
+  const double authors = 0.5 * d.queryDiagonal;
+  ASSERT_GT(farthest, authors);  // the mug's IBS reaches past half its diagonal
+  EXPECT_NEAR(radiusOf("reach", "single"), 1.1 * farthest, 1e-5);
+  EXPECT_GE(radiusOf("reach", "predict"), 1.1 * farthest * 0.9);  // centroids are cell means of keypoints
+  EXPECT_EQ(reachLog.text().find("beyond the search region"), std::string::npos) << reachLog.text();
+
+  log::Capture diagonalLog;
+  ASSERT_EQ(run("diagonal", 0, {}, ", search_region: diagonal"), kExitOk);
+  EXPECT_NEAR(radiusOf("diagonal", "predict"), authors, 1e-6);
+  EXPECT_NE(diagonalLog.text().find("pair 'Place-mug': "), std::string::npos) << diagonalLog.text();
+  char region[64];
+  std::snprintf(region, sizeof region, "beyond the search region (%.3f m)", authors);
+  EXPECT_NE(diagonalLog.text().find(region), std::string::npos) << diagonalLog.text();
 }
 
 TEST_F(PredictStageTest, MissingCellSizeAndForeignDescriptorsAreClearErrors) {
