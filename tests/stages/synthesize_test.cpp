@@ -41,6 +41,16 @@ class Synthesize : public ::testing::Test {
     options.shard = shard;
     return runPlan(plan, options);
   }
+  // Procedural library `objects`, scenes furnished from them (`scenes`: synthesize.scenes options)
+  // and scanned at 48 frames of 128 rays into 1 cm voxels, read at 1 cm.
+  std::string libraryConfig(const std::string& out, const std::string& objects, const std::string& scenes) const {
+    return "version: 1\nrun: {output: '" + (dir_ / out).string() +
+           "', seed: 5}\nstages:\n  - tag: objects\n    type: assets.objects\n"
+           "    options: {library: '" AFF_SOURCE_DIR "/configs/objects', objects: [" +
+           objects + "], source: procedural}\n  - tag: scenes\n    type: synthesize.scenes\n    inputs: [objects]\n" +
+           "    options: {" + scenes + ", frames: 48, frame_width: 128, tsdf_voxel: 0.01}\n" +
+           "  - tag: read\n    type: readers.scannet\n    options: {voxel_size: 0.01}\n";
+  }
   // Every file of a run with its content hash.
   std::map<std::string, std::string> hashes(const std::string& out) {
     std::map<std::string, std::string> h;
@@ -179,16 +189,10 @@ TEST_F(Synthesize, ScansHaveSensorNoiseHolesAndAScanNetDensity) {
 }
 
 TEST_F(Synthesize, LibraryObjectsAreFurnishedScannedAndListed) {
-  const std::string text =
-      "version: 1\nrun: {output: '" + (dir_ / "lib").string() +
-      "', seed: 5}\nstages:\n  - tag: objects\n    type: assets.objects\n"
-      "    options: {library: '" AFF_SOURCE_DIR
-      "/configs/objects', objects: [mug, bowl, book, sink-with-tap, hanging-rack, stool], source: procedural}\n"
-      "  - tag: scenes\n    type: synthesize.scenes\n    inputs: [objects]\n"
-      "    options: {count: 3, room_size: [3, 5], frames: 48, frame_width: 128, "
-      "tsdf_voxel: 0.01}\n  - tag: read\n    type: readers.scannet\n"
-      "    options: {voxel_size: 0.01}\n";
-  Plan plan = makePlan(parseConfig(text, "t.yaml"), registry_);
+  Plan plan = makePlan(parseConfig(libraryConfig("lib", "mug, bowl, book, sink-with-tap, hanging-rack, stool",
+                                                 "count: 3, room_size: [3, 5]"),
+                                   "t.yaml"),
+                       registry_);
   ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
   std::set<std::string> objects, affordances;
   int seen = 0, total = 0;
@@ -271,16 +275,11 @@ TEST_F(Synthesize, GaragesHaveTheMotorbikeAndOnlyWhenNamed) {
 // but for the props on them, which fit under the next board; the scanner (eyes at 1.3-1.6 m) sees
 // the boards below its eyes, where a solid box afforded only its top at 1.6-1.8 m.
 TEST_F(Synthesize, ShelvesAreOpenWithBoardsTheScanSees) {
-  const std::string text =
-      "version: 1\nrun: {output: '" + (dir_ / "shelf").string() +
-      "', seed: 5}\nstages:\n  - tag: objects\n    type: assets.objects\n"
-      "    options: {library: '" AFF_SOURCE_DIR
-      "/configs/objects', objects: [mug, bowl, book], source: procedural}\n"
-      "  - tag: scenes\n    type: synthesize.scenes\n    inputs: [objects]\n"
-      "    options: {count: 2, room_size: [3, 4], room_kinds: [office], props_per_surface: 2, frames: 48, "
-      "frame_width: 128, tsdf_voxel: 0.01}\n  - tag: read\n    type: readers.scannet\n"
-      "    options: {voxel_size: 0.01}\n";
-  Plan plan = makePlan(parseConfig(text, "t.yaml"), registry_);
+  Plan plan =
+      makePlan(parseConfig(libraryConfig("shelf", "mug, bowl, book",
+                                         "count: 2, room_size: [3, 4], room_kinds: [office], props_per_surface: 2"),
+                           "t.yaml"),
+               registry_);
   ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
   int propsOnBoards = 0;
   for (int id = 9000; id < 9002; ++id) {
