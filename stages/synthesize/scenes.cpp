@@ -98,7 +98,10 @@ void addShelf(std::vector<Box>& out, std::vector<Surface>& surfaces, const std::
   Vec3d innerLo = lo, innerHi = hi;  // the space between the sides, in front of the back
   innerLo[along] += panel;
   innerHi[along] -= panel;
-  (backHigh ? innerHi : innerLo)[across] += backHigh ? -panel : panel;
+  if (backHigh)
+    innerHi[across] -= panel;
+  else
+    innerLo[across] += panel;
   for (int side = 0; side < 2; ++side) {
     Vec3d a = lo, b = hi;
     if (side == 0)
@@ -117,15 +120,15 @@ void addShelf(std::vector<Box>& out, std::vector<Surface>& surfaces, const std::
   box(backLo, backHi);
   const int compartments = std::max(1, int(std::lround((top - plinth) / 0.4)));
   const double spacing = (top - plinth) / compartments;
+  // Board k's thickness: the plinth under the lowest, a panel under the others, and a top twice as
+  // thick (as a bookcase's, and so a scan from below its height still finds its front edge).
+  auto thickness = [&](int k) { return k == 0 ? plinth : k == compartments ? 2 * panel : panel; };
   for (int k = 0; k <= compartments; ++k) {
-    // The plinth under the lowest board, a board's thickness under the others, and a top twice as
-    // thick (as a bookcase's, and so a scan from below its height still finds its front edge).
     const double z = plinth + k * spacing;
-    const double under = k == 0 ? z : k == compartments ? 2 * panel : panel;
-    box(Vec3d(innerLo.x(), innerLo.y(), z - under), Vec3d(innerHi.x(), innerHi.y(), z));
+    box(Vec3d(innerLo.x(), innerLo.y(), z - thickness(k)), Vec3d(innerHi.x(), innerHi.y(), z));
     Surface s{name, "Place", z, Vec3d(innerLo.x(), innerLo.y(), z), Vec3d(innerHi.x(), innerHi.y(), z)};
-    if (k < compartments) s.clearance = spacing - (k + 1 == compartments ? 2 * panel : panel);
-    if (k == compartments) s.min = lo, s.max = hi, s.min.z() = s.max.z() = z;
+    if (k < compartments) s.clearance = spacing - thickness(k + 1);
+    if (k == compartments) s.min = lo, s.max = hi, s.min.z() = s.max.z() = z;  // the sides' and back's tops too
     surfaces.push_back(s);
   }
 }
