@@ -178,6 +178,7 @@ TEST_F(PredictStageTest, TheSearchRegionReachesEveryKeypoint) {
   ASSERT_GT(farthest, authors);  // the mug's IBS reaches past half its diagonal
   EXPECT_NEAR(radiusOf("reach", "single"), 1.1 * farthest, 1e-5);
   EXPECT_GE(radiusOf("reach", "predict"), 1.1 * farthest * 0.9);  // centroids are cell means of keypoints
+  EXPECT_GT(radiusOf("reach", "predict"), authors);
   EXPECT_EQ(reachLog.text().find("beyond the search region"), std::string::npos) << reachLog.text();
 
   log::Capture diagonalLog;
