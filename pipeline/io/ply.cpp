@@ -486,11 +486,15 @@ void readFaces(const Element& e, BodyReader& in, Mesh& mesh, std::uint64_t verte
 }
 
 void skipElement(const Element& e, BodyReader& in) {
+  // An element without properties holds nothing whatever its count: looping over a count of
+  // billions would read nothing for hours.
+  if (e.properties.empty()) return;
   if (!in.ascii() && e.fixedSize()) {
     in.checkCount(e.name, e.count, e.stride());
     in.skipBytes(e.count * e.stride(), Where{e.name.c_str()});
     return;
   }
+  in.checkCount(e.name, e.count, e.minBytes(in.ascii()));
   const Where what{e.name.c_str()};
   for (std::uint64_t i = 0; i < e.count; ++i)
     for (const auto& p : e.properties) {

@@ -210,6 +210,19 @@ TEST(Ply, RejectsCountsAndIndicesThatCannotBeRight) {
       "match the file size)");
 }
 
+// Found by the PLY fuzzer: an element with no properties and a count of billions (it holds
+// nothing) was skipped one empty entry at a time, for hours.
+TEST(Ply, ElementsTheReaderSkipsAreCheckedAgainstTheFileSize) {
+  const std::string vertices =
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  const Mesh m = parsePly("ply\nformat ascii 1.0\nelement extra 222222222227\n" + vertices, "scene.ply");
+  EXPECT_EQ(m.positions.size(), 3u);
+  EXPECT_EQ(m.positions[2], Vec3f(0, 1, 0));
+  EXPECT_EQ(errorOf("ply\nformat ascii 1.0\nelement extra 222222222227\nproperty list uchar int ids\n" + vertices),
+            "scene.ply: truncated: element 'extra' declares 222222222227 entries but only 18 bytes remain (the count "
+            "does not match the file size)");
+}
+
 TEST(Ply, FileRoundTripKeepsNormalsAndColours) {
   test::TempDir dir;
   Mesh m;
