@@ -22,3 +22,14 @@ focus:
   stream:
     top: [0, 0.03, 1.04]
     radius: 0.006
+  # A tap is a thin outlet with free space round it; a stool's seat or a table over a bowl is as
+  # high but broad, and with the focus alone scored within 0.02 of the tap. A probe of the free
+  # space in front of the outlet (12 cm out, from 2 cm under the outlet 8 cm down) is part of the
+  # query at training, and 30 % of the keypoints come from the IBS round it: most look down 17 cm
+  # at the sink's top by the basin's front edge, some across at the outlet; under a seat as high
+  # as the outlet they find the seat just above them instead.
+  probe:
+    top: [0, 0.15, 1.10]
+    length: 0.08
+    radius: 0.01
+    share: 0.3

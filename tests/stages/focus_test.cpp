@@ -4,8 +4,10 @@
 // adds IBS points between its top and the block (none where the query reaches higher); switching the focus off trains
 // as the paper does, bit for bit; a focus on nothing, or one too small for its share, is an error that says so.
 // And a ball on top of a bar: the probe under the bar gives its share of keypoints from the IBS there.
+// And a probe in front of the block: it tells the block from a broad board as high.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <set>
 
 #include "pipeline/core/error.h"
@@ -193,6 +195,65 @@ TEST(Focus, TheProbeDrawsKeypointsFromTheFreeSpaceUnderTheBar) {
     EXPECT_EQ(std::string(e.what()),
               "focus: probe: 0 IBS points lie nearest the probe, fewer than its share's 51 keypoints");
   }
+}
+
+}  // namespace
+}  // namespace aff
+
+namespace aff {
+namespace {
+
+// The score of the paper's Eq. 3 (the authors' kernel) at the training place itself: each keypoint's
+// test vector to the nearest of `points` (brute force), against its provenance vector.
+double scoreAtTrainingPlace(const InteractionTensor& it, const std::vector<Vec3f>& points) {
+  double num = 0, den = 0;
+  for (const auto i : it.selected) {
+    float best = INFINITY;
+    Vec3f nearest = Vec3f::Zero();
+    for (const auto& q : points)
+      if (const float d = (q - it.ibs[i]).squaredNorm(); d < best) best = d, nearest = q;
+    const Eigen::Vector3d v = (nearest - it.ibs[i]).cast<double>(), p = it.provenance[i].cast<double>();
+    const double D = (v - p).norm() / p.norm(), w = it.weights[i], sigma = 0.4 * (1 + w);
+    num += w * std::exp(-D * D / (2 * sigma * sigma));
+    den += w;
+  }
+  return num / den;
+}
+
+// Fill: the focus fixture's block is a tap's outlet over the ball. A broad board as high (a stool's
+// seat over a bowl) looks the same to the focus's keypoints, which look up at its underside; a
+// probe of the free space in front of the outlet, part of the query at training, adds keypoints
+// that look across at the outlet and find the board just above them instead.
+TEST(Focus, AProbeBesideTheOutletTellsATapFromABroadOverhang) {
+  FocusFixture f;
+  f.focus.streamTop = Vec3d(0.02, -0.01, 0.44);
+  f.focus.streamRadius = 0.005;
+  PairFocus probed = f.focus;
+  probed.probeTop = Vec3d(0.02, 0.07, 0.47);  // 8 cm in front of the outlet, 2 cm under its underside
+  probed.probeLength = 0.08;
+  probed.probeRadius = 0.01;
+  probed.probeShare = 0.3;
+  const InteractionTensor plain = computeInteractionTensor(f.ball, f.scene, f.options, nullptr, &f.focus);
+  const InteractionTensor it = computeInteractionTensor(f.ball, f.scene, f.options, nullptr, &probed);
+  EXPECT_EQ(it.probeKeypoints, 77u);  // round(0.3 x 256)
+  EXPECT_EQ(it.reference, plain.reference);
+
+  const std::vector<Vec3f> tap = f.scene.positions;
+  const std::vector<Vec3f> board =
+      meshCsg(test::csgFromYaml("{union: [{box: {size: [0.6, 0.6, 0.1], center: [0, 0, 0.05]}}, "
+                                "{box: {size: [0.36, 0.36, 0.02], center: [0.02, -0.01, 0.5]}}]}"),
+              0.002)
+          .positions;
+  const double plainTap = scoreAtTrainingPlace(plain, tap), plainBoard = scoreAtTrainingPlace(plain, board);
+  const double probedTap = scoreAtTrainingPlace(it, tap), probedBoard = scoreAtTrainingPlace(it, board);
+  std::printf("focus only: tap %.3f, board %.3f; with the probe: tap %.3f, board %.3f\n", plainTap, plainBoard,
+              probedTap, probedBoard);
+  EXPECT_GT(plainTap, 0.9);
+  EXPECT_GT(probedTap, 0.9);
+  // Measured 0.97 / 0.90 and 0.98 / 0.76: the focus alone hardly tells them apart, the probe does.
+  EXPECT_LT(plainTap - plainBoard, 0.1);
+  EXPECT_GT(probedTap - probedBoard, 0.18);
+  EXPECT_GT(probedTap - probedBoard, 2 * (plainTap - plainBoard));
 }
 
 }  // namespace
