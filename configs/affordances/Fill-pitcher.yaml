@@ -9,6 +9,10 @@ pose:
   drop: true
   gap: 0.001
 tolerance: 0.005
+# The reference point, about which the 8 orientations turn and which a test point must be, is the
+# basin floor under the outlet's axis rather than the scene point nearest the query (somewhere under
+# its base): each orientation keeps the opening under the stream.
+reference: [0, 0.03, 0.65]
 # The tap's outlet makes this Fill and not Place, but it is 40 cm above a cup's rim and the basin's
 # edges are nearer: without a focus every keypoint lies on the basin floor. Trained with the water
 # stream down to the opening as part of the query, so that its IBS reaches the outlet, and half of

@@ -22,10 +22,11 @@ struct PairFocus {
   // radius 0: none.
   Vec3d streamTop = Vec3d::Zero();
   double streamRadius = 0;
-  // Hang, an object that rests on top of the bar (a cap): the free space it needs under the bar, a
-  // vertical cylinder of this radius from `probeTop` (below the bar; scene object frame) down
-  // `probeLength`, sampled as part of the query at training, with `probeShare` of the keypoints
-  // drawn from the IBS points nearest it; radius 0: none.
+  // Free space the affordance needs (Hang, an object that rests on top of the bar, a cap: under the
+  // bar; Fill: in front of the outlet, where a broad overhang would not leave it), a vertical
+  // cylinder of this radius from `probeTop` (scene object frame) down `probeLength`, sampled as
+  // part of the query at training, with `probeShare` of the keypoints drawn from the IBS points
+  // nearest it; radius 0: none.
   Vec3d probeTop = Vec3d::Zero();
   double probeRadius = 0, probeLength = 0, probeShare = 0;
 };

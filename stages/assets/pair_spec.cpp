@@ -65,8 +65,9 @@ void readFocus(const ConfigNode& node, const std::string& context, Diagnostics& 
       .atMost(0.9);
   ConfigNode stream, probe;
   t.add("probe", &probe,
-        "Hang, an object resting on top of the bar: the free space it needs under the bar, a vertical cylinder "
-        "sampled as part of the query at training, with a share of the keypoints.")
+        "Free space the affordance needs (Hang, an object resting on top of the bar: under the bar; Fill: in "
+        "front of the outlet), a vertical cylinder sampled as part of the query at training, with a share of the "
+        "keypoints.")
       .describedAs("a map of top, length, radius, share");
   t.add("stream", &stream,
         "Fill: the water stream, a vertical cylinder from its top (below the outlet) down to the query's top, "
@@ -92,7 +93,8 @@ void readFocus(const ConfigNode& node, const std::string& context, Diagnostics& 
   if (probe.isMap()) {
     std::vector<double> top;
     OptionTable pt;
-    pt.add("top", &top, {}, "The probe's top [x, y, z] in the scene object frame (below the bar), metres.")
+    pt.add("top", &top, {},
+           "The probe's top [x, y, z] in the scene object frame (below the bar or beside the outlet), metres.")
         .required()
         .sizeBetween(3, 3)
         .atLeast(-10)

@@ -67,9 +67,10 @@ struct InteractionTensor {
 /// provenance vectors end in the sphere, the rest from the others, each by the same sampling rule.
 /// A focus with a stream (Fill) adds samples of a vertical tube from the stream's top down to the
 /// query's top to the query's side of the IBS (none where the query reaches higher). A focus with a
-/// probe (Hang, an object resting on top of the bar) adds samples of a vertical tube under the bar
-/// to the query's side and draws round(probe share * keypoints) of the keypoints from the IBS points
-/// nearest them (before the focus's share, from the others).
+/// probe (free space the affordance needs: under the bar for an object resting on top of it, in
+/// front of a Fill pair's outlet) adds samples of a vertical tube there to the query's side and
+/// draws round(probe share * keypoints) of the keypoints from the IBS points nearest them (before
+/// the focus's share, from the others).
 /// `floor` (and options.floor) adds to the scene's side the floor the scene object stands on (a
 /// horizontal square at its lowest point under the query's footprint, sampled as densely as the
 /// scene object): for a query that rests on it too (Sit: the feet), whose lowest point must lie
