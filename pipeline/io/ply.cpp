@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <optional>
 #include <sstream>
@@ -473,10 +474,13 @@ void readFaces(const Element& e, BodyReader& in, Mesh& mesh, std::uint64_t verte
       corners.clear();
       for (std::uint64_t j = 0; j < n; ++j) {
         const double idx = in.read(p.type, what);
-        if (idx < 0 || idx >= double(vertexCount))
-          throw Error(name + ": face " + std::to_string(f) + " refers to vertex " +
-                      std::to_string(static_cast<std::int64_t>(idx)) + " but the file has " +
+        // The index as read, not cast: a text index may have 40 digits.
+        if (!(idx >= 0 && idx < double(vertexCount))) {
+          char text[32];
+          std::snprintf(text, sizeof text, "%.15g", idx);
+          throw Error(name + ": face " + std::to_string(f) + " refers to vertex " + text + " but the file has " +
                       std::to_string(vertexCount) + " vertices");
+        }
         corners.push_back(static_cast<std::int64_t>(idx));
       }
       for (std::size_t j = 1; j + 1 < corners.size(); ++j)

@@ -155,6 +155,12 @@ TEST(Ply, RejectsFaceIndexOutOfRange) {
   const std::int32_t bad = 4;
   std::memcpy(&body[64 + 13 + 1 + 8], &bad, 4);  // third index of face 1
   EXPECT_EQ(errorOf(kScanNetHeader + body), "scene.ply: face 1 refers to vertex 4 but the file has 4 vertices");
+  // A text index far beyond any integer type (the fuzzer's: converting it to one was undefined).
+  const std::string ascii =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(errorOf(ascii + "3 0 1 555555555555555555555555555555555555555555\n"),
+            "scene.ply: face 0 refers to vertex 5.55555555555556e+41 but the file has 3 vertices");
 }
 
 TEST(Ply, RejectsUnsupportedFormatAndMalformedHeaders) {
