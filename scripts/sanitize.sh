@@ -45,7 +45,7 @@ export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/t
 cd "$out"
 select=()
 if [ "$kind" = thread ]; then
-  select=(-R '^(Predictor|CorruptDescriptor|TestVectorSearch|NearestNeighbourIndex|DelaunayWalk|Runner|Shards|RunLock|Progress|InteractionTensor|Focus|Agglomeration|Renderer|PredictStageTest|PairPoses|Synthesize|EvaluateStageTest)\.')
+  select=(-R '^(Predictor|Refine|CorruptDescriptor|TestVectorSearch|NearestNeighbourIndex|DelaunayWalk|Runner|Shards|RunLock|Progress|InteractionTensor|Focus|Agglomeration|Renderer|PredictStageTest|PairPoses|Synthesize|EvaluateStageTest)\.')
 fi
 if $bounded; then
   # Seconds in the Release build here: slurm_array 325, shards_local 230, kill_resume 162, demo 149,
@@ -53,6 +53,6 @@ if $bounded; then
   # the demo's stages are each tested on their own, and cli runs every stage on small configs.
   # report_html reads the demo's output (the demo_output fixture), so it goes with the demo: ctest
   # does not run a fixture's set-up that -E leaves out, and the test would find no report.
-  select+=(-E '^(slurm_array|shards_local|kill_resume|demo|report_html|PairPoses\..*|PredictStageTest\.(SameBytes|AllScores|MoreTestPoints|MissingCellSize).*|ObjectLibrary\.EveryObject.*|RealModels\..*|EvaluateStageTest\.AnUnmerged.*|Synthesize\.(LibraryObjects|Shards|SameSeed|ScansHave).*)$')
+  select+=(-E '^(slurm_array|shards_local|kill_resume|demo|report_html|PairPoses\..*|PredictStageTest\.(SameBytes|AllScores|MoreTestPoints|MissingCellSize|RefinedNearMisses).*|ObjectLibrary\.EveryObject.*|RealModels\..*|EvaluateStageTest\.AnUnmerged.*|Synthesize\.(LibraryObjects|Shards|SameSeed|ScansHave).*)$')
 fi
 ctest --output-on-failure -j "${JOBS:-$(nproc)}" "${select[@]}" "$@"

@@ -27,7 +27,7 @@ add_library(aff_stage_agglomerate agglomerate/agglomerate_stage.cpp agglomerate/
 target_link_libraries(aff_stage_agglomerate ${aff_stage_deps})
 
 add_library(aff_stage_predict predict/collision_filter.cpp predict/predict_stage.cpp predict/predictor.cpp
-                              predict/test_vectors.cpp)
+                              predict/refine.cpp predict/test_vectors.cpp)
 target_link_libraries(aff_stage_predict ${aff_stage_deps})
 
 add_library(aff_stage_evaluate evaluate/evaluate_stage.cpp evaluate/metrics.cpp evaluate/oracle.cpp evaluate/oracle_library.cpp

@@ -37,6 +37,7 @@ add_executable(unit_tests
   stages/pairs_test.cpp
   stages/predict_stage_test.cpp
   stages/predictor_test.cpp
+  stages/refine_test.cpp
   stages/render_stages_test.cpp
   stages/test_vectors_test.cpp
   stages/scannet_reader_test.cpp

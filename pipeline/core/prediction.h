@@ -42,6 +42,11 @@ struct PredictionSummary {
   bool collisionTest = false;           // whether matches were tested for collision with the scene
   std::size_t rejectedByCollision = 0;  // matches rejected by it (not in the table, not in `matches`)
   std::map<std::string, std::size_t> rejectedPerCategory;
+  bool refine = false;             // whether near misses were refined (<scene>_refined.csv)
+  std::size_t refineSeeds = 0;     // the (test point, pair) near misses searched around
+  std::size_t refinedMatches = 0;  // the refined matches (not in `matches`)
+  std::map<std::string, std::size_t> refinedPerCategory;
+  std::size_t refineRejectedByCollision = 0;  // refinement's candidates the collision test rejected
 };
 
 /// The query object of a pair: pair names are <category>-<query object> (assets.pairs checks it).

@@ -29,7 +29,12 @@ std::string formatPredictionSummary(const PredictionSummary& s) {
                             {"matches_per_pair", s.matchesPerPair},
                             {"collision_test", s.collisionTest},
                             {"rejected_by_collision", s.rejectedByCollision},
-                            {"rejected_per_category", s.rejectedPerCategory}};
+                            {"rejected_per_category", s.rejectedPerCategory},
+                            {"refine", s.refine},
+                            {"refine_seeds", s.refineSeeds},
+                            {"refined_matches", s.refinedMatches},
+                            {"refined_per_category", s.refinedPerCategory},
+                            {"refine_rejected_by_collision", s.refineRejectedByCollision}};
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
@@ -70,6 +75,14 @@ PredictionSummary readPredictionSummary(const std::filesystem::path& path) {
   s.collisionTest = top.at("collision_test").boolean();
   s.rejectedByCollision = top.at("rejected_by_collision").count();
   s.rejectedPerCategory = top.at("rejected_per_category").counts();
+  // Summaries written before refinement (December 2026) lack these: no refinement.
+  if (doc.contains("refine")) {
+    s.refine = top.at("refine").boolean();
+    s.refineSeeds = top.at("refine_seeds").count();
+    s.refinedMatches = top.at("refined_matches").count();
+    s.refinedPerCategory = top.at("refined_per_category").counts();
+    s.refineRejectedByCollision = top.at("refine_rejected_by_collision").count();
+  }
   return s;
 }
 

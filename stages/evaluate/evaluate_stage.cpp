@@ -105,8 +105,9 @@ struct EvaluateStage::Run {
   bool collisionTest = false;  // its matches were tested for collision (every scene)
   std::map<std::string, std::size_t> rejected;  // matches the collision test removed, by category and "all"
   struct Table {
-    fs::path path;     // the scene's predictions table
-    double threshold;  // the threshold its prediction stage used
+    fs::path path;                    // the scene's predictions table
+    double threshold;                 // the threshold its prediction stage used
+    std::optional<fs::path> refined;  // its refined near misses' matches (predict's refine), if any
   };
   std::map<std::string, Table> tables;  // per scene
 };
@@ -116,16 +117,19 @@ namespace {
 // Per run: the verdicts' tallies by category, Place above the floor, the afforded places that
 // received a valid prediction, and the ROC's (score, valid) pairs by category.
 struct RunTally {
-  std::map<std::string, Tally> byCategory;
+  std::map<std::string, Tally> byCategory;  // every match: the test points' and the refined ones
+  std::map<std::string, Tally> refined;     // the refined matches alone
   Tally placeAboveFloor;
   std::map<std::string, std::pair<std::size_t, std::size_t>> surfaces;  // category -> (reached, total)
   std::map<std::string, std::pair<std::vector<double>, std::vector<bool>>> roc;
 };
 
-// Judges one run's rows of one scene: adds to the run's tallies and returns the oracle table.
+// Judges one run's rows of one scene (its test points' table, or its refined matches: no ROC
+// then, as they were chosen for their scores): adds to the run's tallies, marks the afforded places
+// a valid match landed on in `reached`, and returns the oracle table.
 std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const std::vector<Prediction>& rows,
                      const std::map<std::string, std::vector<Afforded>>& afforded, double floorZ, double threshold,
-                     bool allScores, RunTally& t) {
+                     bool allScores, bool refined, RunTally& t, std::map<std::string, std::vector<bool>>& reached) {
   library.prepare(rows);
   std::vector<Verdict> verdicts(rows.size());
   std::vector<int> landed(rows.size(), -1);  // index into afforded[category], or -1
@@ -142,8 +146,6 @@ std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const st
   std::string csv =
       "scene,test_point,pair,category,orientation,score,valid,reason,inside,deepest,near_field,support,above,bar,"
       "under,seat,outlet_sectors,lands_on\n";
-  std::map<std::string, std::vector<bool>> reached;
-  for (const auto& [cat, places] : afforded) reached[cat].assign(places.size(), false);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Prediction& p = rows[i];
     const Verdict& v = verdicts[i];
@@ -155,21 +157,19 @@ std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const st
                   v.reason, v.inside, v.deepest, v.nearField, v.support, v.above, v.bar, v.under, v.seat,
                   v.outletSectors);
     csv += line + lands + "\n";
-    if (allScores) {
+    if (allScores && !refined) {
       for (const std::string& c : {p.category, std::string("all")}) {
         t.roc[c].first.push_back(p.score);
         t.roc[c].second.push_back(v.valid());
       }
     }
     if (p.score < threshold) continue;
-    t.byCategory[p.category].add(v);
-    t.byCategory["all"].add(v);
+    for (const std::string& c : {p.category, std::string("all")}) {
+      t.byCategory[c].add(v);
+      if (refined) t.refined[c].add(v);
+    }
     if (p.category == "Place" && p.position.z() > floorZ + 0.1) t.placeAboveFloor.add(v);
     if (v.valid() && landed[i] >= 0) reached[p.category][std::size_t(landed[i])] = true;
-  }
-  for (const auto& [cat, flags] : reached) {
-    t.surfaces[cat].first += std::size_t(std::count(flags.begin(), flags.end(), true));
-    t.surfaces[cat].second += flags.size();
   }
   return csv;
 }
@@ -178,8 +178,9 @@ std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const st
 json runSummary(const std::string& tag, const std::string& mode, const std::optional<double>& cellSize, bool allScores,
                 const RunTally& t, double threshold, double rocFrom, bool collisionTest,
                 const std::map<std::string, std::size_t>& rejected, std::vector<RocResult>& rocs) {
-  json oracleJson = json::object(), surfaces = json::object(), rocJson = json::object();
+  json oracleJson = json::object(), refinedJson = json::object(), surfaces = json::object(), rocJson = json::object();
   for (const auto& [cat, tally] : t.byCategory) oracleJson[cat] = tally.toJson();
+  for (const auto& [cat, tally] : t.refined) refinedJson[cat] = tally.toJson();
   for (const auto& [cat, counts] : t.surfaces)
     surfaces[cat] = {{"reached", counts.first},
                      {"afforded", counts.second},
@@ -200,6 +201,7 @@ json runSummary(const std::string& tag, const std::string& mode, const std::opti
           {"cell_size", cellSize ? json(*cellSize) : json()},
           {"all_scores", allScores},
           {"oracle", oracleJson},
+          {"refined", refinedJson},
           {"place_above_floor", t.placeAboveFloor.toJson()},
           {"surface_recall", surfaces},
           {"roc", rocJson},
@@ -295,7 +297,11 @@ std::vector<EvaluateStage::Run> EvaluateStage::loadRuns(StageContext& ctx, Hashe
         throw Error("stage '" + in.tag + "': scene " + item.name + " was predicted in another mode or cell size");
       run.mode = summary.mode;
       run.cellSize = summary.cellSize;
-      run.tables[item.name] = {ctx.resolve(*table), summary.threshold};
+      run.tables[item.name] = {ctx.resolve(*table), summary.threshold, std::nullopt};
+      if (const FileRecord* refined = item.file("refined")) {
+        key.text(refined->hash);
+        run.tables[item.name].refined = ctx.resolve(*refined);
+      }
       run.scoresFrom = std::max(run.scoresFrom, summary.scoresFrom);
       run.collisionTest = (run.tables.size() == 1 || run.collisionTest) && summary.collisionTest;  // every scene's
       run.rejected["all"] += summary.rejectedByCollision;
@@ -362,6 +368,7 @@ void EvaluateStage::process(StageContext& ctx) {
     if (scene.truth) afforded = affordedPlaces(readGroundTruth(*scene.truth), surfaceTolerance_);
     // This scene's rows of every run, scored at or above the lower of the thresholds.
     std::vector<std::optional<std::vector<Prediction>>> sceneRows(runs.size());
+    std::vector<std::vector<Prediction>> refinedRows(runs.size());  // every one a match
     for (std::size_t r = 0; r < runs.size(); ++r) {
       const auto table = runs[r].tables.find(scene.name);
       if (table == runs[r].tables.end()) continue;
@@ -370,6 +377,10 @@ void EvaluateStage::process(StageContext& ctx) {
         runs[r].allScores |= p.score < table->second.threshold;
         if (p.score >= keepFrom) rows.push_back(p);
       });
+      if (table->second.refined)
+        forEachPrediction(*table->second.refined, [&](const Prediction& p) {
+          if (p.score >= threshold_) refinedRows[r].push_back(p);
+        });
     }
     const std::size_t baselineIndex = single ? std::size_t(single - runs.data()) : runs.size();
     for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -383,14 +394,29 @@ void EvaluateStage::process(StageContext& ctx) {
       if (single && runs[r].mode == "agglomerated" && sceneRows[baselineIndex])
         calibration[r].add(rows, *sceneRows[baselineIndex], threshold_);
       const auto started = std::chrono::steady_clock::now();
+      std::map<std::string, std::vector<bool>> reached;
+      for (const auto& [cat, places] : afforded) reached[cat].assign(places.size(), false);
       const std::string csv =
-          judgeRun(oracle, library, rows, afforded, floorZ, threshold_, runs[r].allScores, tallies[r]);
-      judged += rows.size();
+          judgeRun(oracle, library, rows, afforded, floorZ, threshold_, runs[r].allScores, false, tallies[r], reached);
+      const bool refines = bool(runs[r].tables.at(scene.name).refined);
+      const std::string refinedCsv = refines ? judgeRun(oracle, library, refinedRows[r], afforded, floorZ, threshold_,
+                                                        false, true, tallies[r], reached)
+                                             : std::string();
+      for (const auto& [cat, flags] : reached) {
+        tallies[r].surfaces[cat].first += std::size_t(std::count(flags.begin(), flags.end(), true));
+        tallies[r].surfaces[cat].second += flags.size();
+      }
+      judged += rows.size() + refinedRows[r].size();
       judging += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       const fs::path out = ctx.dir() / "oracle" / runs[r].tag / (scene.name + ".csv");
       fs::create_directories(out.parent_path());
       writeFileAtomic(out, csv);
       files.emplace_back("oracle_" + runs[r].tag + "_" + scene.name, out);
+      if (refines) {
+        const fs::path refinedOut = ctx.dir() / "oracle" / runs[r].tag / (scene.name + "_refined.csv");
+        writeFileAtomic(refinedOut, refinedCsv);
+        files.emplace_back("oracle_" + runs[r].tag + "_" + scene.name + "_refined", refinedOut);
+      }
     }
     progress.advance();
   }
@@ -467,6 +493,10 @@ void EvaluateStage::process(StageContext& ctx) {
     for (const auto& [cat, tally] : tallies[r].byCategory)
       if (cat != "all")
         line += cat + " " + std::to_string(tally.valid) + "/" + std::to_string(tally.judged) + " valid, ";
+    for (const auto& [cat, tally] : tallies[r].refined)
+      if (cat != "all")
+        line +=
+            "of them refined " + cat + " " + std::to_string(tally.valid) + "/" + std::to_string(tally.judged) + ", ";
     const auto rejected = runs[r].rejected.find("all");
     info(line +
          (all == tallies[r].byCategory.end()

@@ -53,10 +53,16 @@ CollisionFilter::CollisionFilter(const std::vector<AgglomeratedPair>& pairs, con
 
 CollisionFilter::~CollisionFilter() = default;
 
-CollisionCounts CollisionFilter::apply(const std::vector<Vec3f>& points, const std::vector<std::uint32_t>& tests,
+bool CollisionFilter::collides(const PointBoxIndex& index, const std::vector<Vec3f>& points, std::size_t pair,
+                               int orientation, const Vec3f& t) const {
+  return pointsInside(index, points, *objects_.at(pair), predictedPose(pairs_.at(pair), orientation, t), options_.depth,
+                      options_.points) > options_.points;
+}
+
+CollisionCounts CollisionFilter::apply(const PointBoxIndex& index, const std::vector<Vec3f>& points,
+                                       const std::vector<std::uint32_t>& tests,
                                        const std::vector<std::uint32_t>& slotOffset, std::uint32_t slots, float from,
                                        float threshold, std::vector<float>& scores) const {
-  const PointBoxIndex index(points, 0.05);
   std::vector<std::size_t> tested(tests.size(), 0);
   std::vector<std::vector<std::uint32_t>> rejected(tests.size());  // per test point: pairs of rejected matches
   // Grain 4: a test point's rows cost up to milliseconds (large objects over many points).
@@ -68,8 +74,7 @@ CollisionCounts CollisionFilter::apply(const std::vector<Vec3f>& points, const s
           float& s = scores[i * slots + slotOffset[p] + std::uint32_t(o)];
           if (!(s >= from)) continue;
           ++tested[i];
-          if (pointsInside(index, points, *objects_[p], predictedPose(pairs_[p], o, t), options_.depth,
-                           options_.points) > options_.points) {
+          if (collides(index, points, p, o, t)) {
             if (s >= threshold) rejected[i].push_back(std::uint32_t(p));
             s = kCollides;
           }

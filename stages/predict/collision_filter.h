@@ -18,6 +18,8 @@
 
 namespace aff {
 
+class PointBoxIndex;
+
 /// The score a rejected row gets in the scores table (below every real score and the abandoned -1).
 constexpr float kCollides = -2.f;
 
@@ -51,12 +53,16 @@ class CollisionFilter {
   CollisionFilter& operator=(const CollisionFilter&) = delete;
 
   /// Tests every row of `scores` (test point-major, `slots` wide, pairs from `slotOffset`) scored at
-  /// or above `from` at its pose, and sets those that collide with the scene's `points` to kCollides;
-  /// the counts' `rejected` are those of them scored at or above `threshold`, the matches.
+  /// or above `from` at its pose, and sets those that collide with the scene's `points` (in
+  /// `index`) to kCollides; the counts' `rejected` are those of them scored at or above `threshold`, the matches.
   /// Parallel over test points; the result does not depend on the thread count.
-  CollisionCounts apply(const std::vector<Vec3f>& points, const std::vector<std::uint32_t>& tests,
-                        const std::vector<std::uint32_t>& slotOffset, std::uint32_t slots, float from, float threshold,
-                        std::vector<float>& scores) const;
+  CollisionCounts apply(const PointBoxIndex& index, const std::vector<Vec3f>& points,
+                        const std::vector<std::uint32_t>& tests, const std::vector<std::uint32_t>& slotOffset,
+                        std::uint32_t slots, float from, float threshold, std::vector<float>& scores) const;
+  /// Whether pair `pair` (slot order) in `orientation` at test point t collides with the scene's
+  /// `points` (indexed by `index`). Thread-safe.
+  bool collides(const PointBoxIndex& index, const std::vector<Vec3f>& points, std::size_t pair, int orientation,
+                const Vec3f& t) const;
 
  private:
   std::vector<AgglomeratedPair> pairs_;                          // a copy: the filter outlives no one it refers to

@@ -18,6 +18,7 @@
 #include "pipeline/io/prediction_summary_json.h"
 #include "pipeline/io/predictions_csv.h"
 #include "pipeline/io/vdb_store.h"
+#include "pipeline/spatial/point_box_index.h"
 #include "stages/predict/predictor.h"
 
 namespace aff {
@@ -40,6 +41,9 @@ struct PredictStage::Model {
   std::uint32_t slots = 0;
   float searchRadius = 0;
   std::unique_ptr<CollisionFilter> collision;  // null: no collision test
+  std::vector<PairSlots> where;                // per pair: which model scores it, and its slots there
+  std::vector<bool> refined;                   // per pair: its near misses are refined (refine)
+  bool refines = false;                        // any pair's
   std::size_t centroids = 0, keypoints = 0;    // over all models, for reports
 };
 
@@ -79,6 +83,7 @@ void PredictStage::declareOptions(OptionTable& o) {
         "diagonal: search_radius_scale x the largest query diagonal alone (the authors' code).")
       .oneOf({"reach", "diagonal"});
   collision_.declare(o);
+  refine_.declare(o);
   o.add("backend", &backend_, "delaunay",
         "Nearest-neighbour search for the test vectors, all exact: delaunay (a walk on the scene's Delaunay graph "
         "from the previous answer, Embree point queries where the answer lies outside the search region; the "
@@ -203,9 +208,13 @@ PredictStage::Model PredictStage::loadModel(StageContext& ctx) const {
     model.searchRadius = std::max(model.searchRadius, 1.1f * reach);
     for (auto& m : model.models) m.searchRadius = model.searchRadius;
   }
-  for (const auto& p : model.pairs) {
+  for (std::size_t p = 0; p < model.pairs.size(); ++p) {
     model.slotOffset.push_back(model.slots);
-    model.slots += std::uint32_t(p.orientations);
+    model.slots += std::uint32_t(model.pairs[p].orientations);
+    const bool single = model.models.size() > 1;
+    model.where.push_back({single ? p : 0, single ? 0 : model.slotOffset[p], model.pairs[p].orientations});
+    model.refined.push_back(matchesAny(model.pairs[p].name, refine_.pairs) && !refine_.pairs.empty());
+    model.refines = model.refines || model.refined.back();
   }
   if (collision_.enabled) loadCollisionTest(ctx, model, collision_);
   // A keypoint whose scene point lies beyond the search region can never match: say so, with the
@@ -291,6 +300,7 @@ struct ScoreRange {
   const std::vector<std::uint32_t>& order;
   std::uint32_t slots, offset;  // the table's row width; the model's first slot in it
   float abandonBelow;
+  const float* thresholds;  // per slot of the table instead of abandonBelow, or null
   float* scores;
   tbb::enumerable_thread_specific<ScoreScratch>& scratch;
   Progress& progress;
@@ -299,7 +309,8 @@ struct ScoreRange {
     ScoreScratch& s = scratch.local();
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       const std::size_t i = order[k];
-      scoreTestPoint(model, search, points[tests[i]], tests[i], s, scores + i * slots + offset, abandonBelow);
+      scoreTestPoint(model, search, points[tests[i]], tests[i], s, scores + i * slots + offset, abandonBelow,
+                     thresholds ? thresholds + offset : nullptr);
     }
     progress.advance(r.size());
   }
@@ -314,6 +325,15 @@ std::vector<double> PredictStage::scoreScene(const Model& model, const TestVecto
   // Only the scores at or above the threshold are written, unless all are asked for: the others
   // may be abandoned as soon as they cannot reach it.
   const float abandonBelow = writeAllScores_ ? 0.f : float(std::min(threshold_, writeFrom_));
+  // The refined pairs' near misses are kept down to refine_from: they seed the refinement.
+  std::vector<float> thresholds;
+  const float nearMiss = refine_.from(threshold_);
+  if (model.refines && abandonBelow > nearMiss) {
+    thresholds.assign(model.slots, abandonBelow);
+    for (std::size_t p = 0; p < model.pairs.size(); ++p)
+      if (model.refined[p])
+        std::fill_n(thresholds.begin() + model.slotOffset[p], model.pairs[p].orientations, nearMiss);
+  }
   const std::vector<std::uint32_t> order = spatialOrder(points, tests);
   tbb::enumerable_thread_specific<ScoreScratch> scratch;
   std::vector<double> secondsPerModel;
@@ -324,7 +344,7 @@ std::vector<double> PredictStage::scoreScene(const Model& model, const TestVecto
     // Grain 4: a test point costs milliseconds, so small chunks balance the threads at no cost.
     parallelFor(tbb::blocked_range<std::size_t>(0, tests.size(), 4),
                 ScoreRange{model.models[m], search, points, tests, order, model.slots, offset, abandonBelow,
-                           scores.data(), scratch, progress});
+                           thresholds.empty() ? nullptr : thresholds.data(), scores.data(), scratch, progress});
     secondsPerModel.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   progress.finish();
@@ -334,15 +354,24 @@ std::vector<double> PredictStage::scoreScene(const Model& model, const TestVecto
 PredictStage::SceneCounts PredictStage::writeSceneOutputs(StageContext& ctx, const Model& model,
                                                           const std::string& scene, const std::vector<Vec3f>& points,
                                                           const std::vector<std::uint32_t>& tests,
-                                                          const std::vector<float>& scores,
-                                                          const CollisionCounts& collisions,
+                                                          const std::vector<float>& scores, SceneCounts counts,
                                                           std::vector<std::pair<std::string, fs::path>>& files) const {
   // The CSV rows in (test point, pair, orientation) order.
   std::string csv = predictionsCsvHeader();
   Prediction row;
   row.scene = scene;
-  SceneCounts counts;
-  counts.collisions = collisions;
+  auto fill = [&](std::size_t test, std::uint32_t point, std::size_t p, int o, float score) {
+    const AgglomeratedPair& pair = model.pairs[p];
+    row.testPoint = test;
+    row.pointIndex = point;
+    row.position = points[point].cast<double>();
+    row.pair = pair.name;
+    row.category = pair.category;
+    row.orientation = o;
+    row.angle = 360.0 * o / pair.orientations;
+    row.score = score;
+    row.pose = predictedPose(pair, o, points[point]);
+  };
   std::map<std::string, std::size_t> perCategory, perPair;
   Mesh ply;
   for (std::size_t i = 0; i < tests.size(); ++i) {
@@ -362,15 +391,7 @@ PredictStage::SceneCounts PredictStage::writeSceneOutputs(StageContext& ctx, con
           if (s > best) best = s, bestCategory = pair.category;
         }
         if (!match && !writeAllScores_ && !(s >= float(writeFrom_))) continue;
-        row.testPoint = i;
-        row.pointIndex = tests[i];
-        row.position = t.cast<double>();
-        row.pair = pair.name;
-        row.category = pair.category;
-        row.orientation = o;
-        row.angle = 360.0 * o / pair.orientations;
-        row.score = s;
-        row.pose = predictedPose(pair, o, t);
+        fill(i, tests[i], p, o, s);
         appendPredictionRow(csv, row);
       }
     }
@@ -382,6 +403,18 @@ PredictStage::SceneCounts PredictStage::writeSceneOutputs(StageContext& ctx, con
                  jsonPath = ctx.dir() / (scene + ".json");
   writeFileAtomic(csvPath, csv);
   writePly(plyPath, ply);
+  std::map<std::string, std::size_t> refinedPerCategory;
+  if (model.refines) {
+    std::string refined = predictionsCsvHeader();
+    for (const RefinedMatch& m : counts.refined.matches) {
+      fill(m.seed, m.point, m.pair, m.orientation, m.score);
+      appendPredictionRow(refined, row);
+      ++refinedPerCategory[row.category];
+    }
+    const fs::path refinedPath = ctx.dir() / (scene + "_refined.csv");
+    writeFileAtomic(refinedPath, refined);
+    files.emplace_back("refined", refinedPath);
+  }
   PredictionSummary summary;
   summary.scene = scene;
   summary.mode = mode_;
@@ -402,10 +435,15 @@ PredictStage::SceneCounts PredictStage::writeSceneOutputs(StageContext& ctx, con
   summary.matchesPerCategory = perCategory;
   summary.matchesPerPair = perPair;
   summary.collisionTest = bool(model.collision);
-  summary.rejectedByCollision = collisions.rejected;
-  summary.rejectedPerCategory = collisions.perCategory;
+  summary.rejectedByCollision = counts.collisions.rejected;
+  summary.rejectedPerCategory = counts.collisions.perCategory;
+  summary.refine = model.refines;
+  summary.refineSeeds = counts.refined.seeds;
+  summary.refinedMatches = counts.refined.matches.size();
+  summary.refinedPerCategory = refinedPerCategory;
+  summary.refineRejectedByCollision = counts.refined.rejected;
   writePredictionSummary(jsonPath, summary);
-  files = {{"predictions", csvPath}, {"points", plyPath}, {"summary", jsonPath}};
+  files.insert(files.begin(), {{"predictions", csvPath}, {"points", plyPath}, {"summary", jsonPath}});
   return counts;
 }
 
@@ -430,22 +468,33 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
   const auto t2 = Clock::now();
   // The rows that would be written (matches, and write_scores_from's) are tested; write_all_scores'
   // rows below those are written as scored.
-  CollisionCounts collisions;
+  SceneCounts found;
+  std::unique_ptr<PointBoxIndex> index;
+  if (model.collision || model.refines) index = std::make_unique<PointBoxIndex>(points, 0.05);
   if (model.collision)
-    collisions = model.collision->apply(points, tests, model.slotOffset, model.slots,
-                                        float(std::min(threshold_, writeFrom_)), float(threshold_), scores);
+    found.collisions = model.collision->apply(*index, points, tests, model.slotOffset, model.slots,
+                                              float(std::min(threshold_, writeFrom_)), float(threshold_), scores);
   const auto t3 = Clock::now();
+  if (model.refines)
+    found.refined = refineNearMisses({model.models, model.where, model.refined, model.slotOffset, model.slots, *search,
+                                      points, *index, tests, scores, float(threshold_), model.collision.get()},
+                                     refine_);
+  const auto t4 = Clock::now();
 
   std::vector<std::pair<std::string, fs::path>> files;
-  const SceneCounts counts = writeSceneOutputs(ctx, model, scene, points, tests, scores, collisions, files);
+  const SceneCounts counts = writeSceneOutputs(ctx, model, scene, points, tests, scores, std::move(found), files);
+  const CollisionCounts& collisions = counts.collisions;
   const double scoring = std::chrono::duration<double>(t2 - t1).count();
   const double colliding = std::chrono::duration<double>(t3 - t2).count();
+  const double refining = std::chrono::duration<double>(t4 - t3).count();
   nlohmann::json timing = {{"scene", scene},
                            {"threads", ctx.threads()},
                            {"load_and_index_seconds", std::chrono::duration<double>(t1 - t0).count()},
                            {"scoring_seconds", scoring},
                            {"collision_seconds", colliding},
                            {"collision_rows_tested", collisions.tested},
+                           {"refine_seconds", refining},
+                           {"refine_points_scored", counts.refined.scored},
                            {"ms_per_test_point", tests.empty() ? 0.0 : 1e3 * scoring / double(tests.size())},
                            {"test_points_per_second", scoring > 0 ? double(tests.size()) / scoring : 0.0}};
   if (mode_ == "single") {
@@ -466,6 +515,14 @@ void PredictStage::predictScene(StageContext& ctx, const Model& model, const std
                 tests.empty() ? 0.0 : 1e3 * scoring / double(tests.size()), collisions.rejected,
                 tests.empty() ? 0.0 : 1e3 * colliding / double(tests.size()));
   info(buffer);
+  if (model.refines) {
+    std::snprintf(buffer, sizeof buffer,
+                  "%s: %zu near misses refined (%zu scene points scored, %.2f s): %zu refined matches, %zu "
+                  "candidates rejected by the collision test",
+                  scene.c_str(), counts.refined.seeds, counts.refined.scored, refining, counts.refined.matches.size(),
+                  counts.refined.rejected);
+    info(buffer);
+  }
 }
 
 }  // namespace aff

@@ -3,8 +3,8 @@
 // scored at every test point in every orientation, and the matches at or above the threshold with
 // the query object's pose. Writes `<scene>.csv` (one row per match, or per score with
 // write_all_scores), `<scene>_predictions.ply` (test points coloured by their best category),
-// `<scene>.json` (counts) and `timings/<scene>.json` (seconds, kept apart so the rest is
-// byte-identical run to run).
+// `<scene>.json` (counts), `<scene>_refined.csv` (the refined near misses, refine.h) and
+// `timings/<scene>.json` (seconds, kept apart so the rest is byte-identical run to run).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,7 @@
 #include "pipeline/engine/stage.h"
 #include "stages/predict/collision_filter.h"
 #include "stages/predict/predictor.h"
+#include "stages/predict/refine.h"
 
 namespace aff {
 
@@ -30,6 +31,7 @@ class PredictStage : public Stage {
   struct SceneCounts {
     std::size_t matches = 0, pointsWithMatch = 0;
     CollisionCounts collisions;
+    RefineResult refined;  // its matches: not in `matches`
   };
   /// The descriptor(s) of the inputs, compiled for scoring.
   Model loadModel(StageContext& ctx) const;
@@ -40,15 +42,16 @@ class PredictStage : public Stage {
   /// Scores one scene and writes its outputs.
   void predictScene(StageContext& ctx, const Model& model, const std::string& scene, const std::string& points,
                     const std::string& key);
-  /// Every test point's score of every slot into `scores` (test point-major); returns the seconds
-  /// each compiled model took.
+  /// Every test point's score of every slot into `scores` (test point-major; the refined pairs' down
+  /// to refine_margin under the threshold); returns the seconds each compiled model took.
   std::vector<double> scoreScene(const Model& model, const TestVectorSearch& search, const std::vector<Vec3f>& points,
                                  const std::vector<std::uint32_t>& tests, std::vector<float>& scores,
                                  const std::string& scene) const;
-  /// `<scene>.csv`, `<scene>_predictions.ply` and `<scene>.json`; `files` gets their roles.
+  /// `<scene>.csv`, `<scene>_predictions.ply`, `<scene>.json` and (refining) `<scene>_refined.csv`;
+  /// `files` gets their roles.
   SceneCounts writeSceneOutputs(StageContext& ctx, const Model& model, const std::string& scene,
                                 const std::vector<Vec3f>& points, const std::vector<std::uint32_t>& tests,
-                                const std::vector<float>& scores, const CollisionCounts& collisions,
+                                const std::vector<float>& scores, SceneCounts counts,
                                 std::vector<std::pair<std::string, std::filesystem::path>>& files) const;
 
   std::string mode_;                // agglomerated | single
@@ -60,6 +63,7 @@ class PredictStage : public Stage {
   ScoreOptions score_;        // kernel, normaliser, paper_min_sigma, search_radius_scale
   std::string searchRegion_;  // reach | diagonal
   CollisionOptions collision_;
+  RefineOptions refine_;
   std::string backend_;  // delaunay | embree | brute_force | kdtree
   bool writeAllScores_ = false;
   double writeFrom_ = 1.0;           // also write scores at or above this below the threshold

@@ -257,10 +257,10 @@ PredictorModel compileSingle(const Descriptor& d, const ScoreOptions& options, f
 }
 
 void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, const Vec3f& t, std::uint32_t self,
-                    ScoreScratch& scratch, float* scores, float threshold) {
+                    ScoreScratch& scratch, float* scores, float threshold, const float* slotThresholds) {
   const FlushSubnormals flush;  // the same on every thread, so the bits do not depend on which runs it
   const std::size_t n = m.centroids.size();
-  const bool prune = threshold > 0;
+  const bool prune = threshold > 0 || slotThresholds;
   scratch.sums.assign(m.slots, 0.0);
   double* sums = scratch.sums.data();
   const double* allowed = nullptr;
@@ -273,7 +273,9 @@ void scoreTestPoint(const PredictorModel& m, const TestVectorSearch& search, con
     scratch.allowed.resize(m.slots);
     for (std::uint32_t s = 0; s < m.slots; ++s)
       scratch.allowed[s] =
-          m.normaliser[s] > 0 ? m.normaliser[s] - m.divisor[s] * double(threshold) * (1.0 - 1e-6) : -1.0;
+          m.normaliser[s] > 0
+              ? m.normaliser[s] - m.divisor[s] * double(slotThresholds ? slotThresholds[s] : threshold) * (1.0 - 1e-6)
+              : -1.0;
     allowed = scratch.allowed.data();
     scratch.seen.assign(m.slots, 0.0);
     seen = scratch.seen.data();

@@ -122,8 +122,11 @@ struct ScoreScratch {
 /// The score of every slot at test point t (scene point `self`), written to scores[0 .. slots).
 /// threshold > 0: slots that provably score below it are abandoned and get -1; the others get their
 /// exact scores. threshold = 0: every slot's score.
+/// `slotThresholds` (model.slots entries), if given, replaces `threshold` slot by slot: 0 scores the
+/// slot in full, above 1 leaves it unscored (-1) and unsearched. A slot's score, where it reaches its
+/// threshold, has the same bits whatever the other slots' thresholds are.
 void scoreTestPoint(const PredictorModel& model, const TestVectorSearch& search, const Vec3f& t, std::uint32_t self,
-                    ScoreScratch& scratch, float* scores, float threshold = 0);
+                    ScoreScratch& scratch, float* scores, float threshold = 0, const float* slotThresholds = nullptr);
 
 /// The query object's pose for a match of `pair` in orientation `o` at test point t:
 /// Translate(t) * RotZ(2 pi o / orientations) * Translate(-r) * T_train.

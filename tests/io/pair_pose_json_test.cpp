@@ -2,6 +2,8 @@
 // round-trip with every field, and a missing or mistyped key names the file and the key.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "pipeline/core/error.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/pair_pose_json.h"
@@ -110,6 +112,11 @@ TEST(PredictionSummaryJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   s.collisionTest = true;
   s.rejectedByCollision = 3;
   s.rejectedPerCategory = {{"Place", 3}};
+  s.refine = true;
+  s.refineSeeds = 12;
+  s.refinedMatches = 4;
+  s.refinedPerCategory = {{"Fill", 4}};
+  s.refineRejectedByCollision = 2;
   writePredictionSummary(dir / "s.json", s);
   const PredictionSummary back = readPredictionSummary(dir / "s.json");
   EXPECT_EQ(back.scene, s.scene);
@@ -133,6 +140,11 @@ TEST(PredictionSummaryJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   EXPECT_EQ(back.collisionTest, s.collisionTest);
   EXPECT_EQ(back.rejectedByCollision, s.rejectedByCollision);
   EXPECT_EQ(back.rejectedPerCategory, s.rejectedPerCategory);
+  EXPECT_EQ(back.refine, s.refine);
+  EXPECT_EQ(back.refineSeeds, s.refineSeeds);
+  EXPECT_EQ(back.refinedMatches, s.refinedMatches);
+  EXPECT_EQ(back.refinedPerCategory, s.refinedPerCategory);
+  EXPECT_EQ(back.refineRejectedByCollision, s.refineRejectedByCollision);
   EXPECT_EQ(formatPredictionSummary(back), readFile(dir / "s.json"));
   s.mode = "single";
   s.cellSize.reset();
@@ -148,6 +160,18 @@ TEST(PredictionSummaryJson, EveryFieldRoundTripsAndBadFilesNameTheKey) {
   test::writeText(dir / "above.json", text);
   EXPECT_EQ(test::errorOf(readPredictionSummary, dir / "above.json"),
             ": scores_from: 0.900000 is not in [0, threshold 0.700000]");
+  // A summary written before refinement existed reads as one without it; a partial one is an error.
+  nlohmann::json old = nlohmann::json::parse(readFile(dir / "s.json"));
+  for (const char* key :
+       {"refine", "refine_seeds", "refined_matches", "refined_per_category", "refine_rejected_by_collision"})
+    old.erase(key);
+  test::writeText(dir / "old.json", old.dump(2));
+  const PredictionSummary before = readPredictionSummary(dir / "old.json");
+  EXPECT_FALSE(before.refine);
+  EXPECT_EQ(before.refinedMatches, 0u);
+  old["refine"] = true;
+  test::writeText(dir / "partial.json", old.dump(2));
+  EXPECT_EQ(test::errorOf(readPredictionSummary, dir / "partial.json"), ": refine_seeds: missing");
 }
 
 }  // namespace

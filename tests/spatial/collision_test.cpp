@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "pipeline/core/error.h"
+#include "pipeline/spatial/point_box_index.h"
 #include "stages/predict/collision_filter.h"
 #include "tests/mesh_util.h"
 
@@ -68,11 +69,14 @@ TEST(Collision, ThePredictionFilterRejectsExactlyTheCollidingMatches) {
   const std::vector<std::uint32_t> offsets = {0, 2};
   // Test point 0: every slot a match (0.9); test point 1: sunk slots at 0.5, below the floor 0.6.
   std::vector<float> scores = {0.9f, 0.9f, 0.9f, 0.9f, 0.5f, 0.65f, 0.9f, 0.9f};
-  const CollisionCounts counts = filter.apply(points, tests, offsets, 4, 0.6f, 0.7f, scores);
+  const PointBoxIndex index(points, 0.05);
+  const CollisionCounts counts = filter.apply(index, points, tests, offsets, 4, 0.6f, 0.7f, scores);
   EXPECT_EQ(scores, (std::vector<float>{kCollides, kCollides, 0.9f, 0.9f, 0.5f, kCollides, 0.9f, 0.9f}));
   EXPECT_EQ(counts.tested, 7u);    // the rows at or above 0.6
   EXPECT_EQ(counts.rejected, 2u);  // the matches (>= 0.7) rejected; the 0.65 row was not a match
   EXPECT_EQ(counts.perCategory, (std::map<std::string, std::size_t>{{"Place", 2}}));
+  EXPECT_TRUE(filter.collides(index, points, 0, 1, points[100]));
+  EXPECT_FALSE(filter.collides(index, points, 1, 1, points[100]));
   options.depth = -1;
   EXPECT_THROW(CollisionFilter(pairs, {&query, &query}, options), Error);
 }

@@ -399,7 +399,9 @@ class EvaluateStageTest : public ::testing::Test {
            "    options: {count: 2, room_size: [3, 4], resolution: 0.05}\n"
            "  - tag: read\n    type: readers.scannet\n    options: {voxel_size: 0.05}\n"
            "  - tag: predict\n    type: predict.affordances\n    inputs: [read, agglomerate, objects]\n"
-           "    options: {cell_size: 0.0005, test_points: 40, threshold: 0.3, write_scores_from: 0.1}\n"
+           "    options: {cell_size: 0.0005, test_points: 40, threshold: 0.3, write_scores_from: 0.1, refine: "
+           "[Place-*],\n"
+           "              refine_margin: 0.2, refine_radius: 0.12}\n"
            "  - tag: single\n    type: predict.affordances\n    inputs: [read, train, objects]\n"
            "    options: {mode: single, test_points: 40, threshold: 0.3}\n"
            "  - tag: evaluate\n    type: evaluate.affordances\n    inputs: " +
@@ -420,13 +422,24 @@ TEST_F(EvaluateStageTest, AnUnmergedDescriptorAgreesWithTheBaselineAndEveryPredi
   EXPECT_EQ(summary["runs"]["predict"]["all_scores"], true);  // scores from 0.1 up were written
   EXPECT_EQ(summary["runs"]["predict"]["collision_test"], true);
   EXPECT_TRUE(summary["runs"]["predict"]["rejected_by_collision"].contains("all"));
-  // Every prediction at or above the lower threshold has a verdict, in the same order.
+  // Every prediction at or above the lower threshold has a verdict, in the same order, and so has
+  // every refined match (predict's refine), in a table of its own.
+  std::size_t matches = 0, refined = 0;
   for (const std::string scene : {"scene9000_00", "scene9001_00"}) {
     const auto rows = readPredictionsCsv(dir_ / ("out/predict/" + scene + ".csv"));
     const std::string oracle = readFile(dir_ / ("out/evaluate/oracle/predict/" + scene + ".csv"));
     EXPECT_EQ(std::size_t(std::count(oracle.begin(), oracle.end(), '\n')), rows.size() + 1) << scene;
+    matches += std::size_t(std::count_if(rows.begin(), rows.end(), [](const Prediction& p) { return p.score >= 0.3; }));
+    const auto refinedRows = readPredictionsCsv(dir_ / ("out/predict/" + scene + "_refined.csv"));
+    const std::string judged = readFile(dir_ / ("out/evaluate/oracle/predict/" + scene + "_refined.csv"));
+    EXPECT_EQ(std::size_t(std::count(judged.begin(), judged.end(), '\n')), refinedRows.size() + 1) << scene;
+    refined += refinedRows.size();
   }
+  EXPECT_GT(refined, 0u);
   const auto& place = summary["runs"]["predict"]["oracle"]["Place"];
+  // The category's tally holds both; "refined" the refined alone.
+  EXPECT_EQ(place["predictions"].get<std::size_t>(), matches + refined);
+  EXPECT_EQ(summary["runs"]["predict"]["refined"]["Place"]["predictions"].get<std::size_t>(), refined);
   EXPECT_GT(place["predictions"].get<int>(), 0);
   EXPECT_LE(place["valid"].get<int>(), place["predictions"].get<int>());
   const std::string table = readFile(dir_ / "out/evaluate/table_1.md");

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/engine/log.h"
@@ -105,6 +106,40 @@ TEST_F(PredictStageTest, AllScoresAndEveryBackendAgree) {
   const std::string csv = readFile(dir_ / "embree/predict/scene9000_00.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 40 * 8);  // every orientation of the one pair
   EXPECT_EQ(csv, readFile(dir_ / "brute/predict/scene9000_00.csv"));
+}
+
+// refine: the near misses of the pairs named (here Place-mug, within 0.3 of the threshold 0.3: every
+// test point) get the scene points within refine_radius scored, and the best at or above the
+// threshold goes to <scene>_refined.csv, near its seed, the same bytes at any thread count; with
+// refine: [] (the paper) there is no such file.
+TEST_F(PredictStageTest, RefinedNearMissesLandNearTheirSeedsApartFromTheTestPoints) {
+  const std::string refine = ", write_all_scores: true, refine: [Place-*], refine_margin: 0.3, refine_radius: 0.12";
+  ASSERT_EQ(run("r1", 1, {}, refine), kExitOk);
+  ASSERT_EQ(run("r8", 8, {}, refine), kExitOk);
+  ASSERT_EQ(run("paper", 0, {}, ", refine: []"), kExitOk);
+  std::size_t refined = 0;
+  for (const std::string scene : {"scene9000_00", "scene9001_00", "scene9002_00"}) {
+    const fs::path file = dir_ / ("r1/predict/" + scene + "_refined.csv");
+    EXPECT_EQ(readFile(file), readFile(dir_ / ("r8/predict/" + scene + "_refined.csv"))) << scene;
+    EXPECT_FALSE(fs::exists(dir_ / ("paper/predict/" + scene + "_refined.csv"))) << scene;
+    std::map<std::size_t, Vec3d> seeds;  // every test point's position (all scores are written)
+    for (const Prediction& p : readPredictionsCsv(dir_ / ("r1/predict/" + scene + ".csv")))
+      seeds[p.testPoint] = p.position;
+    const std::vector<Prediction> rows = readPredictionsCsv(file);
+    for (const Prediction& p : rows) {
+      EXPECT_EQ(p.pair, "Place-mug");
+      EXPECT_GE(p.score, 0.3);
+      ASSERT_TRUE(seeds.count(p.testPoint)) << p.testPoint;
+      EXPECT_LE((p.position - seeds[p.testPoint]).norm(), 0.12 + 1e-6);
+    }
+    const auto summary = nlohmann::json::parse(readFile(dir_ / ("r1/predict/" + scene + ".json")));
+    EXPECT_TRUE(summary["refine"].get<bool>());
+    EXPECT_EQ(summary["refined_matches"].get<std::size_t>(), rows.size());
+    EXPECT_GE(summary["refine_seeds"].get<std::size_t>(), rows.size());
+    EXPECT_FALSE(nlohmann::json::parse(readFile(dir_ / ("paper/predict/" + scene + ".json")))["refine"].get<bool>());
+    refined += rows.size();
+  }
+  EXPECT_GT(refined, 0u);
 }
 
 TEST_F(PredictStageTest, ConfigErrorsNameTheOption) {
