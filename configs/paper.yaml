@@ -94,21 +94,21 @@ stages:
     inputs: [train]
     options: {cell_sizes: [0.005], pairs: [Sit-*, Ride-*, Fill-*, Hang-*]}
   - tag: sweep_1
-    type: predict.affordances
+    type: predict.affordances        # the sweep times the paper's scoring: no refinement of near misses
     inputs: [read, agglomerate_1, objects]
-    options: {cell_size: 0.005, scenes: [scene9000_00, scene9001_00]}
+    options: {cell_size: 0.005, refine: [], scenes: [scene9000_00, scene9001_00]}
   - tag: sweep_2
     type: predict.affordances
     inputs: [read, agglomerate_2, objects]
-    options: {cell_size: 0.005, scenes: [scene9000_00, scene9001_00]}
+    options: {cell_size: 0.005, refine: [], scenes: [scene9000_00, scene9001_00]}
   - tag: sweep_10
     type: predict.affordances
     inputs: [read, agglomerate_10, objects]
-    options: {cell_size: 0.005, scenes: [scene9000_00, scene9001_00]}
+    options: {cell_size: 0.005, refine: [], scenes: [scene9000_00, scene9001_00]}
   - tag: sweep_18
     type: predict.affordances
     inputs: [read, agglomerate_18, objects]
-    options: {cell_size: 0.005, scenes: [scene9000_00, scene9001_00]}
+    options: {cell_size: 0.005, refine: [], scenes: [scene9000_00, scene9001_00]}
   - tag: assign
     type: scene.assign               # what can happen at once in each scene (the paper's Fig. 6)
     inputs: [read, predict_05, objects]

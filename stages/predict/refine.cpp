@@ -20,13 +20,18 @@ void RefineOptions::declare(OptionTable& o) {
          "pair's best orientation scores under the threshold by at most refine_margin has the scene points within "
          "refine_radius scored for that pair, and the best of them at or above the threshold (not colliding) is "
          "written to <scene>_refined.csv. For regions narrower than the test points' spacing (Fill: the opening "
-         "under the outlet); []: the paper's method.");
+         "under the outlet; Ride: the seat between the pegs); []: the paper's method.");
   o.bind("refine_margin", &margin, "How far under the threshold a test point's score may be to be refined.")
       .greaterThan(0)
       .atMost(1);
   o.bind("refine_radius", &radius, "How far from a near miss, metres, scene points are scored for its pair.")
       .greaterThan(0)
       .atMost(0.5);
+  o.bind("refine_seeds", &seeds,
+         "Per pair and scene, at most this many near misses are refined, the highest scored (a bound on the cost "
+         "where a low threshold makes most test points near misses).")
+      .atLeast(1)
+      .atMost(1000000);
 }
 
 void RefineOptions::check() const { checkBoundOptions(*this, "refine options"); }
@@ -61,20 +66,26 @@ struct RefineScratch {
 RefineResult refineNearMisses(const RefineInput& in, const RefineOptions& options) {
   options.check();
   RefineResult out;
-  std::vector<Seed> seeds;
+  // Per pair, its near misses, the highest first (ties to the lower test point), up to the bound.
   const float from = options.from(double(in.threshold));
-  for (std::uint32_t i = 0; i < in.tests.size(); ++i) {
-    Seed seed{i, {}, {}};
-    for (std::uint32_t p = 0; p < in.where.size(); ++p) {
-      if (!in.refined[p]) continue;
+  std::vector<std::vector<std::uint32_t>> chosen(in.tests.size());  // per test point: its pairs, ascending
+  for (std::uint32_t p = 0; p < in.where.size(); ++p) {
+    if (!in.refined[p]) continue;
+    std::vector<std::pair<float, std::uint32_t>> misses;
+    for (std::uint32_t i = 0; i < in.tests.size(); ++i) {
       float best = -1;
       for (int o = 0; o < in.where[p].orientations; ++o)
         best = std::max(best, in.scores[std::size_t(i) * in.slots + in.slotOffset[p] + std::uint32_t(o)]);
-      if (best >= from && best < in.threshold) seed.pairs.push_back(p);
+      if (best >= from && best < in.threshold) misses.emplace_back(-best, i);
     }
-    out.seeds += seed.pairs.size();
-    if (!seed.pairs.empty()) seeds.push_back(std::move(seed));
+    std::sort(misses.begin(), misses.end());
+    misses.resize(std::min(misses.size(), options.seeds));
+    for (const auto& [score, i] : misses) chosen[i].push_back(p);
+    out.seeds += misses.size();
   }
+  std::vector<Seed> seeds;
+  for (std::uint32_t i = 0; i < in.tests.size(); ++i)
+    if (!chosen[i].empty()) seeds.push_back({i, std::move(chosen[i]), {}});
   if (seeds.empty()) return out;
   const double r = options.radius, r2 = r * r;
   parallelFor(tbb::blocked_range<std::size_t>(0, seeds.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {

@@ -26,18 +26,23 @@ class PointBoxIndex;
 /// The refinement's settings. The initialisers are predict.affordances' defaults.
 struct RefineOptions {
   // Pairs (names or shell globs) whose near misses are refined; empty: none, the paper's method.
-  // Fill: the opening must stand under the outlet, a few centimetres that 1 % of the points miss.
-  std::vector<std::string> pairs{"Fill-*"};
+  // Fill: the opening must stand under the outlet; Ride: the rider on the seat with the feet on the
+  // pegs: a few centimetres that test points at 1 % of the scene's points miss.
+  std::vector<std::string> pairs{"Fill-*", "Ride-*"};
   // A test point where the pair's best orientation scores under the threshold by at most this is a
   // seed. A Fill pair's score falls by about 0.1 per 4 cm from its peak under the outlet (the 20
   // benchmark rooms): 0.2 reaches test points up to about 10 cm from it, and away from sinks a Fill
   // pair rarely scores 0.5 (33 of 59,678 test points; 164 score 0.45).
   double margin = 0.2;
   double radius = 0.15;  // metres: the scene points this near a seed are scored for its pairs
+  // Per pair and scene, at most this many seeds, its highest near misses: a bound on the cost where
+  // a low threshold makes near misses of most test points (at 0.7 the 20 benchmark rooms have at
+  // most 10 in a room, of all the Fill and Ride pairs together).
+  std::size_t seeds = 32;
 
   /// The lowest score of a near miss at `threshold` (0: every score).
   float from(double threshold) const { return float(std::max(0.0, threshold - margin)); }
-  /// Binds refine, refine_margin and refine_radius to `table`.
+  /// Binds refine, refine_margin, refine_radius and refine_seeds to `table`.
   void declare(OptionTable& table);
   /// Throws aff::Error "refine options: <option>: ..." for a field outside what declare() allows.
   void check() const;

@@ -151,6 +151,19 @@ void expectRefinedAsTheBruteForce(const std::vector<PredictorModel>& models, con
           {models, where, {false, false}, slotOffset, slots, *search, points, index, tests, scores, threshold, nullptr},
           o)
           .matches.empty());
+  // At most refine_seeds near misses per pair: the highest.
+  o.seeds = 1;
+  std::uint32_t highest = 0;
+  float top = -1;
+  for (std::uint32_t i = 0; i < tests.size(); ++i) {
+    const float b =
+        *std::max_element(scores.begin() + std::ptrdiff_t(i * slots), scores.begin() + std::ptrdiff_t(i * slots + 4));
+    if (b < threshold && b >= threshold - float(o.margin) && b > top) top = b, highest = i;
+  }
+  const RefineResult one = refineNearMisses(
+      {models, where, refined, slotOffset, slots, *search, points, index, tests, scores, threshold, nullptr}, o);
+  EXPECT_EQ(one.seeds, 1u);
+  for (const RefinedMatch& m : one.matches) EXPECT_EQ(m.seed, highest);
   o.margin = 1e-9;
   EXPECT_EQ(
       refineNearMisses(
@@ -185,6 +198,9 @@ TEST(Refine, OptionsOutsideTheirRangesAreRefusedByName) {
   }
   o = RefineOptions{};
   o.radius = 2;
+  EXPECT_THROW(o.check(), Error);
+  o = RefineOptions{};
+  o.seeds = 0;
   EXPECT_THROW(o.check(), Error);
   EXPECT_FLOAT_EQ(RefineOptions{}.from(0.7), 0.5f);
   EXPECT_EQ(RefineOptions{}.from(0.2), 0.f);
