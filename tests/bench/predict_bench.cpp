@@ -21,11 +21,13 @@
 #include <string>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/names.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/descriptor_io.h"
 #include "pipeline/spatial/surface_sampling.h"
 #include "stages/agglomerate/agglomeration.h"
 #include "stages/predict/predictor.h"
+#include "stages/predict/refine.h"
 
 namespace aff {
 namespace {
@@ -77,8 +79,10 @@ struct Timing {
 int repeats = 3;
 
 // Scores `tests` test points with every model in turn (one model: agglomerated; several: single).
+// `thresholds`, if given, the one model's slot thresholds instead of `threshold`.
 double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearch& search,
-                const std::vector<std::uint32_t>& tests, float threshold, bool spatial) {
+                const std::vector<std::uint32_t>& tests, float threshold, bool spatial,
+                const std::vector<float>* thresholds = nullptr) {
   std::uint32_t slots = 0;
   for (const auto& m : models) slots = std::max(slots, m.slots);
   tbb::enumerable_thread_specific<ScoreScratch> scratch;
@@ -94,7 +98,8 @@ double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearc
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tests.size(), 1), [&](const auto& r) {
       for (std::size_t k = r.begin(); k != r.end(); ++k) {
         const std::uint32_t i = tests[order[k]];
-        scoreTestPoint(m, search, search.position(i), i, scratch.local(), scores.local().data(), threshold);
+        scoreTestPoint(m, search, search.position(i), i, scratch.local(), scores.local().data(), threshold,
+                       thresholds ? thresholds->data() : nullptr);
       }
     });
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -105,7 +110,8 @@ double scoreAll(const std::vector<PredictorModel>& models, const TestVectorSearc
 // threshold: the predict stage's default 0.7, below which slots are abandoned early; 0: every score
 // (write_all_scores).
 Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch& search, std::size_t tests,
-               float threshold = 0.7f, bool spatial = true, int repetitions = repeats) {
+               float threshold = 0.7f, bool spatial = true, int repetitions = repeats,
+               const std::vector<float>* thresholds = nullptr) {
   Timing t;
   t.tests = std::min(tests, search.size());
   t.threshold = threshold;
@@ -113,7 +119,7 @@ Timing measure(const std::vector<PredictorModel>& models, const TestVectorSearch
   const std::vector<std::uint32_t> chosen = selectTestPoints(search.size(), t.tests, 2);
   for (int r = 0; r < std::max(repetitions, 1); ++r) {
     const CountingSearch counting(search);
-    t.seconds.push_back(scoreAll(models, counting, chosen, threshold, spatial));
+    t.seconds.push_back(scoreAll(models, counting, chosen, threshold, spatial, thresholds));
     std::size_t centroids = 0;
     for (const auto& m : models) centroids += m.centroids.size();
     t.searched = double(counting.queries()) / double(std::max<std::size_t>(1, centroids * t.tests));
@@ -267,13 +273,31 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 
   const std::vector<Vec3f> scene = roomScene(300000);
-  if (quick) {  // the two keys turn about, as the machine's speed drifts
+  if (quick) {  // the rows turn about, as the machine's speed drifts
     const auto search = makeTestVectorSearch(SearchBackend::Delaunay, scene);
     const PredictorModel own = agglomerated(all, 0.01);
     const PredictorModel paper = agglomerated(all, 0.01, AgglomerationKey::Affordance);
+    // The predict stage's default refine: the Fill and Ride pairs' slots kept down to 0.5 (their
+    // near misses seed the refinement), the others abandoned under 0.7. The refinement itself is
+    // timed by the stage (timings/<scene>.json).
+    // With refine_margin 0.1 and 0.15 beside the default 0.2, to see what the margin costs.
+    auto refining = [&](double margin) {
+      RefineOptions o;
+      o.margin = margin;
+      std::vector<float> t(own.slots, 0.7f);
+      for (std::size_t p = 0; p < own.pairs.size(); ++p)
+        if (matchesAny(own.pairs[p].name, o.pairs))
+          std::fill_n(t.begin() + own.slotOffset[p], own.pairs[p].orientations, o.from(0.7));
+      return t;
+    };
+    const std::vector<std::vector<float>> margins = {refining(0.1), refining(0.15), refining(RefineOptions{}.margin)};
+    const char* names[] = {"agg., ref. .1", "agg., ref. .15", "agg., refine"};
     for (int turn = 0; turn < 2; ++turn) {
       row("agglomerated", all.size(), 0.01, scene.size(), own.centroids.size(), own.keypoints(), "delaunay",
           measure({own}, *search, tests));
+      for (std::size_t k = 0; k < margins.size(); ++k)
+        row(names[k], all.size(), 0.01, scene.size(), own.centroids.size(), own.keypoints(), "delaunay",
+            measure({own}, *search, tests, 0.7f, true, repeats, &margins[k]));
       row("agg. per pair", all.size(), 0.01, scene.size(), paper.centroids.size(), paper.keypoints(), "delaunay",
           measure({paper}, *search, tests));
     }
