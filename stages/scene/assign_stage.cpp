@@ -127,13 +127,15 @@ void AssignStage::process(StageContext& ctx) {
       ctx.fail(scene, "stage '" + scenes.tag + "' has no points and mesh for this scene");
       continue;
     }
-    const std::string key = ctx.keyFor(scene)
-                                .text(item->file("predictions")->hash)
-                                .text(item->file("summary")->hash)
-                                .text(read->file("points")->hash)
-                                .text(read->file("mesh")->hash)
-                                .text(objectsHash)
-                                .hex();
+    Hasher keyed = ctx.keyFor(scene);
+    keyed.text(item->file("predictions")->hash)
+        .text(item->file("summary")->hash)
+        .text(read->file("points")->hash)
+        .text(read->file("mesh")->hash)
+        .text(objectsHash);
+    const FileRecord* refined = item->file("refined");  // predict's refined near misses, if any
+    if (refined) keyed.text(refined->hash);
+    const std::string key = keyed.hex();
     if (ctx.reuse(scene, key)) continue;
     ctx.guard(scene, [&] {
       const PredictionSummary summary = readPredictionSummary(ctx.resolve(*item->file("summary")));
@@ -143,6 +145,10 @@ void AssignStage::process(StageContext& ctx) {
       forEachPrediction(ctx.resolve(*item->file("predictions")), [&](const Prediction& p) {
         if (p.score >= from) rows.push_back(p);
       });
+      if (refined)
+        forEachPrediction(ctx.resolve(*refined), [&](const Prediction& p) {
+          if (p.score >= from) rows.push_back(p);
+        });
       cache.prepare(rows);
       const std::vector<Vec3f> points = readScenePoints(ctx.resolve(*read->file("points"))).points.positions;
       const PointBoxIndex index(points, 0.05);

@@ -1,4 +1,5 @@
-// scene.assign: for every scene of a predict.affordances stage, the predictions that can all happen
+// scene.assign: for every scene of a predict.affordances stage, the predictions (its test points'
+// matches and its refined ones, `<scene>_refined.csv`, where it refined near misses) that can all happen
 // at once (stages/scene/assignment.h): `<scene>_assigned.csv` (the predictions table's columns, the
 // kept rows, best first), `<scene>_assigned.ply` (the scene mesh with every kept query object at its
 // pose, coloured by category) and `<scene>.json` (what was kept and why the rest was not).
