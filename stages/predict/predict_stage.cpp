@@ -325,7 +325,8 @@ std::vector<double> PredictStage::scoreScene(const Model& model, const TestVecto
   // Only the scores at or above the threshold are written, unless all are asked for: the others
   // may be abandoned as soon as they cannot reach it.
   const float abandonBelow = writeAllScores_ ? 0.f : float(std::min(threshold_, writeFrom_));
-  // The refined pairs' near misses are kept down to refine_from: they seed the refinement.
+  // The refined pairs' near misses, down to refine_margin under the threshold, are kept: they seed
+  // the refinement.
   std::vector<float> thresholds;
   const float nearMiss = refine_.from(threshold_);
   if (model.refines && abandonBelow > nearMiss) {
