@@ -31,8 +31,8 @@ struct RefineOptions {
   std::vector<std::string> pairs{"Fill-*", "Ride-*"};
   // A test point where the pair's best orientation scores under the threshold by at most this is a
   // seed. A Fill pair's score falls by about 0.1 per 4 cm from its peak under the outlet (the 20
-  // benchmark rooms): 0.2 reaches test points up to about 10 cm from it, and away from sinks a Fill
-  // pair rarely scores 0.5 (33 of 59,678 test points; 164 score 0.45).
+  // benchmark rooms): 0.2 reaches test points up to about 10 cm from it, and on those rooms 33 of
+  // 59,678 test points score 0.5 or more for some Fill pair (164 score 0.45).
   double margin = 0.2;
   double radius = 0.15;  // metres: the scene points this near a seed are scored for its pairs
   // Per pair and scene, at most this many seeds, its highest near misses: a bound on the cost where
