@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that ship real CAD models (Sweet Home 3D's furniture catalogue, the
-# MuJoCo samples) and extracts the models that configs/objects/*.yaml list under `real:` into
-# .cache/models/<archive>/ (never committed), where assets.objects' default `source: auto` (and
-# `source: real`) finds them. scripts/setup.sh runs it.
+# MuJoCo samples) and extracts the models that configs/objects/*.yaml and configs/furniture/*.yaml
+# list under `real:` into .cache/models/<archive>/ (never committed), where assets.objects' default
+# `source: auto` (and `source: real`) finds them. scripts/setup.sh runs it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(sweethome3d-furniture libmujoco-samples unzip)
@@ -11,7 +11,7 @@ packages=(sweethome3d-furniture libmujoco-samples unzip)
 install_missing "${packages[@]}"
 cache=.cache/models
 count=0
-for yaml in configs/objects/*.yaml; do
+for yaml in configs/objects/*.yaml configs/furniture/*.yaml; do
   archive=$(sed -n 's/^  archive: //p' "$yaml")
   path=$(sed -n 's/^  path: //p' "$yaml")
   [ -n "$archive" ] || continue

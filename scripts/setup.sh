@@ -17,7 +17,7 @@ packages=(
 install_missing "${packages[@]}"
 # The real CAD models (Sweet Home 3D's catalogue, the MuJoCo mug) that assets.objects prefers
 # (source: auto), extracted into .cache/models; quiet and quick once done.
-if [ ! -f .cache/models/.complete ] || [ -n "$(find configs/objects -newer .cache/models/.complete)" ]; then
+if [ ! -f .cache/models/.complete ] || [ -n "$(find configs/objects configs/furniture -newer .cache/models/.complete)" ]; then
   scripts/fetch-models.sh >/dev/null
   touch .cache/models/.complete
 fi

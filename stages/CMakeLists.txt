@@ -7,6 +7,7 @@ add_library(aff_stage_assets
   assets/contact.cpp
   assets/csg.cpp
   assets/csg_mesh.cpp
+  assets/furniture_spec.cpp
   assets/object_library.cpp
   assets/objects_stage.cpp
   assets/pair_spec.cpp
@@ -17,7 +18,7 @@ target_link_libraries(aff_stage_assets ${aff_stage_deps} OpenVDB::openvdb)
 add_library(aff_stage_readers readers/scannet_reader.cpp)
 target_link_libraries(aff_stage_readers ${aff_stage_deps})
 
-add_library(aff_stage_synthesize synthesize/rgbd_scan.cpp synthesize/scenes.cpp)
+add_library(aff_stage_synthesize synthesize/furnish.cpp synthesize/rgbd_scan.cpp synthesize/scenes.cpp)
 target_link_libraries(aff_stage_synthesize ${aff_stage_deps})
 
 add_library(aff_stage_train train/ibs.cpp train/interaction_tensor.cpp train/train_stage.cpp)

@@ -3,9 +3,11 @@ include(GoogleTest)
 
 # One test executable (links once; ctest runs each test case on its own, in parallel).
 add_executable(unit_tests
+  core/furniture_test.cpp
   core/hash_test.cpp
   io/atomic_file_test.cpp
   io/descriptor_io_test.cpp
+  io/furniture_json_test.cpp
   io/groundtruth_json_test.cpp
   io/image_test.cpp
   io/pair_pose_json_test.cpp

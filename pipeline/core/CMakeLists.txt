@@ -1,6 +1,7 @@
 add_library(aff_core
   descriptor.cpp
   error.cpp
+  furniture.cpp
   hash.cpp
   mesh_measures.cpp
   names.cpp

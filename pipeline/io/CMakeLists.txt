@@ -3,6 +3,7 @@
 add_library(aff_io
   atomic_file.cpp
   descriptor_io.cpp
+  furniture_json.cpp
   groundtruth_json.cpp
   image.cpp
   obj.cpp

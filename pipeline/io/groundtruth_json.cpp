@@ -26,22 +26,27 @@ std::string formatGroundTruth(const SceneGroundTruth& t) {
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) pose.push_back(p.pose(r, c));
     placed.push_back({{"object", p.object},
+                      {"model", p.model},
                       {"on", p.on},
                       {"affordance", p.affordance},
                       {"pose", pose},
                       {"min", vec(p.min)},
                       {"max", vec(p.max)}});
   }
-  for (const auto& s : t.surfaces)
-    surfaces.push_back({{"object", s.object},
-                        {"affordance", s.affordance},
-                        {"height", s.height},
-                        {"min", vec(s.min)},
-                        {"max", vec(s.max)}});
-  const json truth = {{"scene", t.scene},    {"scene_type", t.sceneType},
-                      {"frame", t.frame},    {"room", {{"width", t.width}, {"depth", t.depth}, {"height", t.height}}},
-                      {"objects", objects},  {"library_objects", placed},
-                      {"surfaces", surfaces}};
+  for (const auto& s : t.surfaces) {
+    json j = {{"object", s.object}, {"affordance", s.affordance}, {"height", s.height},
+              {"min", vec(s.min)},  {"max", vec(s.max)},          {"shape", s.shape}};
+    if (!s.model.empty()) j["model"] = s.model;
+    if (s.shape == "bar") j["from"] = vec(s.from), j["to"] = vec(s.to);
+    if (s.shape == "basin") j["outlet"] = vec(s.outlet);
+    surfaces.push_back(j);
+  }
+  const json truth = {
+      {"scene", t.scene},         {"scene_type", t.sceneType},
+      {"frame", t.frame},         {"room", {{"width", t.width}, {"depth", t.depth}, {"height", t.height}}},
+      {"furniture", t.furniture}, {"surface_noise", t.surfaceNoise},
+      {"objects", objects},       {"library_objects", placed},
+      {"surfaces", surfaces}};
   return truth.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
@@ -60,6 +65,11 @@ SceneGroundTruth parseGroundTruth(const std::string& text, const std::string& na
   t.width = room.at("width").number();
   t.depth = room.at("depth").number();
   t.height = room.at("height").number();
+  // Written since the unseen furniture; older files are of the project's boxes, without added noise.
+  if (top.has("furniture")) t.furniture = top.at("furniture").text();
+  if (t.furniture != "boxes" && t.furniture != "unseen")
+    top.at("furniture").fail("expected boxes or unseen, got '" + t.furniture + "'");
+  if (top.has("surface_noise")) t.surfaceNoise = top.at("surface_noise").number();
   const JsonField objects = top.at("objects");
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const JsonField o = objects.at(i);
@@ -72,6 +82,7 @@ SceneGroundTruth parseGroundTruth(const std::string& text, const std::string& na
     p.object = o.at("object").text();
     p.on = o.at("on").text();
     p.affordance = o.at("affordance").text();
+    if (o.has("model")) p.model = o.at("model").text();
     const JsonField pose = o.at("pose");
     if (pose.size() != 16)
       pose.fail("expected 16 numbers (a 4x4 matrix, row-major), got " + std::to_string(pose.size()));
@@ -83,8 +94,15 @@ SceneGroundTruth parseGroundTruth(const std::string& text, const std::string& na
   const JsonField surfaces = top.at("surfaces");
   for (std::size_t i = 0; i < surfaces.size(); ++i) {
     const JsonField s = surfaces.at(i);
-    t.surfaces.push_back({s.at("object").text(), s.at("affordance").text(), s.at("height").number(),
-                          s.at("min").vector<2>(), s.at("max").vector<2>()});
+    SceneGroundTruth::Surface out{s.at("object").text(), s.at("affordance").text(), s.at("height").number(),
+                                  s.at("min").vector<2>(), s.at("max").vector<2>()};
+    if (s.has("shape")) out.shape = s.at("shape").text();
+    if (out.shape != "surface" && out.shape != "bar" && out.shape != "basin")
+      s.at("shape").fail("expected surface, bar or basin, got '" + out.shape + "'");
+    if (s.has("model")) out.model = s.at("model").text();
+    if (out.shape == "bar") out.from = s.at("from").vector<3>(), out.to = s.at("to").vector<3>();
+    if (out.shape == "basin") out.outlet = s.at("outlet").vector<3>();
+    t.surfaces.push_back(std::move(out));
   }
   return t;
 }

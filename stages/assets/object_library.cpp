@@ -69,13 +69,14 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
   const std::string stem = file.stem().string();
   const std::string context = "object '" + stem + "'";
   std::vector<double> dimensions;
-  ConfigNode procedural, real;
+  ConfigNode procedural, real, furniture;
   OptionTable t;
   t.add("name", &spec.name, "", "The object's name, as in affordances.csv: the file's name.").required().nonEmpty();
-  t.add("roles", &spec.roles, {}, "query (placed against a scene object), scene (a training scene object).")
+  t.add("roles", &spec.roles, {},
+        "query (placed against a scene object), scene (a training scene object), furniture (a room's furniture).")
       .required()
       .nonEmpty()
-      .oneOf({"query", "scene"});
+      .oneOf({"query", "scene", "furniture"});
   t.add("description", &spec.description, "", "What the object is.");
   t.add("dimensions", &dimensions, {}, "The real bounding box [x, y, z], metres.")
       .required()
@@ -83,9 +84,12 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
       .greaterThan(0);
   t.add("licence", &spec.licence, "", "The procedural model's licence.").required().nonEmpty();
   t.add("attribution", &spec.attribution, "", "Who made the procedural model.");
-  t.add("procedural", &procedural, "The procedural model.").required().describedAs("a map of voxel, color, shape");
+  t.add("procedural", &procedural, "The procedural model (furniture: none, the real model only).")
+      .describedAs("a map of voxel, color, shape");
   t.add("real", &real, "A real CAD model from a Debian package.")
       .describedAs("a map of package, archive, path, up, rotation, size, licence, creator, materials");
+  t.add("furniture", &furniture, "Furniture: its kind, model, mounting and afforded regions (furniture_spec.h).")
+      .describedAs("a map of kind, model, mount, mount_height, against_wall, band, min_area, bars, basin");
   t.apply(root, root.loc, context, diag, "", "key");
   if (!spec.name.empty() && spec.name != stem)
     diag.error(t.locationOf("name"),
@@ -100,6 +104,21 @@ ObjectSpec loadObjectSpec(const fs::path& file) {
   };
   section("procedural", procedural, readProcedural);
   section("real", real, readReal);
+  spec.hasProcedural = t.given("procedural");
+  const bool isFurniture = std::find(spec.roles.begin(), spec.roles.end(), "furniture") != spec.roles.end();
+  if (isFurniture) {
+    if (furniture.isMap())
+      spec.furniture = readFurnitureSpec(furniture, context, diag);
+    else
+      diag.error(root.loc, context + ": roles has furniture but there is no furniture map");
+    if (!t.given("real")) diag.error(root.loc, context + ": furniture needs a real model (real:)");
+    if (spec.roles.size() > 1)
+      diag.error(t.locationOf("roles"), context + ": roles: furniture is a role of its own (allowed: [furniture])");
+  } else {
+    if (!spec.hasProcedural) diag.error(root.loc, context + ": missing key 'procedural' (the procedural model)");
+    if (t.given("furniture"))
+      diag.error(t.locationOf("furniture"), context + ": furniture: only for roles [furniture]");
+  }
   // Default resolution: about 150 voxels across the largest side, at most 1 cm.
   if (spec.voxel == 0 && spec.dimensions.maxCoeff() > 0)
     spec.voxel = std::min(0.01, spec.dimensions.maxCoeff() / 150.0);
@@ -162,6 +181,9 @@ Mesh repairReal(const Mesh& mesh, double voxel) {
 }
 
 Mesh buildProcedural(const ObjectSpec& spec) {
+  if (!spec.hasProcedural)
+    throw Error(spec.file + ": object '" + spec.name + "' has no procedural model; its real model is needed (" +
+                (spec.real ? spec.real->package : std::string("no real: section")) + ", scripts/fetch-models.sh)");
   Mesh mesh;
   try {
     mesh = meshCsg(spec.shape, spec.voxel);

@@ -10,6 +10,7 @@
 
 #include "pipeline/core/types.h"
 #include "stages/assets/csg.h"
+#include "stages/assets/furniture_spec.h"
 
 namespace aff {
 
@@ -30,15 +31,18 @@ struct RealModel {
 struct ObjectSpec {
   std::string file;                // the YAML it came from
   std::string name;                // as in affordances.csv: "coat-hanger"
-  std::vector<std::string> roles;  // "query" (placed against a scene object), "scene" (a training scene object)
+  std::vector<std::string> roles;  // "query" (placed against a scene object), "scene" (a training scene object),
+                                   // "furniture" (a room's furniture, configs/furniture/)
   std::string description;
   Vec3d dimensions = Vec3d::Zero();  // real bounding box in metres (x, y, z)
   std::string licence;
   std::string attribution;
-  CsgNode shape;     // the procedural model
+  CsgNode shape;  // the procedural model (none for furniture: hasProcedural false)
+  bool hasProcedural = true;
   double voxel = 0;  // meshing resolution in metres
   Rgba8 color{200, 200, 200, 255};
-  std::optional<RealModel> real;  // a real model, when one was found
+  std::optional<RealModel> real;           // a real model, when one was found
+  std::optional<FurnitureSpec> furniture;  // furniture: its kind, mounting and marked regions
 };
 
 /// Loads and checks one object YAML. Throws ConfigError listing every problem with file:line:col.

@@ -1,5 +1,6 @@
 #include "stages/assets/objects_stage.h"
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "pipeline/core/parallel.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/furniture_json.h"
 #include "pipeline/io/ply.h"
 #include "stages/assets/object_library.h"
 
@@ -79,7 +81,8 @@ ObjectLibraryStage::ModelChoice ObjectLibraryStage::chooseModel(const ObjectSpec
   c.realFile = spec.real ? realModelFile(*spec.real, models_) : fs::path();
   std::error_code ec;
   c.installed = spec.real && fs::is_regular_file(c.realFile, ec);
-  c.useReal = spec.real && (source_ == "real" || (source_ == "auto" && c.installed));
+  // Furniture has no procedural model: its real one always (missing, the item fails saying so).
+  c.useReal = spec.real && (source_ == "real" || (source_ == "auto" && c.installed) || !spec.hasProcedural);
   if (source_ == "auto" && spec.real && !c.installed)
     info(spec.name + ": real model " + c.realFile.string() + " is not installed; using the procedural model");
   if (!c.useReal) return c;
@@ -95,6 +98,9 @@ ObjectLibraryStage::ModelChoice ObjectLibraryStage::chooseModel(const ObjectSpec
     std::snprintf(note, sizeof note, "repaired (%zu open, %zu non-manifold edges, %.3g l) at %.2g mm",
                   raw.boundaryEdges, raw.nonManifoldEdges, raw.volume * 1000, c.repairAt * 1000);
     c.repairNote = note;
+  } else if (!(raw.volume > 0) && !spec.hasProcedural) {
+    throw Error(c.realFile.string() + ": the real model of '" + spec.name +
+                "' encloses no volume and it has no procedural model; use repair: true");
   } else if (!(raw.volume > 0)) {
     char litres[32];
     std::snprintf(litres, sizeof litres, "%.3g", raw.volume * 1000);
@@ -176,7 +182,20 @@ void ObjectLibraryStage::buildObject(StageContext& ctx, const fs::path& file, At
                                   {"repair", c.repairNote},
                                   {"boundary_edges", m.boundaryEdges}};
   writeFileAtomic(jsonPath, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  ctx.done(name, key.hex(), {{"mesh", plyPath}, {"summary", jsonPath}});
+  std::vector<std::pair<std::string, fs::path>> files = {{"mesh", plyPath}, {"summary", jsonPath}};
+  if (spec.furniture) {
+    const FurnitureModel furniture = furnitureOf(name, *spec.furniture, mesh);
+    const fs::path furniturePath = ctx.dir() / (name + "_furniture.json");
+    writeFurniture(furniturePath, furniture);
+    files.emplace_back("furniture", furniturePath);
+    std::map<std::string, int> counts;
+    for (const auto& r : furniture.regions) ++counts[r.category + " " + r.shape];
+    std::string found;
+    for (const auto& [what, n] : counts) found += (found.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+    if (furniture.regions.empty()) warn(name + ": no afforded region found on the " + spec.furniture->kind);
+    info(name + ": " + spec.furniture->kind + ", " + (found.empty() ? "no afforded region" : found));
+  }
+  ctx.done(name, key.hex(), files);
   char line[480];
   std::snprintf(line, sizeof line, "%s: %s%s, %.3f x %.3f x %.3f m, %.2f l, %s, %s", name.c_str(),
                 c.useReal ? "real" : "procedural", c.repairNote.empty() ? "" : (", " + c.repairNote).c_str(), size.x(),

@@ -121,4 +121,21 @@ Mesh scanRoom(const Mesh& cad, const Vec3d& extent, const ScanOptions& o, std::u
   return volume.extractMesh();
 }
 
+void addSurfaceNoise(Mesh& mesh, double sigma, std::uint64_t seed) {
+  std::vector<Vec3d> normals(mesh.positions.size(), Vec3d::Zero());
+  for (const auto& f : mesh.faces) {
+    const Vec3d a = mesh.positions[f[0]].cast<double>(), b = mesh.positions[f[1]].cast<double>(),
+                c = mesh.positions[f[2]].cast<double>();
+    const Vec3d n = (b - a).cross(c - a);  // its length is twice the face's area: the weight
+    for (const auto v : f) normals[v] += n;
+  }
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss(0.0, sigma);
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const double length = normals[i].norm();
+    const double d = gauss(rng);  // drawn for every vertex, so the stream does not depend on the normals
+    if (length > 0) mesh.positions[i] += (normals[i] * (d / length)).cast<float>();
+  }
+}
+
 }  // namespace aff

@@ -31,4 +31,9 @@ struct ScanStats {
 Mesh scanRoom(const Mesh& cad, const Vec3d& extent, const ScanOptions& options, std::uint64_t seed,
               ScanStats* stats = nullptr);
 
+/// Moves every vertex of `mesh` along its normal (the area-weighted normal of its faces) by a
+/// Gaussian of standard deviation `sigma` metres, independently per vertex: the surface noise a
+/// fusion leaves in a real scan, beyond the sensor's. Deterministic for a seed.
+void addSurfaceNoise(Mesh& mesh, double sigma, std::uint64_t seed);
+
 }  // namespace aff

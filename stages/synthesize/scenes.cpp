@@ -7,16 +7,20 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <random>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/parallel.h"
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
+#include "pipeline/io/furniture_json.h"
 #include "pipeline/io/groundtruth_json.h"
 #include "pipeline/io/ply.h"
 #include "pipeline/io/scannet.h"
+#include "stages/synthesize/furnish.h"
 #include "stages/synthesize/rgbd_scan.h"
+#include "stages/synthesize/room.h"
 
 namespace aff {
 namespace fs = std::filesystem;
@@ -28,61 +32,11 @@ namespace {
 const std::vector<std::string> kKinds = {"kitchen", "office", "living_room", "bedroom", "garage"};
 const std::vector<std::string> kDefaultKinds = {"kitchen", "office", "living_room", "bedroom"};
 
-struct Box {
-  std::string name;
-  Vec3d min, max;
-  Rgba8 color;
-};
-
-// An afforded surface: the top face of a box, and what it affords.
-struct Surface {
-  std::string object;
-  std::string affordance;
-  double height;
-  Vec3d min, max;
-  double clearance = std::numeric_limits<double>::infinity();  // free height above it (a shelf's next board)
-};
-
-// A library object placed in the room: on the floor (a sink, a rack, a stool) or on a surface.
-struct Placed {
-  std::string object;
-  std::string affordance;  // what it affords (Fill, Hang, Sit), or empty for props
-  std::string on;          // the furniture it stands on, or "floor"
-  Mat4d pose = Mat4d::Identity();
-  Vec3d min, max;  // world bounding box
-};
-
-struct Room {
-  std::string kind;
-  double width = 0, depth = 0, height = 0;
-  std::vector<Box> boxes;      // furniture (walls and floor excluded)
-  std::vector<Box> structure;  // floor and walls
-  std::vector<Surface> surfaces;
-  std::vector<Placed> placed;
-};
-
-// Library meshes by object name (object frame: bounding box centred on x = y = 0, bottom at z = 0).
-using Library = std::map<std::string, Mesh>;
+using Box = RoomBox;
+using Surface = RoomSurface;
+using Placed = RoomPlaced;
 
 Vec3d extentOf(const Mesh& m) { return boundsOf(m).size(); }
-
-Placed place(const std::string& object, const Mesh& mesh, const Vec3d& at, double yaw) {
-  Placed p;
-  p.object = object;
-  const Eigen::Affine3d a = Eigen::Translation3d(at) * Eigen::AngleAxisd(yaw, Vec3d::UnitZ());
-  p.pose = a.matrix();
-  Aabb box;
-  for (const auto& v : mesh.positions) box.extend(a * v.cast<double>());
-  p.min = box.min;
-  p.max = box.max;
-  return p;
-}
-
-bool overlaps(const Box& a, const Box& b, double gap) {
-  for (int k = 0; k < 2; ++k)
-    if (a.max[k] + gap <= b.min[k] || b.max[k] + gap <= a.min[k]) return false;
-  return true;
-}
 
 // An open shelf (a bookcase) on the footprint lo..hi: a plinth, two sides, a back on the side
 // nearer a wall, a top and boards about 40 cm apart between; each board's top and the top are
@@ -146,12 +100,25 @@ void addTable(std::vector<Box>& out, const std::string& name, const Vec3d& lo, c
   }
 }
 
-Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, double minSize, double maxSize,
-              const Library& library, const std::vector<std::string>& props, int propsPerSurface) {
+// What a room is made of beyond its walls, and how its kind is chosen.
+struct RoomRecipe {
+  std::vector<std::string> kinds;
+  double minSize = 3, maxSize = 8;
+  std::vector<std::string> props;
+  int propsPerSurface = 2;
+  std::optional<std::size_t> cycleIndex;     // kind_order cycle: the scene's number (its kind: kinds[i % n])
+  const FurnitureLibrary* unseen = nullptr;  // furniture: unseen
+};
+
+// The room's kind, size, floor and walls.
+Room makeWalls(std::mt19937_64& rng, const RoomRecipe& recipe) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
+  const auto& kinds = recipe.kinds;
   Room room;
   room.kind = kinds[std::size_t(unit(rng) * double(kinds.size())) % kinds.size()];
+  if (recipe.cycleIndex) room.kind = kinds[*recipe.cycleIndex % kinds.size()];
+  const double minSize = recipe.minSize, maxSize = recipe.maxSize;
   room.width = uniform(minSize, maxSize);
   room.depth = uniform(minSize, maxSize);
   room.height = uniform(2.5, 3.0);
@@ -164,7 +131,14 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
   room.structure.push_back({"wall", Vec3d(-t, 0, 0), Vec3d(0, room.depth, room.height), wallColor});
   room.structure.push_back(
       {"wall", Vec3d(room.width, 0, 0), Vec3d(room.width + t, room.depth, room.height), wallColor});
+  return room;
+}
 
+// The project's own furniture: boxes, tables and open shelves, and the library's sink, rack,
+// motorbike and stool.
+void furnishWithBoxes(Room& room, std::mt19937_64& rng, const Library& library) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
   // Furniture as (name, footprint, top height, affordance of its top); placed by rejection sampling.
   struct Piece {
     std::string name;
@@ -217,13 +191,14 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
       if (sx > room.width - 0.4 || sy > room.depth - 0.4) continue;
       const Vec3d lo(uniform(0.2, room.width - sx - 0.2), uniform(0.2, room.depth - sy - 0.2), 0);
       const Box footprint{piece.name, lo, Vec3d(lo.x() + sx, lo.y() + sy, piece.top), piece.color};
-      if (std::any_of(footprints.begin(), footprints.end(), [&](const Box& b) { return overlaps(b, footprint, 0.3); }))
+      if (std::any_of(footprints.begin(), footprints.end(),
+                      [&](const Box& b) { return footprintsOverlap(b, footprint, 0.3); }))
         continue;
       footprints.push_back(footprint);
       if (piece.library) {
         // The footprint was drawn for the unrotated or the quarter-turned object.
         const Vec3d centre(lo.x() + 0.5 * sx, lo.y() + 0.5 * sy, 0);
-        Placed p = place(piece.name, library.at(piece.name), centre, rotate ? M_PI / 2 : 0.0);
+        Placed p = placeObject(piece.name, library.at(piece.name), centre, rotate ? M_PI / 2 : 0.0);
         p.affordance = piece.affordance;
         p.on = "floor";
         room.placed.push_back(std::move(p));
@@ -242,7 +217,13 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
       break;
     }
   }
-  // Small library objects on every Place surface, upright, turned at random, apart from each other.
+}
+
+// Small library objects on every Place surface, upright, turned at random, apart from each other.
+void placeProps(Room& room, std::mt19937_64& rng, const Library& library, const std::vector<std::string>& props,
+                int propsPerSurface) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
   std::vector<std::string> available;
   for (const auto& name : props)
     if (library.count(name)) available.push_back(name);
@@ -264,12 +245,21 @@ Room makeRoom(std::mt19937_64& rng, const std::vector<std::string>& kinds, doubl
             }))
           continue;
         taken.emplace_back(at, radius);
-        Placed p = place(name, library.at(name), at, 2 * M_PI * unit(rng));
+        Placed p = placeObject(name, library.at(name), at, 2 * M_PI * unit(rng));
         p.on = surface.object;
         room.placed.push_back(std::move(p));
         break;
       }
   }
+}
+
+Room makeRoom(std::mt19937_64& rng, const RoomRecipe& recipe, const Library& library, std::size_t ordinal) {
+  Room room = makeWalls(rng, recipe);
+  if (recipe.unseen)
+    furnishUnseen(room, *recipe.unseen, ordinal, rng);
+  else
+    furnishWithBoxes(room, rng, library);
+  placeProps(room, rng, library, recipe.props, recipe.propsPerSurface);
   return room;
 }
 
@@ -282,7 +272,8 @@ void addPlaced(Mesh& mesh, const Mesh& object, const Placed& p) {
                     255};
   for (std::size_t i = 0; i < object.positions.size(); ++i) {
     mesh.positions.push_back((a * object.positions[i].cast<double>()).cast<float>());
-    mesh.colors.push_back(object.colors.empty() ? shade : object.colors[i]);
+    // Furniture models come in one colour each; a shade of their own tells them apart in the scan.
+    mesh.colors.push_back(object.colors.empty() || p.furniture ? shade : object.colors[i]);
   }
   for (const auto& f : object.faces) mesh.faces.push_back({base + f[0], base + f[1], base + f[2]});
 }
@@ -330,21 +321,43 @@ void tessellateBox(Mesh& mesh, const Box& box, double step, std::mt19937_64& rng
 }
 
 // What the scene holds and affords, in the aligned frame, for the evaluation.
-SceneGroundTruth groundTruthOf(const std::string& scene, const Room& room) {
+SceneGroundTruth groundTruthOf(const std::string& scene, const Room& room, bool unseen, double surfaceNoise) {
   SceneGroundTruth t;
+  t.furniture = unseen ? "unseen" : "boxes";
+  t.surfaceNoise = surfaceNoise;
   t.scene = scene;
   t.sceneType = room.kind;
   t.width = room.width;
   t.depth = room.depth;
   t.height = room.height;
   for (const auto& b : room.boxes) t.objects.push_back({b.name, b.min, b.max});
-  for (const auto& p : room.placed) t.libraryObjects.push_back({p.object, p.on, p.affordance, p.pose, p.min, p.max});
+  for (const auto& p : room.placed)
+    t.libraryObjects.push_back({p.object, p.on, p.affordance, p.model, p.pose, p.min, p.max});
   for (const auto& s : room.surfaces)
-    t.surfaces.push_back({s.object, s.affordance, s.height, s.min.head<2>(), s.max.head<2>()});
+    t.surfaces.push_back(
+        {s.object, s.affordance, s.height, s.min.head<2>(), s.max.head<2>(), s.shape, s.model, s.from, s.to, s.outlet});
   return t;
 }
 
 }  // namespace
+
+RoomPlaced placeObject(const std::string& object, const Mesh& mesh, const Vec3d& at, double yaw) {
+  RoomPlaced p;
+  p.object = object;
+  const Eigen::Affine3d a = Eigen::Translation3d(at) * Eigen::AngleAxisd(yaw, Vec3d::UnitZ());
+  p.pose = a.matrix();
+  Aabb box;
+  for (const auto& v : mesh.positions) box.extend(a * v.cast<double>());
+  p.min = box.min;
+  p.max = box.max;
+  return p;
+}
+
+bool footprintsOverlap(const RoomBox& a, const RoomBox& b, double gap) {
+  for (int k = 0; k < 2; ++k)
+    if (a.max[k] + gap <= b.min[k] || b.max[k] + gap <= a.min[k]) return false;
+  return true;
+}
 
 StageInfo SyntheticScenes::registration() {
   return {"synthesize.scenes",
@@ -395,6 +408,21 @@ void SyntheticScenes::declareOptions(OptionTable& o) {
         "count of ScanNet's _vh_clean_2 meshes.")
       .atLeast(0.002)
       .atMost(0.1);
+  o.add("furniture", &furniture_, "boxes",
+        "boxes: the project's own furniture (boxes, tables, open shelves) with the training objects (the sink, "
+        "the clothes rack, the stool, the motorbike); unseen: every seat, bed, sofa, rack, sink, table, desk, counter, "
+        "shelf and vehicle a real catalogue model that no pair was trained on, from an assets.objects input of "
+        "configs/furniture (the measure of generalisation).")
+      .oneOf({"boxes", "unseen"});
+  o.add("kind_order", &kindOrder_, "random",
+        "random: each room's kind drawn from room_kinds; cycle: scene i is room_kinds[i % n] (a benchmark with every "
+        "kind equally often).")
+      .oneOf({"random", "cycle"});
+  o.add("surface_noise", &surfaceNoise_, 0.0,
+        "Standard deviation, metres, of noise added to the finished mesh along its vertex normals (beyond the scan's "
+        "own), so that fidelity can be measured against a scan's noise (0, 0.002, 0.004); in the ground truth.")
+      .atLeast(0)
+      .atMost(0.02);
   o.add("depth_noise", &depthNoise_, true,
         "Depth noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 m (a published Kinect model); false: noise-free.");
 }
@@ -429,6 +457,32 @@ void SyntheticScenes::process(StageContext& ctx) {
     }
   if (!ctx.inputs().empty() && library.empty())
     warn("input '" + ctx.inputs().front().tag + "' has none of the library objects the rooms use; boxes only");
+  // Furniture models (items with a furniture file), by kind, each kind's in name order.
+  FurnitureLibrary furniture;
+  if (furniture_ == "unseen") {
+    for (const auto& in : ctx.inputs())
+      for (const auto& item : in.items) {
+        const FileRecord* f = item.file("furniture");
+        if (!item.ok() || !f || !item.file("mesh") || library.count(item.name)) continue;
+        FurnitureEntry e{readFurniture(ctx.resolve(*f)), readPly(ctx.resolve(*item.file("mesh")))};
+        library[item.name] = e.mesh;
+        libraryKey.text(item.name).text(item.file("mesh")->hash).text(f->hash);
+        furniture[e.model.kind].push_back(std::move(e));
+      }
+    for (auto& [kind, models] : furniture)
+      std::sort(models.begin(), models.end(),
+                [](const FurnitureEntry& a, const FurnitureEntry& b) { return a.model.name < b.model.name; });
+    if (furniture.empty())
+      throw Error(
+          "furniture: unseen needs an assets.objects input of the furniture library (library: configs/furniture); "
+          "the inputs hold no furniture model");
+    std::string kinds;
+    for (const auto& [kind, models] : furniture)
+      kinds += (kinds.empty() ? "" : ", ") + kind + " " + std::to_string(models.size());
+    info("unseen furniture: " + kinds);
+    for (const auto& kind : furnitureKinds())
+      if (!furniture.count(kind)) warn("unseen furniture: no " + kind + " model; rooms go without one");
+  }
   const std::string libraryHash = libraryKey.hex();
   std::vector<std::size_t> all(static_cast<std::size_t>(count_));
   std::iota(all.begin(), all.end(), std::size_t(0));
@@ -442,7 +496,7 @@ void SyntheticScenes::process(StageContext& ctx) {
       const std::string scene = id;
       ctx.guard(scene, [&] {
         const std::string key = ctx.keyFor(scene).text(libraryHash).hex();
-        if (!ctx.reuse(scene, key)) writeScene(ctx, library, scene, key);
+        if (!ctx.reuse(scene, key)) writeScene(ctx, library, furniture, scene, mine[r], key);
       });
       progress.advance();
     }
@@ -450,11 +504,23 @@ void SyntheticScenes::process(StageContext& ctx) {
 }
 
 void SyntheticScenes::writeScene(StageContext& ctx, const std::map<std::string, Mesh>& library,
-                                 const std::string& scene, const std::string& key) const {
+                                 const FurnitureLibrary& furniture, const std::string& scene, std::size_t index,
+                                 const std::string& key) const {
   // Each scene has its own generator, seeded from the run seed and the scene id only, so the
   // bytes do not depend on the thread count or on which scenes run together.
   std::mt19937_64 rng(deriveSeed(ctx.seed(), scene));
-  const Room room = makeRoom(rng, kinds_, roomSize_[0], roomSize_[1], library, props_, int(propsPerSurface_));
+  RoomRecipe recipe;
+  recipe.kinds = kinds_;
+  recipe.minSize = roomSize_[0];
+  recipe.maxSize = roomSize_[1];
+  recipe.props = props_;
+  recipe.propsPerSurface = int(propsPerSurface_);
+  if (kindOrder_ == "cycle") recipe.cycleIndex = index;
+  const bool unseen = furniture_ == "unseen";
+  if (unseen) recipe.unseen = &furniture;
+  // The room's number among the rooms of its kind, so that cycled rooms go through every model.
+  const std::size_t ordinal = kindOrder_ == "cycle" ? index / kinds_.size() : std::size_t(deriveSeed(0, scene) % 1000);
+  const Room room = makeRoom(rng, recipe, library, ordinal);
   Mesh mesh;
   const double jitter = scan_ ? 0.0 : noise_;
   for (const auto& b : room.structure) tessellateBox(mesh, b, resolution_, rng, jitter);
@@ -470,6 +536,7 @@ void SyntheticScenes::writeScene(StageContext& ctx, const std::map<std::string, 
     scan.noise = depthNoise_;
     mesh = scanRoom(mesh, Vec3d(room.width, room.depth, room.height), scan, deriveSeed(ctx.seed(), scene + "/scan"));
   }
+  if (surfaceNoise_ > 0) addSurfaceNoise(mesh, surfaceNoise_, deriveSeed(ctx.seed(), scene + "/surface-noise"));
   // ScanNet's meshes come unaligned; axisAlignment maps them back to the room axes.
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double yaw = 2 * M_PI * unit(rng);
@@ -488,7 +555,7 @@ void SyntheticScenes::writeScene(StageContext& ctx, const std::map<std::string, 
   const fs::path truthPath = folder / groundTruthFileName(scene);
   writePly(meshPath, mesh);
   writeFileAtomic(metaPath, formatSceneMeta(meta));
-  writeGroundTruth(truthPath, groundTruthOf(scene, room));
+  writeGroundTruth(truthPath, groundTruthOf(scene, room, unseen, surfaceNoise_));
   ctx.done(scene, key, {{"mesh", meshPath}, {"meta", metaPath}, {"groundtruth", truthPath}});
 }
 

@@ -5,8 +5,9 @@
 // `<id>_vh_clean_2.ply` (ScanNet's binary layout, vertex colours), `<id>.txt` (a random rigid
 // axisAlignment, as ScanNet's raw meshes are unaligned) and `<id>_groundtruth.json` (placed objects
 // and the surfaces they afford). With an assets.objects input the rooms also hold library objects:
-// props on tables and shelves, a sink with a tap in kitchens, a coat rack, a stool. Deterministic for
-// a seed at any thread count.
+// props on tables and shelves, a sink with a tap in kitchens, a coat rack, a stool; with `furniture:
+// unseen` and an assets.objects input of configs/furniture, every piece is a real catalogue model no
+// pair was trained on (furnish.h). Deterministic for a seed at any thread count.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +17,7 @@
 
 #include "pipeline/core/types.h"
 #include "pipeline/engine/stage.h"
+#include "stages/synthesize/furnish.h"
 
 namespace aff {
 
@@ -28,8 +30,8 @@ class SyntheticScenes : public Stage {
   void checkOptions(StageCheck& check) override;
   void process(StageContext& ctx) override;
   /// Builds, scans and writes one scene folder from the library meshes (by object name).
-  void writeScene(StageContext& ctx, const std::map<std::string, Mesh>& library, const std::string& scene,
-                  const std::string& key) const;
+  void writeScene(StageContext& ctx, const std::map<std::string, Mesh>& library, const FurnitureLibrary& furniture,
+                  const std::string& scene, std::size_t index, const std::string& key) const;
 
   std::int64_t count_ = 2;          // number of scenes
   std::int64_t firstId_ = 9000;     // scene id of the first scene
@@ -39,11 +41,14 @@ class SyntheticScenes : public Stage {
   double noise_ = 0.002;            // vertex jitter (standard deviation), metres; CAD mode only
   std::vector<std::string> props_;  // library objects to put on Place surfaces
   std::int64_t propsPerSurface_ = 2;
-  bool scan_ = true;              // scan like an RGB-D camera (else write the CAD tessellation)
-  std::int64_t frames_ = 96;      // depth frames of the scan
-  std::int64_t scanWidth_ = 160;  // rays per frame across (height: 3/4 of it)
-  double tsdfVoxel_ = 0.02;       // TSDF voxel, metres
-  bool depthNoise_ = true;        // the sensor's depth noise
+  bool scan_ = true;                  // scan like an RGB-D camera (else write the CAD tessellation)
+  std::int64_t frames_ = 96;          // depth frames of the scan
+  std::int64_t scanWidth_ = 160;      // rays per frame across (height: 3/4 of it)
+  double tsdfVoxel_ = 0.02;           // TSDF voxel, metres
+  bool depthNoise_ = true;            // the sensor's depth noise
+  std::string furniture_ = "boxes";   // boxes, or unseen (catalogue models no pair was trained on)
+  std::string kindOrder_ = "random";  // random, or cycle (scene i: room_kinds[i % n])
+  double surfaceNoise_ = 0;           // metres along the normals, added to the finished mesh
 };
 
 }  // namespace aff

@@ -38,6 +38,26 @@ SceneGroundTruth sample() {
   return t;
 }
 
+// Unseen furniture: a rack's bar and a sink's basin, each naming its catalogue model.
+SceneGroundTruth unseenSample() {
+  SceneGroundTruth t = sample();
+  t.furniture = "unseen";
+  t.surfaceNoise = 0.002;
+  t.libraryObjects[0].model = "Blend Swap CC-0#washbasin";
+  SceneGroundTruth::Surface bar{"rack-towel-bar", "Hang", 1.23, Eigen::Vector2d(0.5, 0.1), Eigen::Vector2d(1.1, 0.14)};
+  bar.shape = "bar";
+  bar.model = "Blend Swap CC-0#towel3";
+  bar.from = Vec3d(0.52, 0.12, 1.23);
+  bar.to = Vec3d(1.08, 0.12, 1.23);
+  SceneGroundTruth::Surface basin{"sink-washbasin", "Fill", 0.65, Eigen::Vector2d(2.8, 0.3), Eigen::Vector2d(3.2, 0.6)};
+  basin.shape = "basin";
+  basin.model = "Blend Swap CC-0#washbasin";
+  basin.outlet = Vec3d(3.0, 0.55, 0.86);
+  t.surfaces.push_back(bar);
+  t.surfaces.push_back(basin);
+  return t;
+}
+
 std::string errorOf(const std::string& text) {
   try {
     parseGroundTruth(text, "gt.json");
@@ -83,6 +103,36 @@ TEST(GroundTruthJson, EveryFieldRoundTrips) {
   EXPECT_EQ(formatGroundTruth(back), readFile(dir / "gt.json"));
 }
 
+TEST(GroundTruthJson, UnseenFurnitureFieldsRoundTrip) {
+  const SceneGroundTruth t = unseenSample();
+  const SceneGroundTruth back = parseGroundTruth(formatGroundTruth(t), "gt.json");
+  EXPECT_EQ(back.furniture, "unseen");
+  EXPECT_EQ(back.surfaceNoise, 0.002);
+  EXPECT_EQ(back.libraryObjects[0].model, "Blend Swap CC-0#washbasin");
+  EXPECT_EQ(back.libraryObjects[1].model, "");
+  ASSERT_EQ(back.surfaces.size(), 3u);
+  EXPECT_EQ(back.surfaces[0].shape, "surface");
+  EXPECT_EQ(back.surfaces[1].shape, "bar");
+  EXPECT_EQ(back.surfaces[1].model, "Blend Swap CC-0#towel3");
+  EXPECT_EQ(back.surfaces[1].from, Vec3d(0.52, 0.12, 1.23));
+  EXPECT_EQ(back.surfaces[1].to, Vec3d(1.08, 0.12, 1.23));
+  EXPECT_EQ(back.surfaces[2].shape, "basin");
+  EXPECT_EQ(back.surfaces[2].outlet, Vec3d(3.0, 0.55, 0.86));
+  EXPECT_EQ(formatGroundTruth(back), formatGroundTruth(t));
+}
+
+TEST(GroundTruthJson, FilesBeforeTheUnseenFurnitureReadAsBoxesWithoutNoise) {
+  std::string old = formatGroundTruth(sample());
+  for (const std::string key : {"  \"furniture\": \"boxes\",\n", "  \"surface_noise\": 0.0,\n"}) {
+    const auto at = old.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    old.erase(at, key.size());
+  }
+  const SceneGroundTruth back = parseGroundTruth(old, "gt.json");
+  EXPECT_EQ(back.furniture, "boxes");
+  EXPECT_EQ(back.surfaceNoise, 0.0);
+}
+
 TEST(GroundTruthJson, BadFilesNameTheKey) {
   const std::string good = formatGroundTruth(sample());
   auto with = [&](const std::string& from, const std::string& to) {
@@ -102,6 +152,14 @@ TEST(GroundTruthJson, BadFilesNameTheKey) {
   EXPECT_EQ(errorOf(pose), "gt.json: library_objects[0].pose: expected 16 numbers (a 4x4 matrix, row-major), got 17");
   EXPECT_EQ(errorOf(with("\"objects\": [", "\"objects\": {\"a\": 1}, \"x\": [")),
             "gt.json: objects: expected a list, got an object");
+  EXPECT_EQ(errorOf(with("\"furniture\": \"boxes\"", "\"furniture\": \"chairs\"")),
+            "gt.json: furniture: expected boxes or unseen, got 'chairs'");
+  EXPECT_EQ(errorOf(with("\"shape\": \"surface\"", "\"shape\": \"hook\"")),
+            "gt.json: surfaces[0].shape: expected surface, bar or basin, got 'hook'");
+  const std::string unseen = formatGroundTruth(unseenSample());
+  std::string noAxis = unseen;
+  noAxis.replace(noAxis.find("\"from\""), 6, "\"frum\"");
+  EXPECT_EQ(errorOf(noAxis), "gt.json: surfaces[1].from: missing");
 }
 
 }  // namespace

@@ -165,7 +165,7 @@ TEST(ObjectLibrary, SpecErrorsNameTheFileAndKey) {
     const std::string f = (dir / "cup.yaml").string();
     EXPECT_EQ(
         std::string(e.what()),
-        f + ":2:8: error: object 'cup': roles: 'table' is not allowed (allowed: a non-empty list of: query, scene)\n" +
+        f + ":2:8: error: object 'cup': roles: 'table' is not allowed (allowed: a non-empty list of: query, scene, furniture)\n" +
             f +
             ":3:13: error: object 'cup': dimensions: [0.1, 0.1] has 2 values (allowed: a list of 3 numbers, each > "
             "0)\n" +
