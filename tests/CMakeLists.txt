@@ -33,6 +33,7 @@ add_executable(unit_tests
   stages/corrupt_descriptor_test.cpp
   stages/assets_test.cpp
   stages/ibs_test.cpp
+  stages/oracle_cases_test.cpp
   stages/evaluate_test.cpp
   stages/interaction_tensor_test.cpp
   stages/focus_test.cpp

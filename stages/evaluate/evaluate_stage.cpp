@@ -17,6 +17,7 @@
 #include "pipeline/engine/progress.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/groundtruth_json.h"
+#include "pipeline/io/ply.h"
 #include "pipeline/io/prediction_summary_json.h"
 #include "pipeline/io/predictions_csv.h"
 #include "pipeline/io/vdb_store.h"
@@ -327,6 +328,7 @@ void EvaluateStage::process(StageContext& ctx) {
     std::string name;
     fs::path points;
     std::optional<fs::path> truth;
+    std::optional<fs::path> mesh;  // the aligned scan mesh: its oriented faces tell free space
   };
   std::vector<SceneFiles> scenes;
   for (const auto& item : sceneStage->items) {
@@ -336,6 +338,10 @@ void EvaluateStage::process(StageContext& ctx) {
     if (const FileRecord* t = item.file("groundtruth")) {
       s.truth = ctx.resolve(*t);
       key.text(t->hash);
+    }
+    if (const FileRecord* m = item.file("mesh")) {
+      s.mesh = ctx.resolve(*m);
+      key.text("mesh").text(m->hash);
     }
     scenes.push_back(std::move(s));
   }
@@ -362,8 +368,10 @@ void EvaluateStage::process(StageContext& ctx) {
   Progress progress("[" + tag() + "] scenes", scenes.size());
   for (const auto& scene : scenes) {
     const ScenePoints stored = readScenePoints(scene.points);
-    const SceneOracle oracle(stored.points.positions, oracle_);
     const double floorZ = floorHeight(stored.points.positions);
+    std::optional<OrientedSurface> surface;
+    if (scene.mesh) surface = orientedSurfaceOf(readPly(*scene.mesh));
+    const SceneOracle oracle(stored.points.positions, oracle_, floorZ, surface ? &*surface : nullptr);
     std::map<std::string, std::vector<Afforded>> afforded;
     if (scene.truth) afforded = affordedPlaces(readGroundTruth(*scene.truth), surfaceTolerance_);
     // This scene's rows of every run, scored at or above the lower of the thresholds.

@@ -66,9 +66,29 @@ void OracleOptions::declare(OptionTable& o) {
          "make it a broad overhang rather than a tap (whose arm takes one or two).")
       .atLeast(1)
       .atMost(8);
+  o.bind("floor_tolerance", &floorTolerance,
+         "How far, metres, an object may reach under the floor (its height: the lowest percent of the scene's points) "
+         "before it fails below_floor (a handbag hung from a wall's foot, its body under the floor).")
+      .atLeast(0)
+      .atMost(0.5);
+  o.bind("behind_depth", &behindDepth,
+         "Free space: a sample of the object's surface this many metres behind the scanned surface (the side its "
+         "oriented faces turn away from: inside a sofa's body, beyond a wall, inside a table top) is out of free "
+         "space.")
+      .greaterThan(0)
+      .atMost(0.5);
+  o.bind("behind_share", &behindShare,
+         "Free space: the share of the object's surface samples behind the scanned surface that fails it "
+         "behind_surface (a seated person sinks into a cushion by less).")
+      .greaterThan(0)
+      .atMost(1);
+  o.bind("free_space_points", &freeSpacePoints, "Free space: surface samples of the object tested per prediction.")
+      .atLeast(1)
+      .atMost(100000);
   o.bind("hang_clearance", &hangClearance,
          "Hang: the free space needed under the object's lowest point (its footprint, metres down) below "
-         "bar_thickness: scene points there prop it up rather than let it hang (a wall's top under a cap).")
+         "bar_thickness: scene points there prop it up rather than let it hang (a wall's top under a cap); the floor "
+         "must be this far under it too.")
       .greaterThan(0)
       .atMost(1);
   o.bind("bar_thickness", &barThickness,
@@ -127,6 +147,34 @@ OracleObject::OracleObject(Mesh mesh, const OracleOptions& options) : mesh_(std:
   const std::size_t step = std::max<std::size_t>(1, (under.size() + 47) / 48);
   for (std::size_t i = 0; i < under.size(); i += step) base_.push_back(under[i]);
   if (base_.empty()) throw Error("the query object's mesh has no vertex at its lowest height");
+  for (const auto& p : sampleSurface(mesh_, std::max<std::size_t>(1, options.freeSpacePoints), 0x66726565ull).positions)
+    samples_.push_back(p.cast<double>());
+  const std::size_t stride = std::max<std::size_t>(1, (mesh_.positions.size() + 1023) / 1024);
+  std::size_t lowest = 0;
+  for (std::size_t i = 0; i < mesh_.positions.size(); ++i) {
+    if (mesh_.positions[i].z() < mesh_.positions[lowest].z()) lowest = i;
+    if (i % stride == 0) hull_.push_back(mesh_.positions[i].cast<double>());
+  }
+  hull_.push_back(mesh_.positions[lowest].cast<double>());
+}
+
+OrientedSurface orientedSurfaceOf(const Mesh& mesh) {
+  std::vector<Vec3d> sum(mesh.positions.size(), Vec3d::Zero());
+  std::vector<bool> used(mesh.positions.size(), false);
+  for (const auto& f : mesh.faces) {
+    const Vec3d a = mesh.positions[f[0]].cast<double>(), b = mesh.positions[f[1]].cast<double>(),
+                c = mesh.positions[f[2]].cast<double>();
+    const Vec3d n = (b - a).cross(c - a);  // twice the face's area long: the weight
+    for (const auto v : f) sum[v] += n, used[v] = true;
+  }
+  OrientedSurface out;
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const double length = sum[i].norm();
+    if (!used[i] || !(length > 0)) continue;
+    out.points.push_back(mesh.positions[i]);
+    out.normals.push_back((sum[i] / length).cast<float>());
+  }
+  return out;
 }
 
 std::unique_ptr<SignedDistanceField> contactField(const Mesh& scene, const OracleOptions& options) {
@@ -158,9 +206,14 @@ NearField nearFieldOf(const Mesh& query, const Mat4d& pose, const SignedDistance
   return out;
 }
 
-SceneOracle::SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& options)
-    : points_(points), options_(options), index_(points, 0.05), nearest_(points) {
+SceneOracle::SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& options, std::optional<double> floor,
+                         const OrientedSurface* surface)
+    : points_(points), options_(options), index_(points, 0.05), nearest_(points), floor_(floor) {
   options_.check();
+  if (surface && !surface->points.empty()) {
+    surface_ = std::make_unique<NearestNeighbourIndex>(surface->points);
+    normals_ = surface->normals;
+  }
 }
 
 namespace {
@@ -224,6 +277,23 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     return n;
   };
   if (v.inside > options_.penetrationPoints) return v.reason = reason::kPenetration, v;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& p : object.hull()) lowest = std::min(lowest, (toScene * p).z());
+  if (floor_) {
+    v.lowest = lowest - *floor_;
+    if (v.lowest < -options_.floorTolerance) return v.reason = reason::kBelowFloor, v;
+  }
+  if (surface_) {
+    // Which side of the scan each sample is on: that of the nearest scanned vertex's face normals.
+    for (const auto& s : object.samples()) {
+      const Vec3f q = (toScene * s).cast<float>();
+      const auto hit = surface_->nearest(q);
+      if (hit.found && (q - surface_->position(hit.index)).dot(normals_[hit.index]) < -float(options_.behindDepth))
+        ++v.behind;
+    }
+    if (double(v.behind) >= options_.behindShare * double(object.samples().size()))
+      return v.reason = reason::kBehindSurface, v;
+  }
   if (nearField && !nearField->points.empty()) {
     std::size_t matched = 0;
     for (std::size_t k = 0; k < nearField->points.size(); ++k) {
@@ -297,6 +367,9 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     // on down through its opening, deeper than a bar is thick.
     v.under = count(slab(world, -0.01, world.min.z() - options_.hangClearance, world.min.z() - options_.barThickness));
     if (v.under >= options_.enclosurePoints) return v.reason = reason::kPropped, v;
+    // The floor holds it too where it is nearer than the clearance (also where the scan has no
+    // points there).
+    if (floor_ && v.lowest < options_.hangClearance) return v.reason = reason::kPropped, v;
   } else if (category == "Ride") {
     if (v.seat < options_.supportPoints) return v.reason = reason::kNoSeat, v;
   }

@@ -1,6 +1,8 @@
 // The geometric oracle: a judge of physical plausibility in place of the paper's crowd study. It
 // places the query object's closed mesh at a predicted pose among the scene's points and checks, in
-// this order, that the object does not penetrate the scene (its signed distance field), that what
+// this order, that the object does not penetrate the scene (its signed distance field), that it does
+// not reach under the floor, that it lies in free space (not behind a scanned surface: inside a
+// sofa's body, through a wall or a table top; the scan's oriented faces tell which side), that what
 // the category needs is there (Place and Sit: support under most of the object's base and free space
 // above it; Fill: something above the opening, the tap, and not a broad overhang (a seat, a table
 // top: the scene at that height all around the opening's axis); Hang: a part of the scene with the
@@ -11,6 +13,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +41,10 @@ struct OracleOptions {
   double tapReach = 0.5;              // Fill: how far above the opening the tap may be, metres
   double outletRing = 0.25;           // Fill: how far around the opening's axis a broad overhang is looked for, metres
   int outletSectors = 5;              // Fill: of 8 directions, how many scene points at the outlet's height may fill
+  double floorTolerance = 0.02;       // how far under the floor the object may reach (scan noise), metres
+  double behindDepth = 0.01;          // a surface sample this far behind the scanned surface is out of free space
+  double behindShare = 0.15;          // the share of the samples behind it that puts the object out of free space
+  std::size_t freeSpacePoints = 64;   // surface samples of the object tested for free space
   double hangClearance = 0.1;         // Hang: free space needed under the object's lowest point, metres
   double barThickness = 0.05;         // Hang: ... from this far under it (a bar may be there), metres
   double seatGap = 0.03;              // Ride: how near the seat must come to the object, metres
@@ -55,6 +62,8 @@ struct OracleOptions {
 namespace reason {
 inline const char* const kValid = "valid";
 inline const char* const kPenetration = "penetration";
+inline const char* const kBelowFloor = "below_floor";
+inline const char* const kBehindSurface = "behind_surface";
 inline const char* const kNoSupport = "no_support";
 inline const char* const kEnclosed = "enclosed";
 inline const char* const kNoTap = "no_tap";
@@ -74,10 +83,14 @@ class OracleObject {
   /// Points of the object's underside (object frame): surface samples within the lowest 2 % of its
   /// height (at least 5 mm), at most 48, spread over it; what it stands on must be under most of them.
   const std::vector<Vec3d>& base() const { return base_; }
+  /// Surface samples (object frame, freeSpacePoints of them, seeded) tested for free space.
+  const std::vector<Vec3d>& samples() const { return samples_; }
+  /// Vertices of the mesh (at most 1024, evenly strided, and its lowest): its lowest point under a pose.
+  const std::vector<Vec3d>& hull() const { return hull_; }
 
  private:
   Mesh mesh_;
-  std::vector<Vec3d> base_;
+  std::vector<Vec3d> base_, samples_, hull_;
   std::unique_ptr<CollisionObject> object_;  // the box and field, built as prediction's collision test builds them
 };
 
@@ -95,6 +108,15 @@ std::unique_ptr<SignedDistanceField> contactField(const Mesh& scene, const Oracl
 NearField nearFieldOf(const Mesh& query, const Mat4d& pose, const SignedDistanceField& scene,
                       const OracleOptions& options, std::size_t samples = 4000);
 
+/// The scanned surface with its free-space side: a scan mesh's vertices and their normals (the
+/// area-weighted normals of their faces, which a scan's reconstruction turns toward the sensor).
+struct OrientedSurface {
+  std::vector<Vec3f> points;
+  std::vector<Vec3f> normals;  // unit, one per point
+};
+/// The vertices of `mesh` that some face uses, with their normals. Deterministic.
+OrientedSurface orientedSurfaceOf(const Mesh& mesh);
+
 /// What the oracle measured for one prediction.
 struct Verdict {
   const char* reason = reason::kValid;  // the first check that fails, or "valid"
@@ -108,13 +130,18 @@ struct Verdict {
   std::size_t under = 0;    // Hang: scene points in the free space under it
   std::size_t seat = 0;     // Ride: scene points touching the object above its lowest part
   double nearField = -1;    // the share of the near field the scene matches; -1: not checked
+  double lowest = 0;        // the object's lowest point above the floor, metres (0 where no floor is known)
+  std::size_t behind = 0;   // surface samples behind the scanned surface (free-space check)
 };
 
 /// Judges predictions in one scene.
 class SceneOracle {
  public:
-  /// `points` are the scene's points in the aligned frame (kept by reference).
-  SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& options);
+  /// `points` are the scene's points in the aligned frame (kept by reference). With `floor` (its
+  /// height), objects reaching under it fail below_floor and a hung one must clear it; with
+  /// `surface`, objects out of free space fail behind_surface.
+  SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& options, std::optional<double> floor = {},
+              const OrientedSurface* surface = nullptr);
   /// The verdict for `object` (the prediction's query) at `pose` (object frame -> scene), for a
   /// prediction of `category` (Place, Fill, Hang, Sit, Ride; any other is judged on penetration only).
   /// With `nearField`, the pair's training relation is checked too (after penetration).
@@ -126,6 +153,9 @@ class SceneOracle {
   OracleOptions options_;
   PointBoxIndex index_;
   NearestNeighbourIndex nearest_;
+  std::optional<double> floor_;
+  std::unique_ptr<NearestNeighbourIndex> surface_;  // over the oriented surface's points
+  std::vector<Vec3f> normals_;
 };
 
 }  // namespace aff

@@ -64,8 +64,10 @@ void OracleLibrary::prepare(const std::vector<Prediction>& rows) {
   // rest there): a pair whose relation the oracle's category rule does not accept is named, not
   // silently failed.
   std::map<std::string, std::vector<Vec3f>> scenePoints;
+  std::map<std::string, OrientedSurface> surfaces;  // the scene object's own faces: its free space
   for (const auto& scene : scenes) {
     const Mesh mesh = readPly(ctx_.resolve(meshFile(scene)));
+    surfaces[scene] = orientedSurfaceOf(mesh);
     const auto count = std::size_t(std::clamp(measure(mesh).area / (0.005 * 0.005), 1000.0, 400000.0));
     std::vector<Vec3f> points = sampleSurface(mesh, count, 20261218).positions;
     const Aabb box = boundsOf(mesh);
@@ -75,7 +77,8 @@ void OracleLibrary::prepare(const std::vector<Prediction>& rows) {
   }
   // One oracle per scene object (its indexes are the costly part), shared by that object's pairs.
   std::map<std::string, std::unique_ptr<SceneOracle>> own;
-  for (const auto& [scene, points] : scenePoints) own[scene] = std::make_unique<SceneOracle>(points, options_);
+  for (const auto& [scene, points] : scenePoints)
+    own[scene] = std::make_unique<SceneOracle>(points, options_, 0.0, &surfaces.at(scene));
   std::vector<std::string> reasons(pairs.size());
   parallelFor(std::size_t(0), pairs.size(), [&](std::size_t i) {
     const auto oracle = own.find(poses[i].scene);

@@ -1,0 +1,266 @@
+// The oracle against a person's verdicts: 41 hand-made predictions in small scanned rooms (only the
+// faces a scanner sees: the floor and walls from inside, furniture as closed boxes, bars), each with
+// the verdict a person gives and the oracle's reason, in every category and for every failure
+// reason, including the false "valid"s an earlier oracle gave on unseen furniture: a handbag hung
+// from a wall's foot with its body under the floor, a cap through a wall's top, a mug inside a sofa.
+// The query objects are the library's procedural models.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "stages/assets/csg.h"
+#include "stages/assets/object_library.h"
+#include "stages/evaluate/oracle.h"
+#include "tests/csg_util.h"
+
+namespace aff {
+namespace {
+
+// A scan: the faces a scanner sees, tessellated at 1 cm; its vertices are the scene's points. The
+// floor is seen only where nothing stands on it.
+struct Scan {
+  Mesh mesh;
+  std::vector<Aabb> footprints;  // of what stands on the floor
+  // The rectangle spanned by `u` and `v` from `origin`, its normal u x v, a vertex every step.
+  void plane(const Vec3d& origin, const Vec3d& u, const Vec3d& v, double step = 0.01) {
+    const int nu = std::max(1, int(std::lround(u.norm() / step))), nv = std::max(1, int(std::lround(v.norm() / step)));
+    const auto base = std::uint32_t(mesh.positions.size());
+    for (int j = 0; j <= nv; ++j)
+      for (int i = 0; i <= nu; ++i)
+        mesh.positions.push_back((origin + u * (double(i) / nu) + v * (double(j) / nv)).cast<float>());
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i < nu; ++i) {
+        const auto a = base + std::uint32_t(j * (nu + 1) + i), b = a + 1, c = a + std::uint32_t(nu + 1), d = c + 1;
+        mesh.faces.push_back({a, b, d});
+        mesh.faces.push_back({a, d, c});
+      }
+  }
+  // The floor over [x0, x1] x [y0, y1], 1 cm squares, less the footprints added so far.
+  void floor(double x0, double x1, double y0, double y1) {
+    for (double x = x0; x < x1 - 1e-9; x += 0.01)
+      for (double y = y0; y < y1 - 1e-9; y += 0.01) {
+        const Vec3d c(x + 0.005, y + 0.005, 0);
+        if (std::any_of(footprints.begin(), footprints.end(), [&](const Aabb& f) {
+              return c.x() > f.min.x() && c.x() < f.max.x() && c.y() > f.min.y() && c.y() < f.max.y();
+            }))
+          continue;
+        plane(Vec3d(x, y, 0), Vec3d(0.01, 0, 0), Vec3d(0, 0.01, 0));
+      }
+  }
+  // A wall's face at x = `x` seen from the room at x < `x` (its normal -x), from the floor to `top`.
+  void wallFacingMinusX(double x, double y0, double y1, double top) {
+    plane(Vec3d(x, y0, 0), Vec3d(0, 0, top), Vec3d(0, y1 - y0, 0));
+  }
+  // A closed box with outward faces; its bottom is left out where it stands on the floor.
+  void box(const Vec3d& lo, const Vec3d& hi) {
+    const Vec3d s = hi - lo;
+    plane(Vec3d(lo.x(), lo.y(), hi.z()), Vec3d(s.x(), 0, 0), Vec3d(0, s.y(), 0));                  // top
+    if (lo.z() > 0) plane(Vec3d(lo.x(), lo.y(), lo.z()), Vec3d(0, s.y(), 0), Vec3d(s.x(), 0, 0));  // bottom
+    if (lo.z() <= 0) footprints.push_back(Aabb{lo, hi});
+    plane(Vec3d(lo.x(), lo.y(), lo.z()), Vec3d(s.x(), 0, 0), Vec3d(0, 0, s.z()));  // -y
+    plane(Vec3d(lo.x(), hi.y(), lo.z()), Vec3d(0, 0, s.z()), Vec3d(s.x(), 0, 0));  // +y
+    plane(Vec3d(lo.x(), lo.y(), lo.z()), Vec3d(0, 0, s.z()), Vec3d(0, s.y(), 0));  // -x
+    plane(Vec3d(hi.x(), lo.y(), lo.z()), Vec3d(0, s.y(), 0), Vec3d(0, 0, s.z()));  // +x
+  }
+  // A table: a 4 cm top at `top` over [x0, x1] x [y0, y1] on four 5 cm legs.
+  void table(double x0, double x1, double y0, double y1, double top) {
+    box(Vec3d(x0, y0, top - 0.04), Vec3d(x1, y1, top));
+    for (double x : {x0, x1 - 0.05})
+      for (double y : {y0, y1 - 0.05}) box(Vec3d(x, y, 0), Vec3d(x + 0.05, y + 0.05, top - 0.04));
+  }
+};
+
+// An oracle over a scan, with the floor at z = 0 and the scan's oriented faces.
+struct Judge {
+  explicit Judge(const Scan& scan)
+      : points(scan.mesh.positions), surface(orientedSurfaceOf(scan.mesh)), oracle(points, options, 0.0, &surface) {}
+  OracleOptions options;
+  std::vector<Vec3f> points;
+  OrientedSurface surface;
+  SceneOracle oracle;
+};
+
+const OracleObject& library(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<OracleObject>> built;
+  auto& o = built[name];
+  if (!o)
+    o = std::make_unique<OracleObject>(
+        buildProcedural(loadObjectSpec(std::string(AFF_SOURCE_DIR) + "/configs/objects/" + name + ".yaml")),
+        OracleOptions{});
+  return *o;
+}
+
+Mat4d at(double x, double y, double z, double yawDegrees = 0) {
+  return (Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(yawDegrees * M_PI / 180, Vec3d::UnitZ())).matrix();
+}
+
+// One hand-made case: what a person says of it, and why the oracle agrees.
+struct Case {
+  const char* what;
+  bool personSaysValid;
+  const char* reason;  // the oracle's reason ("valid" where the person says valid)
+};
+
+void expectVerdict(const Judge& judge, const OracleObject& object, const Mat4d& pose, const std::string& category,
+                   const Case& c, const NearField* near = nullptr) {
+  const Verdict v = judge.oracle.judge(object, pose, category, near);
+  EXPECT_EQ(v.valid(), c.personSaysValid) << c.what << ": " << v.reason;
+  EXPECT_STREQ(v.reason, c.reason) << c.what << " (inside " << v.inside << ", behind " << v.behind << ", lowest "
+                                   << v.lowest << ", support " << v.support << ", above " << v.above << ", bar "
+                                   << v.bar << ", under " << v.under << ")";
+}
+
+// A living room: floor 4 x 4 m, a wall at x = 4 up to 2.5 m, a table (top 0.75 m over
+// [0.5, 1.5] x [0.5, 1.3]), a sofa body [2, 3.8] x [3, 3.9] up to 0.45 m with a back to 0.85 m,
+// a shelf unit with boards at 0.4 and 0.7 m and a cabinet closed all round.
+Scan livingRoom() {
+  Scan s;
+  s.wallFacingMinusX(4, 0, 4, 2.5);
+  s.table(0.5, 1.5, 0.5, 1.3, 0.75);
+  s.box(Vec3d(2, 3, 0), Vec3d(3.8, 3.7, 0.45));         // the sofa's seat
+  s.box(Vec3d(2, 3.7, 0), Vec3d(3.8, 3.9, 0.85));       // its back
+  s.box(Vec3d(0.3, 3.0, 0.38), Vec3d(1.2, 3.35, 0.4));  // a shelf board at 0.4
+  s.box(Vec3d(0.3, 3.0, 0.68), Vec3d(1.2, 3.35, 0.7));  // and one at 0.7
+  s.box(Vec3d(2.5, 0.3, 0), Vec3d(3.1, 0.9, 0.8));      // a closed cabinet
+  s.box(Vec3d(2.0, 1.8, 0.42), Vec3d(2.4, 2.2, 0.45));  // a chair's seat ...
+  for (double x : {2.0, 2.35})
+    for (double y : {1.8, 2.15}) s.box(Vec3d(x, y, 0), Vec3d(x + 0.05, y + 0.05, 0.42));
+  s.box(Vec3d(2.0, 2.17, 0.5), Vec3d(2.4, 2.2, 0.9));  // ... and its back
+  s.floor(0, 4, 0, 4);
+  return s;
+}
+
+TEST(OracleCases, PlaceAMug) {
+  const Judge judge(livingRoom());
+  const OracleObject& mug = library("mug");
+  const double onTable = 0.751, onFloor = 0.001;
+  expectVerdict(judge, mug, at(1.0, 0.9, onTable), "Place", {"on the table top", true, "valid"});
+  expectVerdict(judge, mug, at(1.8, 2.8, onFloor), "Place", {"on the floor in the open", true, "valid"});
+  expectVerdict(judge, mug, at(1.0, 0.9, onFloor), "Place", {"on the floor under the table", true, "valid"});
+  expectVerdict(judge, mug, at(2.9, 3.3, 0.451), "Place", {"on the sofa's seat", true, "valid"});
+  expectVerdict(judge, mug, at(0.75, 3.17, 0.401), "Place", {"on the lower shelf board", true, "valid"});
+  expectVerdict(judge, mug, at(2.2, 2.0, 0.451), "Place", {"on the chair's seat", true, "valid"});
+  expectVerdict(judge, mug, at(1.53, 0.9, onTable), "Place", {"half over the table's edge", false, "no_support"});
+  expectVerdict(judge, mug, at(1.0, 0.9, 0.85), "Place", {"10 cm above the table", false, "no_support"});
+  expectVerdict(judge, mug, at(1.0, 0.9, 0.71), "Place", {"sunk 4 cm into the table top", false, "behind_surface"});
+  expectVerdict(judge, mug, at(2.9, 3.3, 0.15), "Place", {"inside the sofa's body", false, "behind_surface"});
+  expectVerdict(judge, mug, at(2.8, 0.6, 0.3), "Place", {"inside the closed cabinet", false, "behind_surface"});
+  expectVerdict(judge, mug, at(1.8, 2.8, -0.15), "Place", {"under the floor", false, "below_floor"});
+  expectVerdict(judge, mug, at(1.8, 2.8, -0.04), "Place", {"4 cm into the floor", false, "below_floor"});
+  expectVerdict(judge, mug, at(4.02, 2.0, onFloor), "Place", {"half through the wall", false, "behind_surface"});
+  expectVerdict(judge, mug, at(4.3, 2.0, onFloor), "Place", {"behind the wall", false, "behind_surface"});
+  expectVerdict(judge, mug, at(1.0, 0.9, 0.638), "Place",
+                {"pressed against the table's underside, in the air", false, "no_support"});
+  expectVerdict(judge, mug, at(0.75, 3.17, 0.701), "Place", {"on the upper shelf board", true, "valid"});
+  expectVerdict(judge, mug, at(0.75, 3.17, 0.55), "Place", {"in the air between the boards", false, "no_support"});
+}
+
+// A handbag on a rack's bar (2 cm square, along x at 1.2 m), at a wall's foot, in the air and on
+// the floor; a cap on a peg, through a wall's top, on the floor.
+TEST(OracleCases, HangAHandbagAndACap) {
+  Scan scan;
+  scan.wallFacingMinusX(4, 0, 4, 1.2);
+  scan.box(Vec3d(0.5, 1.99, 1.18), Vec3d(1.5, 2.01, 1.2));     // the rack's bar (posts out of the picture)
+  scan.box(Vec3d(0.5, 0.99, 0.242), Vec3d(1.5, 1.01, 0.262));  // a bar 26 cm over the floor
+  scan.box(Vec3d(2.0, 2.99, 1.58), Vec3d(2.02, 3.01, 1.6));    // a peg, 2 cm
+  scan.table(2.5, 3.5, 0.5, 1.3, 0.75);
+  scan.box(Vec3d(0.5, 2.99, 0.93), Vec3d(1.5, 3.01, 0.95));  // a bar over the table's level
+  scan.floor(0, 4, 0, 4);
+  const Judge judge(scan);
+  const OracleObject& bag = library("handbag");
+  // The handle's inner top is 25.2 cm over the bag's bottom (its loop turned across the bar by a
+  // quarter turn); on a bar whose top is at 1.2 m the bag's bottom is at 0.949 m.
+  const double handle = 0.252, onBar = 1.2 - handle + 0.001;
+  expectVerdict(judge, bag, at(1.0, 2.0, onBar, 90), "Hang", {"on the rack's bar", true, "valid"});
+  expectVerdict(judge, bag, at(1.0, 2.3, onBar, 90), "Hang", {"30 cm beside the bar, in the air", false, "no_bar"});
+  expectVerdict(judge, bag, at(1.0, 2.0, 0.001, 90), "Hang", {"standing on the floor under the bar", false, "propped"});
+  expectVerdict(judge, bag, at(3.87, 2.0, -0.23, 0), "Hang",
+                {"its handle at the wall's foot, its body 23 cm under the floor", false, "below_floor"});
+  expectVerdict(judge, bag, at(1.0, 1.0, 0.262 - handle - 0.05, 90), "Hang",
+                {"the low bar through its handle, its body 5 cm in the floor", false, "penetration"});
+  expectVerdict(judge, bag, at(1.0, 1.0, 0.262 - handle + 0.001, 90), "Hang",
+                {"on a bar 26 cm over the floor, its body 1 cm over it", false, "propped"});
+  expectVerdict(judge, bag, at(1.0, 3.0, 0.95 - handle + 0.001, 90), "Hang",
+                {"on a bar 95 cm up, hanging clear", true, "valid"});
+  expectVerdict(judge, bag, at(3.0, 0.9, 0.6, 90), "Hang", {"its body through the table top", false, "penetration"});
+  const OracleObject& cap = library("cap");
+  // The cap's crown (9 cm over its rim) rests on the peg's top.
+  // The crown's middle is 3.75 cm behind the object frame's origin (the visor reaches forward).
+  expectVerdict(judge, cap, at(2.01, 3.0375, 1.6 - 0.086 + 0.001, 0), "Hang", {"on the peg", true, "valid"});
+  expectVerdict(judge, cap, at(2.01, 3.5, 1.5, 0), "Hang", {"in the air", false, "no_bar"});
+  expectVerdict(judge, cap, at(2.01, 3.0, 0.001, 0), "Hang", {"on the floor", false, "propped"});
+  expectVerdict(judge, cap, at(4.05, 2.0, 1.2 - 0.08, 0), "Hang",
+                {"on the wall's top, 15 cm through it", false, "behind_surface"});
+}
+
+// A sink: a basin (box walls around a floor at 0.65 m) and a tap whose outlet is 25 cm above it.
+TEST(OracleCases, FillAGlass) {
+  Scan scan;
+  scan.box(Vec3d(1.0, 1.0, 0), Vec3d(1.6, 1.6, 0.65));      // the cabinet under the basin
+  scan.box(Vec3d(1.0, 1.0, 0.65), Vec3d(1.6, 1.05, 0.85));  // the basin's walls
+  scan.box(Vec3d(1.0, 1.55, 0.65), Vec3d(1.6, 1.6, 0.85));
+  scan.box(Vec3d(1.0, 1.05, 0.65), Vec3d(1.05, 1.55, 0.85));
+  scan.box(Vec3d(1.55, 1.05, 0.65), Vec3d(1.6, 1.55, 0.85));
+  scan.box(Vec3d(1.28, 1.52, 0.85), Vec3d(1.32, 1.56, 1.0));  // the tap's column
+  scan.box(Vec3d(1.28, 1.28, 0.96), Vec3d(1.32, 1.56, 1.0));  // its arm; the outlet at (1.3, 1.3)
+  scan.table(0.2, 0.8, 2.0, 2.8, 0.35);                       // a low table: a broad overhang
+  scan.floor(0, 3, 0, 3);
+  const Judge judge(scan);
+  const OracleObject& glass = library("glass");
+  expectVerdict(judge, glass, at(1.3, 1.3, 0.651), "Fill", {"in the basin under the outlet", true, "valid"});
+  expectVerdict(judge, glass, at(1.12, 1.12, 0.651), "Fill",
+                {"in the basin's corner, away from the tap", false, "no_tap"});
+  expectVerdict(judge, glass, at(0.5, 2.4, 0.001), "Fill", {"on the floor under a table", false, "no_tap"});
+  expectVerdict(judge, glass, at(1.3, 1.3, 0.3), "Fill",
+                {"inside the cabinet under the basin", false, "behind_surface"});
+  expectVerdict(judge, glass, at(2.5, 2.5, -0.2), "Fill", {"under the floor", false, "below_floor"});
+}
+
+// A person seated: trained on a 42.5 cm seat under the thighs, feet on the floor.
+TEST(OracleCases, SitAPerson) {
+  const OracleObject& person = library("human-sitting");
+  // The training relation: the person on a seat whose top is under the thighs (0.425 m).
+  Scan seat;
+  seat.box(Vec3d(-0.2, -0.45, 0), Vec3d(0.2, -0.05, 0.425));
+  const NearField near =
+      nearFieldOf(person.mesh(), Mat4d::Identity(), *contactField(seat.mesh, OracleOptions{}), OracleOptions{});
+  ASSERT_GT(near.points.size(), 10u);
+  Scan scan;
+  scan.wallFacingMinusX(4, 0, 4, 2.5);
+  scan.box(Vec3d(0.8, 0.55, 0), Vec3d(1.2, 0.95, 0.425));    // a stool-high box seat
+  scan.box(Vec3d(2.0, 0.39, 0), Vec3d(2.5, 0.9, 0.425));     // a chair ...
+  scan.box(Vec3d(2.0, 0.28, 0.425), Vec3d(2.5, 0.39, 0.9));  // ... with a back behind the person
+  scan.box(Vec3d(0.5, 2.5, 0), Vec3d(2.5, 3.3, 0.6));        // a sofa's body, 60 cm high
+  scan.floor(0, 4, 0, 4);
+  const Judge judge(scan);
+  // The person's buttocks over the seat's middle: the object frame's (0, -0.25) on the seat's centre.
+  expectVerdict(judge, person, at(1.0, 1.0, 0.001), "Sit", {"on the box seat, feet on the floor", true, "valid"},
+                &near);
+  expectVerdict(judge, person, at(2.25, 0.8, 0.001), "Sit", {"on the chair, against its back", true, "valid"}, &near);
+  expectVerdict(judge, person, at(3.0, 2.0, 0.001), "Sit", {"seated on nothing", false, "no_contact"}, &near);
+  expectVerdict(judge, person, at(1.5, 3.15, 0.001), "Sit", {"sunk into the sofa's body", false, "penetration"}, &near);
+  expectVerdict(judge, person, at(3.0, 2.0, -0.3), "Sit", {"its legs through the floor", false, "penetration"}, &near);
+  expectVerdict(judge, person, at(4.5, 1.0, 0.001, 0), "Sit", {"beyond the wall", false, "behind_surface"}, &near);
+}
+
+// A rider: feet on pegs, a seat under the body (the shape of the Ride check's test).
+TEST(OracleCases, RideAVehicle) {
+  static const OracleObject rider(
+      meshCsg(test::csgFromYaml("{union: [{box: {size: [0.08, 0.25, 0.05], center: [0.25, 0, 0.025]}}, "
+                                "{box: {size: [0.08, 0.25, 0.05], center: [-0.25, 0, 0.025]}}, "
+                                "{box: {size: [0.6, 0.3, 0.4], center: [0, 0, 0.5]}}]}"),
+              0.004),
+      OracleOptions{});
+  Scan scan;
+  scan.floor(0, 3, 0, 3);
+  scan.box(Vec3d(0.9, 0.9, 0.3), Vec3d(1.1, 1.1, 0.695));     // the seat on a frame
+  scan.box(Vec3d(0.7, 0.99, 0.38), Vec3d(0.8, 1.01, 0.395));  // the pegs
+  scan.box(Vec3d(1.2, 0.99, 0.38), Vec3d(1.3, 1.01, 0.395));
+  const Judge judge(scan);
+  expectVerdict(judge, rider, at(1, 1, 0.4), "Ride", {"on the seat, feet on the pegs", true, "valid"});
+  expectVerdict(judge, rider, at(2, 2, -0.1), "Ride", {"its feet under the floor", false, "below_floor"});
+}
+
+}  // namespace
+}  // namespace aff
