@@ -23,6 +23,7 @@
 #include "pipeline/io/vdb_store.h"
 #include "stages/evaluate/metrics.h"
 #include "stages/evaluate/oracle_library.h"
+#include "stages/evaluate/places.h"
 #include "stages/evaluate/report.h"
 
 namespace aff {
@@ -37,29 +38,7 @@ const char* kObjectStage = "assets.objects";
 const char* kPairStage = "assets.pairs";
 const std::vector<std::string> kCategories = {"Fill", "Hang", "Place", "Ride", "Sit"};
 
-// Where a category's predictions count as landing on an afforded place of the ground truth: the
-// tops of its surfaces, and the boxes of the library objects that afford it (a sink, a rack, a stool).
-struct Afforded {
-  std::string name;
-  Aabb region;
-};
-std::map<std::string, std::vector<Afforded>> affordedPlaces(const SceneGroundTruth& truth, double tolerance) {
-  std::map<std::string, std::vector<Afforded>> out;
-  for (const auto& s : truth.surfaces) {
-    Aabb r;
-    r.extend(Vec3d(s.min.x() - tolerance, s.min.y() - tolerance, s.height - tolerance));
-    r.extend(Vec3d(s.max.x() + tolerance, s.max.y() + tolerance, s.height + tolerance));
-    out[s.affordance].push_back({s.object, r});
-  }
-  for (const auto& o : truth.libraryObjects) {
-    if (o.affordance.empty()) continue;
-    Aabb r;
-    r.extend(o.min - Vec3d::Constant(tolerance));
-    r.extend(o.max + Vec3d::Constant(tolerance));
-    out[o.affordance].push_back({o.object, r});
-  }
-  return out;
-}
+using Afforded = AffordedPlace;
 
 bool inside(const Aabb& box, const Vec3d& p) {
   return (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
@@ -122,6 +101,7 @@ struct RunTally {
   std::map<std::string, Tally> refined;     // the refined matches alone
   Tally placeAboveFloor;
   std::map<std::string, std::pair<std::size_t, std::size_t>> surfaces;  // category -> (reached, total)
+  std::map<std::string, std::map<std::string, ModelTally>> byModel;     // model -> category -> places' totals
   std::map<std::string, std::pair<std::vector<double>, std::vector<bool>>> roc;
 };
 
@@ -130,7 +110,7 @@ struct RunTally {
 // a valid match landed on in `reached`, and returns the oracle table.
 std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const std::vector<Prediction>& rows,
                      const std::map<std::string, std::vector<Afforded>>& afforded, double floorZ, double threshold,
-                     bool allScores, bool refined, RunTally& t, std::map<std::string, std::vector<bool>>& reached) {
+                     bool allScores, bool refined, RunTally& t, PlaceCounts& reached) {
   library.prepare(rows);
   std::vector<Verdict> verdicts(rows.size());
   std::vector<int> landed(rows.size(), -1);  // index into afforded[category], or -1
@@ -170,9 +150,28 @@ std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const st
       if (refined) t.refined[c].add(v);
     }
     if (p.category == "Place" && p.position.z() > floorZ + 0.1) t.placeAboveFloor.add(v);
-    if (v.valid() && landed[i] >= 0) reached[p.category][std::size_t(landed[i])] = true;
+    if (landed[i] >= 0) {
+      PlaceCount& c = reached[p.category][std::size_t(landed[i])];
+      ++c.predictions;
+      c.valid += v.valid();
+    }
   }
   return csv;
+}
+
+// Per furniture model (or library object) and category: its places, those reached (a valid
+// prediction landed), the predictions that landed and the valid ones, with recall and precision.
+json byModelJson(const std::map<std::string, std::map<std::string, ModelTally>>& byModel) {
+  json out = json::object();
+  for (const auto& [model, categories] : byModel)
+    for (const auto& [cat, t] : categories)
+      out[model][cat] = {{"places", t.places},
+                         {"reached", t.reached},
+                         {"recall", t.places ? json(double(t.reached) / double(t.places)) : json()},
+                         {"predictions", t.predictions},
+                         {"valid", t.valid},
+                         {"precision", t.predictions ? json(double(t.valid) / double(t.predictions)) : json()}};
+  return out;
 }
 
 // A run's part of summary.json; its ROC curves go to `rocs`.
@@ -205,6 +204,7 @@ json runSummary(const std::string& tag, const std::string& mode, const std::opti
           {"refined", refinedJson},
           {"place_above_floor", t.placeAboveFloor.toJson()},
           {"surface_recall", surfaces},
+          {"by_model", byModelJson(t.byModel)},
           {"roc", rocJson},
           {"collision_test", collisionTest},
           {"rejected_by_collision", rejected}};
@@ -365,6 +365,7 @@ void EvaluateStage::process(StageContext& ctx) {
   std::size_t judged = 0;  // predictions, and the seconds judging them took (objects and fields included)
   double judging = 0;
   std::vector<std::pair<std::string, fs::path>> files;
+  std::string placesCsv = placesCsvHeader();  // every afforded place of every scene, per run
   Progress progress("[" + tag() + "] scenes", scenes.size());
   for (const auto& scene : scenes) {
     const ScenePoints stored = readScenePoints(scene.points);
@@ -402,18 +403,19 @@ void EvaluateStage::process(StageContext& ctx) {
       if (single && runs[r].mode == "agglomerated" && sceneRows[baselineIndex])
         calibration[r].add(rows, *sceneRows[baselineIndex], threshold_);
       const auto started = std::chrono::steady_clock::now();
-      std::map<std::string, std::vector<bool>> reached;
-      for (const auto& [cat, places] : afforded) reached[cat].assign(places.size(), false);
+      PlaceCounts reached = emptyCounts(afforded);
       const std::string csv =
           judgeRun(oracle, library, rows, afforded, floorZ, threshold_, runs[r].allScores, false, tallies[r], reached);
       const bool refines = bool(runs[r].tables.at(scene.name).refined);
       const std::string refinedCsv = refines ? judgeRun(oracle, library, refinedRows[r], afforded, floorZ, threshold_,
                                                         false, true, tallies[r], reached)
                                              : std::string();
-      for (const auto& [cat, flags] : reached) {
-        tallies[r].surfaces[cat].first += std::size_t(std::count(flags.begin(), flags.end(), true));
-        tallies[r].surfaces[cat].second += flags.size();
+      for (const auto& [cat, counts] : reached) {
+        tallies[r].surfaces[cat].first +=
+            std::size_t(std::count_if(counts.begin(), counts.end(), [](const PlaceCount& c) { return c.valid > 0; }));
+        tallies[r].surfaces[cat].second += counts.size();
       }
+      addPlaceCounts(runs[r].tag, scene.name, afforded, reached, tallies[r].byModel, placesCsv);
       judged += rows.size() + refinedRows[r].size();
       judging += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       const fs::path out = ctx.dir() / "oracle" / runs[r].tag / (scene.name + ".csv");
@@ -479,11 +481,10 @@ void EvaluateStage::process(StageContext& ctx) {
     warn("pair '" + pair + "': the oracle rejects its own training pose against its scene object (" + why +
          "): its predictions cannot be judged valid even where it is afforded");
   }
-  const std::vector<std::pair<std::string, std::string>> tables = {{"metrics.csv", metricsCsv(baseline)},
-                                                                   {"fig9.csv", fig9Csv(baseline)},
-                                                                   {"table_1.md", table1Markdown(baseline)},
-                                                                   {"roc.csv", rocCsv(rocs)},
-                                                                   {"calibration.csv", calibrationCsv(baseline)}};
+  const std::vector<std::pair<std::string, std::string>> tables = {
+      {"metrics.csv", metricsCsv(baseline)},         {"fig9.csv", fig9Csv(baseline)},
+      {"table_1.md", table1Markdown(baseline)},      {"roc.csv", rocCsv(rocs)},
+      {"calibration.csv", calibrationCsv(baseline)}, {"places.csv", placesCsv}};
   for (const auto& [name, text] : tables) {
     writeFileAtomic(ctx.dir() / name, text);
     files.emplace_back(name, ctx.dir() / name);

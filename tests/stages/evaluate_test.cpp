@@ -456,6 +456,42 @@ TEST_F(EvaluateStageTest, AnUnmergedDescriptorAgreesWithTheBaselineAndEveryPredi
   const std::string calibration = readFile(dir_ / "out/evaluate/calibration.csv");
   EXPECT_NE(calibration.find("predict,0.0005,all,0.30,"), std::string::npos) << calibration.substr(0, 300);
   EXPECT_NE(table.find("| All predictions, one threshold |"), std::string::npos);
+  // Every afforded place of the ground truth, per run, with what landed on it; by_model adds them up
+  // per furniture (here the project's boxes: by object) and category.
+  const std::string places = readFile(dir_ / "out/evaluate/places.csv");
+  EXPECT_EQ(places.substr(0, places.find('\n') + 1),
+            "run,scene,category,object,model,shape,predictions,valid,reached\n");
+  std::size_t placeRows = 0, landedPlace = 0, validPlace = 0, reachedPlace = 0;
+  for (std::size_t at = places.find('\n') + 1; at < places.size(); at = places.find('\n', at) + 1) {
+    const std::string line = places.substr(at, places.find('\n', at) - at);
+    if (line.rfind("predict,", 0) != 0 || line.find(",Place,") == std::string::npos) continue;
+    std::vector<std::string> f;
+    for (std::size_t b = 0, e; b <= line.size(); b = e + 1) {
+      e = std::min(line.find(',', b), line.size());
+      f.push_back(line.substr(b, e - b));
+    }
+    ASSERT_EQ(f.size(), 9u) << line;
+    ++placeRows;
+    landedPlace += std::stoul(f[6]);
+    validPlace += std::stoul(f[7]);
+    reachedPlace += std::stoul(f[8]);
+    EXPECT_EQ(f[8], std::stoul(f[7]) > 0 ? "1" : "0") << line;
+  }
+  EXPECT_GT(placeRows, 0u);
+  const auto& byModel = summary["runs"]["predict"]["by_model"];
+  std::size_t modelPlaces = 0, modelLanded = 0, modelValid = 0, modelReached = 0;
+  for (const auto& [model, categories] : byModel.items())
+    if (categories.contains("Place")) {
+      modelPlaces += categories["Place"]["places"].get<std::size_t>();
+      modelLanded += categories["Place"]["predictions"].get<std::size_t>();
+      modelValid += categories["Place"]["valid"].get<std::size_t>();
+      modelReached += categories["Place"]["reached"].get<std::size_t>();
+    }
+  EXPECT_EQ(modelPlaces, placeRows);
+  EXPECT_EQ(modelLanded, landedPlace);
+  EXPECT_EQ(modelValid, validPlace);
+  EXPECT_EQ(modelReached, reachedPlace);
+  EXPECT_EQ(summary["runs"]["predict"]["surface_recall"]["Place"]["reached"].get<std::size_t>(), reachedPlace);
   // Place-mug's own training pose, judged against the table it was trained on, is valid.
   ASSERT_TRUE(summary.contains("training_poses_rejected"));
   EXPECT_TRUE(summary["training_poses_rejected"].empty()) << summary["training_poses_rejected"].dump();
