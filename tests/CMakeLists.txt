@@ -44,7 +44,8 @@ add_executable(unit_tests
   stages/render_stages_test.cpp
   stages/test_vectors_test.cpp
   stages/scannet_reader_test.cpp
-  stages/synthesize_test.cpp)
+  stages/synthesize_test.cpp
+  stages/unseen_furniture_test.cpp)
 target_link_libraries(unit_tests PRIVATE aff_stages GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(unit_tests PRIVATE AFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

@@ -121,8 +121,8 @@ FurnitureSpec readFurnitureSpec(const ConfigNode& node, const std::string& conte
       f.basin = r;
     }
   }
-  if (f.kind == "rack" && f.bars.empty()) diag.error(node.loc, where + ": a rack needs bars");
-  if (f.kind == "sink" && !f.basin) diag.error(node.loc, where + ": a sink needs a basin");
+  if (f.kind == "rack" && !t.given("bars")) diag.error(node.loc, where + ": a rack needs bars");
+  if (f.kind == "sink" && !t.given("basin")) diag.error(node.loc, where + ": a sink needs a basin");
   return f;
 }
 
