@@ -84,7 +84,11 @@ stages:
     type: render.pairs            # each pair's Interaction Tensor (paper Figs. 2-3) and a montage
     inputs: [pairs, train]
     options: {width: 640, height: 480}
+  - tag: audit
+    type: render.audit            # a sample of the oracle's verdicts per category and verdict, for a person to check
+    inputs: [evaluate, read, predict, objects]
+    options: {per_group: 2, width: 480, height: 360}
   - tag: report
     type: report.figures          # Figs. 7-10, Table I and report.html (matplotlib), from the recorded outputs
     inputs: [agglomerate, predict, predict_trained, predict_single, predict_1_pair, predict_3_pairs, evaluate, render,
-             render_pairs]
+             render_pairs, audit]

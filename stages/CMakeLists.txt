@@ -38,7 +38,7 @@ target_link_libraries(aff_stage_evaluate ${aff_stage_deps})
 add_library(aff_stage_scene scene/assign_stage.cpp scene/assignment.cpp)
 target_link_libraries(aff_stage_scene ${aff_stage_deps})
 
-add_library(aff_stage_render render/render_pairs_stage.cpp render/render_scenes_stage.cpp render/render_settings.cpp)
+add_library(aff_stage_render render/render_audit_stage.cpp render/render_pairs_stage.cpp render/render_scenes_stage.cpp render/render_settings.cpp)
 target_link_libraries(aff_stage_render ${aff_stage_deps})
 
 # The plotting script is compiled in (a raw string), so the program needs no file beside it; CMake

@@ -7,6 +7,7 @@
 #include "stages/predict/predict_stage.h"
 #include "stages/readers/scannet_reader.h"
 #include "stages/report/report_stage.h"
+#include "stages/render/render_audit_stage.h"
 #include "stages/render/render_pairs_stage.h"
 #include "stages/render/render_scenes_stage.h"
 #include "stages/scene/assign_stage.h"
@@ -22,6 +23,7 @@ void registerBuiltinStages(StageRegistry& registry) {
   registry.add(ObjectLibraryStage::registration());
   registry.add(PairPosesStage::registration());
   registry.add(PredictStage::registration());
+  registry.add(RenderAuditStage::registration());
   registry.add(RenderPairsStage::registration());
   registry.add(ReportStage::registration());
   registry.add(RenderScenesStage::registration());

@@ -13,5 +13,6 @@ add_library(aff_io
   predictions_csv.cpp
   process.cpp
   scannet.cpp
-  vdb_store.cpp)
+  vdb_store.cpp
+  verdicts_csv.cpp)
 target_link_libraries(aff_io PUBLIC aff_core PRIVATE OpenVDB::openvdb CGAL::CGAL nlohmann_json::nlohmann_json PkgConfig::OIIO)

@@ -265,6 +265,70 @@ def relative(path, inputs):
     return os.path.relpath(path, inputs["link_dir"])
 
 
+def fidelity_html(evaluation):
+    """The oracle's precision per category and the afforded places reached, per run, and per
+    furniture model (the evaluation's summary.json)."""
+    path = os.path.join(evaluation["dir"], "summary.json")
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        summary = json.load(f)
+    parts = ["<h2>Fidelity (%s, the oracle at %.2f)</h2>" % (html.escape(evaluation["tag"]),
+                                                            summary.get("threshold", 0.7)),
+             "<table><tr><th>run</th><th>category</th><th>valid / judged</th><th>precision</th>"
+             "<th>places reached / afforded</th></tr>"]
+    for tag, run in sorted(summary.get("runs", {}).items()):
+        oracle, places = run.get("oracle", {}), run.get("surface_recall", {})
+        for cat in sorted(set(oracle) | set(places)):
+            if cat == "all":
+                continue
+            o, p = oracle.get(cat, {}), places.get(cat, {})
+            prec = o.get("precision")
+            parts.append("<tr><td>%s</td><td>%s</td><td>%s / %s</td><td>%s</td><td>%s / %s</td></tr>"
+                         % (html.escape(tag), html.escape(cat), o.get("valid", 0), o.get("predictions", 0),
+                            "%.3f" % prec if prec is not None else "-", p.get("reached", 0), p.get("afforded", 0)))
+        above = run.get("place_above_floor", {})
+        if above.get("predictions"):
+            parts.append("<tr><td>%s</td><td>Place above the floor</td><td>%s / %s</td><td>%.3f</td><td></td></tr>"
+                         % (html.escape(tag), above["valid"], above["predictions"], above["precision"]))
+    parts.append("</table>")
+    for tag, run in sorted(summary.get("runs", {}).items()):
+        by_model = run.get("by_model", {})
+        if not by_model:
+            continue
+        parts.append("<details><summary>%s: per furniture model</summary><table><tr><th>model</th><th>category</th>"
+                     "<th>places reached / afforded</th><th>valid / landed</th></tr>" % html.escape(tag))
+        for model, cats in sorted(by_model.items()):
+            for cat, t in sorted(cats.items()):
+                parts.append("<tr><td>%s</td><td>%s</td><td>%s / %s</td><td>%s / %s</td></tr>"
+                             % (html.escape(model), html.escape(cat), t["reached"], t["places"], t["valid"],
+                                t["predictions"]))
+        parts.append("</table></details>")
+    return parts
+
+
+def audit_html(audit, inputs):
+    """A gallery of the oracle's sampled verdicts, grouped by category and verdict."""
+    meta = audit["audit"]
+    parts = ["<h2>Oracle audit (%s: %s)</h2>" % (html.escape(audit["tag"]), html.escape(meta["run"])),
+             "<p>A seeded sample of %d judged predictions per category and verdict (of the counts shown), "
+             "rendered for a person to check: green, the oracle accepts it; red, it does not.</p>" % meta["per_group"]]
+    groups = {}
+    for image in meta["images"]:
+        groups.setdefault((image["category"], image["reason"]), []).append(image)
+    for (category, reason), images in sorted(groups.items()):
+        parts.append("<h3>%s: %s (%d judged)</h3><div class='gallery'>"
+                     % (html.escape(category), html.escape(reason), images[0]["of"]))
+        for image in images:
+            caption = "%s, %s, test point %s, score %.3f; %s" % (image["pair"], image["scene"], image["test_point"],
+                                                                image["score"], image["measures"])
+            parts.append("<figure><img src='%s' alt='%s'><figcaption>%s</figcaption></figure>"
+                         % (html.escape(relative(image["file"], inputs)), html.escape(category + " " + reason),
+                            html.escape(caption)))
+        parts.append("</div>")
+    return parts
+
+
 def write_html(inputs, figures, out):
     run = {}
     if os.path.exists(inputs["run"]):
@@ -292,6 +356,10 @@ def write_html(inputs, figures, out):
             parts.append("<h2>Table I (%s)</h2>" % html.escape(evaluation["tag"]))
             with open(table) as f:
                 parts.append(markdown_tables_to_html(f.read()))
+    for evaluation in inputs["evaluations"]:
+        parts.extend(fidelity_html(evaluation))
+    for audit in inputs.get("audits", []):
+        parts.extend(audit_html(audit, inputs))
     renders = [(s, img) for s in inputs["scene_renders"] for img in s["images"]]
     if renders:
         parts.append("<h2>Scenes</h2><div class='gallery'>")

@@ -24,6 +24,7 @@ const char* kAgglomerateStage = "agglomerate.descriptors";
 const char* kPredictStage = "predict.affordances";
 const char* kRenderScenesStage = "render.scenes";
 const char* kRenderPairsStage = "render.pairs";
+const char* kRenderAuditStage = "render.audit";
 
 json readJson(const fs::path& path) {
   try {
@@ -110,16 +111,18 @@ void ReportStage::declareOptions(OptionTable& o) {
 void ReportStage::checkOptions(StageCheck& check) {
   if (check.inputTypes().empty())
     check.inputError(std::string("needs at least one input (") + kEvaluateStage + ", " + kAgglomerateStage + ", " +
-                     kPredictStage + ", " + kRenderScenesStage + " or " + kRenderPairsStage + ")");
-  check.requireInputs("report.figures", {},
-                      {kEvaluateStage, kAgglomerateStage, kPredictStage, kRenderScenesStage, kRenderPairsStage});
+                     kPredictStage + ", " + kRenderScenesStage + ", " + kRenderPairsStage + " or " + kRenderAuditStage +
+                     ")");
+  check.requireInputs(
+      "report.figures", {},
+      {kEvaluateStage, kAgglomerateStage, kPredictStage, kRenderScenesStage, kRenderPairsStage, kRenderAuditStage});
 }
 
 void ReportStage::process(StageContext& ctx) {
   Hasher key = ctx.keyFor("report");
   key.text(kFiguresScript).text(python_);
   json evaluations = json::array(), agglomerations = json::array(), predictions = json::array(),
-       sceneRenders = json::array(), pairRenders = json::array();
+       sceneRenders = json::array(), pairRenders = json::array(), audits = json::array();
   for (const auto& in : ctx.inputs()) {
     if (in.type == kEvaluateStage) {
       for (const auto& item : in.items) {
@@ -154,6 +157,15 @@ void ReportStage::process(StageContext& ctx) {
                             {"view", image.value("view", "")}});
         sceneRenders.push_back({{"tag", in.tag}, {"scene", item.name}, {"images", images}});
       }
+    } else if (in.type == kRenderAuditStage) {
+      const ItemRecord* item = in.item("audit");
+      const FileRecord* s = item && item->ok() ? item->file("summary") : nullptr;
+      if (!s) continue;
+      for (const auto& f : item->files) key.text(f.hash);
+      json meta = readJson(ctx.resolve(*s));
+      for (auto& image : meta["images"])
+        image["file"] = (ctx.resolve(*s).parent_path() / image.at("file").get<std::string>()).string();
+      audits.push_back({{"tag", in.tag}, {"audit", meta}});
     } else if (in.type == kRenderPairsStage) {
       json entry = {{"tag", in.tag}, {"montage", nullptr}};
       if (const ItemRecord* m = in.item("montage"); m && m->ok() && m->file("image")) {
@@ -184,7 +196,7 @@ void ReportStage::process(StageContext& ctx) {
                   {"link_dir", dir.string()},         {"run", (ctx.runDir() / "run.json").string()},
                   {"evaluations", evaluations},       {"agglomerations", agglomerations},
                   {"predictions", predictions},       {"scene_renders", sceneRenders},
-                  {"pair_renders", pairRenders}};
+                  {"pair_renders", pairRenders},      {"audits", audits}};
     writeFileAtomic(scratch / "figures.py", kFiguresScript);
     writeFileAtomic(scratch / "figures_input.json", input.dump(2) + "\n");
     const fs::path log = dir / "figures.log";
