@@ -16,6 +16,7 @@ add_executable(unit_tests
   io/ply_test.cpp
   io/scannet_test.cpp
   io/vdb_store_test.cpp
+  io/verdicts_csv_test.cpp
   spatial/collision_test.cpp
   spatial/delaunay_walk_test.cpp
   spatial/nn_index_test.cpp
