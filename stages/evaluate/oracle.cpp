@@ -77,6 +77,11 @@ void OracleOptions::declare(OptionTable& o) {
          "space.")
       .greaterThan(0)
       .atMost(0.5);
+  o.bind("behind_foot", &behindFoot,
+         "Free space: a sample is behind the scanned surface only where the surface goes on over it: a scan vertex "
+         "within this many metres of the sample's foot on the surface's plane (a scan's vertex spacing and a little).")
+      .greaterThan(0)
+      .atMost(0.5);
   o.bind("behind_share", &behindShare,
          "Free space: the share of the object's surface samples behind the scanned surface that fails it "
          "behind_surface (a seated person sinks into a cushion by less).")
@@ -158,21 +163,36 @@ OracleObject::OracleObject(Mesh mesh, const OracleOptions& options) : mesh_(std:
   hull_.push_back(mesh_.positions[lowest].cast<double>());
 }
 
-OrientedSurface orientedSurfaceOf(const Mesh& mesh) {
-  std::vector<Vec3d> sum(mesh.positions.size(), Vec3d::Zero());
-  std::vector<bool> used(mesh.positions.size(), false);
+OrientedSurface orientedSurfaceOf(const Mesh& mesh, double flatness) {
+  const std::size_t n = mesh.positions.size();
+  std::vector<Vec3d> sum(n, Vec3d::Zero());
+  std::vector<bool> used(n, false);
   for (const auto& f : mesh.faces) {
     const Vec3d a = mesh.positions[f[0]].cast<double>(), b = mesh.positions[f[1]].cast<double>(),
                 c = mesh.positions[f[2]].cast<double>();
-    const Vec3d n = (b - a).cross(c - a);  // twice the face's area long: the weight
-    for (const auto v : f) sum[v] += n, used[v] = true;
+    const Vec3d normal = (b - a).cross(c - a);  // twice the face's area long: the weight
+    for (const auto v : f) sum[v] += normal, used[v] = true;
+  }
+  std::vector<Vec3d> unit(n, Vec3d::Zero());
+  for (std::size_t i = 0; i < n; ++i)
+    if (sum[i].norm() > 0) unit[i] = sum[i].normalized();
+  // Two rings: the unit normals averaged over each vertex's faces' vertices, twice.
+  std::vector<Vec3d> spread = unit;
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<Vec3d> next(n, Vec3d::Zero());
+    std::vector<int> count(n, 0);
+    for (const auto& f : mesh.faces)
+      for (const auto v : f)
+        for (const auto w : f) next[v] += spread[w], ++count[v];
+    for (std::size_t i = 0; i < n; ++i)
+      if (count[i]) spread[i] = next[i] / double(count[i]);
   }
   OrientedSurface out;
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const double length = sum[i].norm();
-    if (!used[i] || !(length > 0)) continue;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!used[i] || unit[i].isZero()) continue;
     out.points.push_back(mesh.positions[i]);
-    out.normals.push_back((sum[i] / length).cast<float>());
+    out.normals.push_back(unit[i].cast<float>());
+    out.flat.push_back(spread[i].norm() >= flatness);
   }
   return out;
 }
@@ -213,6 +233,7 @@ SceneOracle::SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& 
   if (surface && !surface->points.empty()) {
     surface_ = std::make_unique<NearestNeighbourIndex>(surface->points);
     normals_ = surface->normals;
+    flat_ = surface->flat;
   }
 }
 
@@ -284,12 +305,18 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     if (v.lowest < -options_.floorTolerance) return v.reason = reason::kBelowFloor, v;
   }
   if (surface_) {
-    // Which side of the scan each sample is on: that of the nearest scanned vertex's face normals.
+    // Which side of the scan each sample is on: that of the nearest scanned vertex's face normals,
+    // where the scan is flat there (a sample nearest a thin bar or an edge says nothing) and goes on
+    // over the sample (its foot on that plane has a scan vertex near it): under a rail's bar, one
+    // sided in a scan from above, a coat-hanger is beside it, not behind it.
     for (const auto& s : object.samples()) {
       const Vec3f q = (toScene * s).cast<float>();
       const auto hit = surface_->nearest(q);
-      if (hit.found && (q - surface_->position(hit.index)).dot(normals_[hit.index]) < -float(options_.behindDepth))
-        ++v.behind;
+      if (!hit.found || !flat_[hit.index]) continue;
+      const float side = (q - surface_->position(hit.index)).dot(normals_[hit.index]);
+      if (side >= -float(options_.behindDepth)) continue;
+      const Vec3f foot = q - side * normals_[hit.index];
+      if (surface_->nearest(foot, float(options_.behindFoot)).found) ++v.behind;
     }
     if (double(v.behind) >= options_.behindShare * double(object.samples().size()))
       return v.reason = reason::kBehindSurface, v;

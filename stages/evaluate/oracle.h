@@ -43,6 +43,7 @@ struct OracleOptions {
   int outletSectors = 5;              // Fill: of 8 directions, how many scene points at the outlet's height may fill
   double floorTolerance = 0.02;       // how far under the floor the object may reach (scan noise), metres
   double behindDepth = 0.01;          // a surface sample this far behind the scanned surface is out of free space
+  double behindFoot = 0.03;           // ... where a scan vertex lies this near the sample's foot on the surface
   double behindShare = 0.15;          // the share of the samples behind it that puts the object out of free space
   std::size_t freeSpacePoints = 64;   // surface samples of the object tested for free space
   double hangClearance = 0.1;         // Hang: free space needed under the object's lowest point, metres
@@ -109,13 +110,18 @@ NearField nearFieldOf(const Mesh& query, const Mat4d& pose, const SignedDistance
                       const OracleOptions& options, std::size_t samples = 4000);
 
 /// The scanned surface with its free-space side: a scan mesh's vertices and their normals (the
-/// area-weighted normals of their faces, which a scan's reconstruction turns toward the sensor).
+/// area-weighted normals of their faces, which a scan's reconstruction turns toward the sensor),
+/// and where that side can be trusted: where the surface is flat around the vertex. A bar, a
+/// post or an edge thinner than a few scan voxels has normals all round it, so which side of it a
+/// point near it lies on says nothing of free space (a coat-hanger under a rail's bar).
 struct OrientedSurface {
   std::vector<Vec3f> points;
   std::vector<Vec3f> normals;  // unit, one per point
+  std::vector<bool> flat;      // the normals of its neighbours within two rings of faces agree
 };
-/// The vertices of `mesh` that some face uses, with their normals. Deterministic.
-OrientedSurface orientedSurfaceOf(const Mesh& mesh);
+/// The vertices of `mesh` that some face uses, with their normals and flatness (the mean of the
+/// unit normals over two rings at least `flatness` long). Deterministic.
+OrientedSurface orientedSurfaceOf(const Mesh& mesh, double flatness = 0.9);
 
 /// What the oracle measured for one prediction.
 struct Verdict {
@@ -156,6 +162,7 @@ class SceneOracle {
   std::optional<double> floor_;
   std::unique_ptr<NearestNeighbourIndex> surface_;  // over the oriented surface's points
   std::vector<Vec3f> normals_;
+  std::vector<bool> flat_;
 };
 
 }  // namespace aff

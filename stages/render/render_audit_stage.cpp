@@ -180,7 +180,7 @@ void RenderAuditStage::process(StageContext& ctx) {
       transform(object, q.pose);
       const Mesh& scan = sceneMesh(p.row.scene);
       Aabb around = boundsOf(object);
-      const double margin = std::max(0.35, 0.9 * around.size().maxCoeff());
+      const double margin = std::max(0.5, around.size().maxCoeff());
       around.extend(around.min - Vec3d::Constant(margin));
       around.extend(around.max + Vec3d::Constant(margin));
       const Rgb colour = p.row.valid ? Rgb{0.15f, 0.8f, 0.25f} : Rgb{0.9f, 0.15f, 0.15f};
@@ -192,7 +192,8 @@ void RenderAuditStage::process(StageContext& ctx) {
         const Vec3d c = (scan.positions[f[0]] + scan.positions[f[1]] + scan.positions[f[2]]).cast<double>() / 3;
         if ((c.array() >= around.min.array()).all() && (c.array() <= around.max.array()).all()) near.faces.push_back(f);
       }
-      const std::vector<RenderMesh> layers{{std::move(near), std::nullopt, true}, {object, colour, false}};
+      // Cropped, nothing is cut away: the faces turned from the camera are the backs of what is near.
+      const std::vector<RenderMesh> layers{{std::move(near), std::nullopt, false}, {object, colour, false}};
       const std::string verdict = p.row.valid ? "valid" : "invalid: " + p.row.reason;
       const std::vector<CaptionLine> caption{
           {{colour},

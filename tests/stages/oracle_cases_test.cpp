@@ -1,4 +1,4 @@
-// The oracle against a person's verdicts: 41 hand-made predictions in small scanned rooms (only the
+// The oracle against a person's verdicts: 44 hand-made predictions in small scanned rooms (only the
 // faces a scanner sees: the floor and walls from inside, furniture as closed boxes, bars), each with
 // the verdict a person gives and the oracle's reason, in every category and for every failure
 // reason, including the false "valid"s an earlier oracle gave on unseen furniture: a handbag hung
@@ -184,6 +184,11 @@ TEST(OracleCases, HangAHandbagAndACap) {
   expectVerdict(judge, bag, at(1.0, 3.0, 0.95 - handle + 0.001, 90), "Hang",
                 {"on a bar 95 cm up, hanging clear", true, "valid"});
   expectVerdict(judge, bag, at(3.0, 0.9, 0.6, 90), "Hang", {"its body through the table top", false, "penetration"});
+  // A coat-hanger's hook (its inner top 22 cm over the hanger's bottom, 2.5 cm off its middle)
+  // round the bar: the bar, thinner than a scan is flat across, says nothing of free space.
+  const OracleObject& hanger = library("coat-hanger");
+  expectVerdict(judge, hanger, at(1.0, 2.0 - 0.025, 1.2 - 0.22 + 0.003, 90), "Hang",
+                {"a coat-hanger on the rack's bar", true, "valid"});
   const OracleObject& cap = library("cap");
   // The cap's crown (9 cm over its rim) rests on the peg's top.
   // The crown's middle is 3.75 cm behind the object frame's origin (the visor reaches forward).
