@@ -189,6 +189,24 @@ TEST_F(UnseenFurniture, RoomsHoldTheModelsAndTheirPlacesAreInTheGroundTruth) {
   EXPECT_EQ(shapes, (std::set<std::string>{"surface", "bar", "basin"}));
 }
 
+TEST_F(UnseenFurniture, SameSeedSameBytesAtAnyThreadCount) {
+  const std::string options =
+      "count: 3, room_kinds: [kitchen, living_room, bedroom], kind_order: cycle, furniture: unseen, frames: 24, "
+      "frame_width: 64, surface_noise: 0.002";
+  std::map<std::string, std::string> bytes[2];
+  for (int t = 0; t < 2; ++t) {
+    Plan plan = makePlan(parseConfig(config(options), "t.yaml"), registry_);
+    RunOptions run;
+    run.threads = t + 1;
+    run.forceAll = true;
+    ASSERT_EQ(runPlan(plan, run), kExitOk);
+    for (const auto& e : fs::recursive_directory_iterator(dir_ / "out/scenes"))
+      if (e.is_regular_file()) bytes[t][fs::relative(e.path(), dir_ / "out").string()] = readFile(e.path());
+  }
+  EXPECT_EQ(bytes[0].size(), 9u);  // mesh, metadata and ground truth of 3 scenes
+  EXPECT_TRUE(bytes[0] == bytes[1]);
+}
+
 TEST_F(UnseenFurniture, SurfaceNoiseIsWhatWasAskedAndRecorded) {
   ASSERT_EQ(run("count: 1, furniture: unseen, scan: false, noise: 0, resolution: 0.05, surface_noise: 0.004"), kExitOk);
   const fs::path folder = dir_ / "out/scenes/scene9000_00";
