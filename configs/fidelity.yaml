@@ -47,3 +47,7 @@ stages:
   - tag: evaluate
     type: evaluate.affordances
     inputs: [read, predict_1, single, objects, pairs]
+  - tag: audit
+    type: render.audit
+    inputs: [evaluate, read, predict_1, objects]
+    options: {per_group: 4, width: 480, height: 360}

@@ -194,6 +194,8 @@ OrientedSurface orientedSurfaceOf(const Mesh& mesh, double flatness) {
     out.normals.push_back(unit[i].cast<float>());
     out.flat.push_back(spread[i].norm() >= flatness);
   }
+  out.mesh.positions = mesh.positions;
+  out.mesh.faces = mesh.faces;
   return out;
 }
 
@@ -234,6 +236,14 @@ SceneOracle::SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& 
     surface_ = std::make_unique<NearestNeighbourIndex>(surface->points);
     normals_ = surface->normals;
     flat_ = surface->flat;
+    if (!surface->mesh.faces.empty()) {
+      rays_ = std::make_unique<RayCaster>(surface->mesh);
+      for (const auto& f : surface->mesh.faces) {
+        const Vec3f a = surface->mesh.positions[f[0]], b = surface->mesh.positions[f[1]],
+                    c = surface->mesh.positions[f[2]];
+        faceNormals_.push_back((b - a).cross(c - a));
+      }
+    }
   }
 }
 
@@ -272,6 +282,20 @@ bool heldFromAbove(const OracleObject& object, Vec3d q, double d, const Vec3d& u
 bool needsSupport(const std::string& c) { return c == "Place" || c == "Sit" || c == "Fill" || c == "Ride"; }
 
 }  // namespace
+
+bool SceneOracle::enclosedByBacks(const Vec3f& q) const {
+  if (!rays_) return true;  // no mesh to ask: the nearest vertex's side stands
+  int backs = 0, fronts = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const float sign : {-1.f, 1.f}) {
+      Vec3f d = Vec3f::Zero();
+      d[axis] = sign;
+      const RayCaster::Hit hit = rays_->cast(q, d, 0.f, 3.f);
+      if (!hit.found) continue;
+      (faceNormals_[hit.face].dot(d) > 0 ? backs : fronts) += 1;
+    }
+  return backs > fronts;
+}
 
 Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const std::string& category,
                            const NearField* nearField) const {
@@ -316,7 +340,7 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
       const float side = (q - surface_->position(hit.index)).dot(normals_[hit.index]);
       if (side >= -float(options_.behindDepth)) continue;
       const Vec3f foot = q - side * normals_[hit.index];
-      if (surface_->nearest(foot, float(options_.behindFoot)).found) ++v.behind;
+      if (surface_->nearest(foot, float(options_.behindFoot)).found && enclosedByBacks(q)) ++v.behind;
     }
     if (double(v.behind) >= options_.behindShare * double(object.samples().size()))
       return v.reason = reason::kBehindSurface, v;
@@ -330,7 +354,7 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     v.nearField = double(matched) / double(nearField->points.size());
     if (v.nearField < options_.minNearField) return v.reason = reason::kNoContact, v;
   }
-  if (needsSupport(category)) {
+  if (needsSupport(category) || hang) {
     // Under most of its base, not anywhere under its box: over a table's edge or a hole it falls.
     // A rider's feet are on pegs (a strip of each sole) or on the ground, one on each side.
     const double r = options_.supportRadius;
@@ -350,7 +374,13 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     const bool standing = ride ? double(supported[0]) >= options_.feetShare * double(total[0]) && total[0] > 0 &&
                                      double(supported[1]) >= options_.feetShare * double(total[1]) && total[1] > 0
                                : double(v.support) >= options_.supportShare * double(object.base().size());
-    if (!standing) return v.reason = reason::kNoSupport, v;
+    // A hung thing stands on nothing: a cap lying on a table is held from above by the table's
+    // top under its crown, but its rim rests on it.
+    if (hang) {
+      if (standing) return v.reason = reason::kPropped, v;
+    } else if (!standing) {
+      return v.reason = reason::kNoSupport, v;
+    }
   }
   if (category == "Place" || category == "Sit") {
     const double headroom = std::min(height, options_.maxHeadroom);

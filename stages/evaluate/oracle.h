@@ -23,6 +23,7 @@
 #include "pipeline/spatial/collision.h"
 #include "pipeline/spatial/nn_index.h"
 #include "pipeline/spatial/point_box_index.h"
+#include "pipeline/spatial/ray_caster.h"
 #include "pipeline/spatial/signed_distance.h"
 
 namespace aff {
@@ -118,6 +119,7 @@ struct OrientedSurface {
   std::vector<Vec3f> points;
   std::vector<Vec3f> normals;  // unit, one per point
   std::vector<bool> flat;      // the normals of its neighbours within two rings of faces agree
+  Mesh mesh;                   // the scan itself: rays from a sample tell which side of it they leave by
 };
 /// The vertices of `mesh` that some face uses, with their normals and flatness (the mean of the
 /// unit normals over two rings at least `flatness` long). Deterministic.
@@ -163,6 +165,12 @@ class SceneOracle {
   std::unique_ptr<NearestNeighbourIndex> surface_;  // over the oriented surface's points
   std::vector<Vec3f> normals_;
   std::vector<bool> flat_;
+  std::unique_ptr<RayCaster> rays_;  // over the scan mesh
+  std::vector<Vec3f> faceNormals_;   // its faces' orientation (the caster's normals face the ray)
+  /// Whether more of six rays (along the axes, 3 m) from `q` meet the scan's faces from behind than
+  /// from the front: behind a one-sided scan of a thin top (a desk seen from above), a stool under
+  /// it meets the floor and the walls from the front.
+  bool enclosedByBacks(const Vec3f& q) const;
 };
 
 }  // namespace aff

@@ -1,4 +1,4 @@
-// The oracle against a person's verdicts: 44 hand-made predictions in small scanned rooms (only the
+// The oracle against a person's verdicts: 45 hand-made predictions in small scanned rooms (only the
 // faces a scanner sees: the floor and walls from inside, furniture as closed boxes, bars), each with
 // the verdict a person gives and the oracle's reason, in every category and for every failure
 // reason, including the false "valid"s an earlier oracle gave on unseen furniture: a handbag hung
@@ -195,6 +195,8 @@ TEST(OracleCases, HangAHandbagAndACap) {
   expectVerdict(judge, cap, at(2.01, 3.0375, 1.6 - 0.086 + 0.001, 0), "Hang", {"on the peg", true, "valid"});
   expectVerdict(judge, cap, at(2.01, 3.5, 1.5, 0), "Hang", {"in the air", false, "no_bar"});
   expectVerdict(judge, cap, at(2.01, 3.0, 0.001, 0), "Hang", {"on the floor", false, "propped"});
+  expectVerdict(judge, cap, at(3.0, 0.9, 0.751, 0), "Hang",
+                {"lying on the table top, its crown over it", false, "propped"});
   expectVerdict(judge, cap, at(4.05, 2.0, 1.2 - 0.08, 0), "Hang",
                 {"on the wall's top, 15 cm through it", false, "behind_surface"});
 }
