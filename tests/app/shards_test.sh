@@ -22,8 +22,8 @@ trained_once "$work/run" 3 5
 [ "$(field "$work/run/run.json" "[s['exit_status'] for s in r['merged_shards']]")" = "[0, 0, 0]" ] ||
   fail "the merged run.json does not list 3 finished shards"
 deferred=$(field "$work/run/run-shard-0-of-3.json" "sorted(s['tag'] for s in r['stages'] if s['status'] == 'deferred')")
-[ "$deferred" = "['evaluate', 'report']" ] || fail "shard 0 deferred $deferred (expected evaluate and report)"
-echo "ok: the pairs trained once in all; evaluate and report deferred to the merge"
+[ "$deferred" = "['audit', 'evaluate', 'report']" ] || fail "shard 0 deferred $deferred (expected audit, evaluate and report)"
+echo "ok: the pairs trained once in all; evaluate, audit and report deferred to the merge"
 
 scripts/run-shards.sh configs/demo.yaml 3 --set "run.output=$work/run" --log-level warn >"$work/log2.txt" 2>&1 ||
   fail "run-shards.sh again exited $?"

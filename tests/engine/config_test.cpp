@@ -120,7 +120,7 @@ TEST(Config, UnknownStageType) {
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scanet\n    options: {root: r}\n"),
             "c.yaml:4:11: error: stage 'read': type: 'readers.scanet' is not a stage type (allowed: " +
                 joinList(registry.names()) + "); did you mean 'readers.scannet'?");
-  EXPECT_NE(joinList(registry.names()).find("readers.scannet, render.pairs"), std::string::npos);  // sorted
+  EXPECT_NE(joinList(registry.names()).find("readers.scannet, render.audit, render.pairs"), std::string::npos);  // sorted
 }
 
 TEST(Config, DuplicateAndUndefinedTagsAndCycles) {
