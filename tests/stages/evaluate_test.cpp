@@ -183,12 +183,7 @@ TEST(Oracle, HangIsHeldFromAboveWithFreeSpaceUnder) {
 TEST(Oracle, RideNeedsASeatAndBothFeetOnSomething) {
   // A rider: two feet (soles 25 cm long at z = 0, x = +-0.25) under a body whose underside, 30 cm up,
   // sits on the seat.
-  static const OracleObject rider(
-      meshCsg(test::csgFromYaml("{union: [{box: {size: [0.08, 0.25, 0.05], center: [0.25, 0, 0.025]}}, "
-                                "{box: {size: [0.08, 0.25, 0.05], center: [-0.25, 0, 0.025]}}, "
-                                "{box: {size: [0.6, 0.3, 0.4], center: [0, 0, 0.5]}}]}"),
-              0.004),
-      OracleOptions{});
+  static const OracleObject rider(meshCsg(test::csgFromYaml(test::riderCsg()), 0.004), OracleOptions{});
   const Mat4d pose = at(1, 1, 0.4);
   const std::vector<Vec3f> seat = board(0.9f, 1.1f, 0.9f, 1.1f, 0.695f);
   auto with = [&](std::vector<std::vector<Vec3f>> parts) {

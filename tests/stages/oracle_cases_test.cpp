@@ -253,12 +253,7 @@ TEST(OracleCases, SitAPerson) {
 
 // A rider: feet on pegs, a seat under the body (the shape of the Ride check's test).
 TEST(OracleCases, RideAVehicle) {
-  static const OracleObject rider(
-      meshCsg(test::csgFromYaml("{union: [{box: {size: [0.08, 0.25, 0.05], center: [0.25, 0, 0.025]}}, "
-                                "{box: {size: [0.08, 0.25, 0.05], center: [-0.25, 0, 0.025]}}, "
-                                "{box: {size: [0.6, 0.3, 0.4], center: [0, 0, 0.5]}}]}"),
-              0.004),
-      OracleOptions{});
+  static const OracleObject rider(meshCsg(test::csgFromYaml(test::riderCsg()), 0.004), OracleOptions{});
   Scan scan;
   scan.floor(0, 3, 0, 3);
   scan.box(Vec3d(0.9, 0.9, 0.3), Vec3d(1.1, 1.1, 0.695));     // the seat on a frame
