@@ -15,7 +15,3 @@ real:
 furniture:
   kind: vehicle
   model: "Scopia#bicycle"
-  # The handlebar (at y -0.4, as wide as the bicycle) is as high as the saddle and larger: the
-  # saddle is marked by hand.
-  surfaces:
-    - {min: [-0.08, 0.12], max: [0.08, 0.34], height: 0.82}
