@@ -1,5 +1,6 @@
 #include "stages/evaluate/oracle.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -45,8 +46,9 @@ void OracleOptions::declare(OptionTable& o) {
          "in its frame: each foot) that must be supported; a foot on a peg rests on a strip of its sole.")
       .greaterThan(0)
       .atMost(1);
-  o.bind("max_headroom", &maxHeadroom,
-         "Place, Sit: the free space needed above the object, metres: its own height, at most this.")
+  o.bind("headroom", &headroom,
+         "Place, Sit: the free space needed over the object's top, metres (from 1 cm above it): a shelf board or a "
+         "table's underside this near leaves no room to put it there; in the open under a table it is placeable.")
       .greaterThan(0)
       .atMost(3);
   o.bind("enclosure_points", &enclosurePoints, "How many scene points in that space make the object enclosed.")
@@ -101,6 +103,19 @@ void OracleOptions::declare(OptionTable& o) {
          "scene points deeper than this, to hang_clearance, prop it up.")
       .greaterThan(0)
       .atMost(0.5);
+  o.bind("bar_width", &barWidth,
+         "Hang: how wide across, metres, what it hangs from may be: the scan's upward faces within twice this of a "
+         "point it hangs from, from 2 cm under it to this much over it, must lie in a strip this wide (a rail, a peg, a "
+         "chair's back rail); a table's edge or a shelf board goes on under the hook and fails no_bar.")
+      .greaterThan(0)
+      .atMost(0.5);
+  o.bind("hang_support_share", &hangSupportShare,
+         "Hang: the share of the object's base points resting on upward faces of the scan (within support_radius "
+         "and support_gap) that makes it propped rather than hung: a cap lying on a table, or with its rim on a "
+         "shelf board's front edge; a wall that a hung bag's back touches faces sideways and does not count "
+         "(without a scan mesh any scene points count, and support_share props it).")
+      .greaterThan(0)
+      .atMost(1);
   o.bind("seat_gap", &seatGap, "Ride: how near the seat must come to the rider, metres.").greaterThan(0).atMost(0.2);
   o.bind("contact_distance", &contactDistance,
          "Near field: the query's surface within this many metres of the training scene object at the training pose "
@@ -244,7 +259,36 @@ SceneOracle::SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& 
         faceNormals_.push_back((b - a).cross(c - a));
       }
     }
+    for (std::size_t i = 0; i < surface->points.size(); ++i)
+      if (surface->normals[i].z() >= 0.5f) upward_.push_back(surface->points[i]);
+    upwardIndex_ = std::make_unique<PointBoxIndex>(upward_, 0.05);
   }
+}
+
+bool SceneOracle::onBar(const Vec3f& p) const {
+  if (!upwardIndex_) return true;
+  const double reach = 2 * options_.barWidth;
+  Aabb around;
+  // From under the point to a bar's width over it: the top of what it lies on (the point may be on
+  // a rounded front edge, the table's top 3 cm higher).
+  around.extend(Vec3d(p.x() - reach, p.y() - reach, p.z() - 0.02));
+  around.extend(Vec3d(p.x() + reach, p.y() + reach, p.z() + options_.barWidth));
+  // The strip's width from the spread across it: a uniform strip w wide has variance w^2 / 12.
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
+  std::size_t n = 0;
+  upwardIndex_->forEachInBox(around, [&](std::uint32_t i) {
+    const Eigen::Vector2d d((upward_[i] - p).head<2>().cast<double>());
+    if (d.squaredNorm() > reach * reach) return;
+    sum += d;
+    outer += d * d.transpose();
+    ++n;
+  });
+  if (n < 3) return false;  // nothing it rests on faces up there
+  const Eigen::Vector2d mean = sum / double(n);
+  const Eigen::Matrix2d covariance = outer / double(n) - mean * mean.transpose();
+  const double across = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(covariance).eigenvalues()[0];
+  return std::sqrt(12 * std::max(across, 0.0)) <= options_.barWidth;
 }
 
 namespace {
@@ -302,7 +346,6 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
   const Eigen::Affine3d toScene(pose);
   const Eigen::Affine3d toObject = toScene.inverse();
   const Aabb world = transformedBox(object.box(), toScene);
-  const double height = world.max.z() - world.min.z();
   Verdict v;
   // Penetration, and (for Hang and Ride) what passes near the object without touching it.
   const bool hang = category == "Hang";
@@ -313,7 +356,7 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     const double d = object.sdf().distance(q);
     if (d < -options_.penetrationDepth) ++v.inside;
     if (d < 0) v.deepest = std::max(v.deepest, -d);
-    if (hang && d > 0 && heldFromAbove(object, q, d, up)) ++v.bar;
+    if (hang && d > 0 && heldFromAbove(object, q, d, up) && onBar(points_[i])) ++v.bar;
     if (d >= 0 && d <= options_.seatGap && q.z() >= seatFrom) ++v.seat;
   });
   auto count = [&](const Aabb& box) {
@@ -364,7 +407,13 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
       Aabb column;
       column.extend(Vec3d(w.x() - r, w.y() - r, w.z() - options_.supportGap));
       column.extend(Vec3d(w.x() + r, w.y() + r, w.z() + 0.5 * options_.supportGap));
-      const bool held = count(column) >= options_.supportPoints;
+      // What a hung thing rests on faces up: a wall its back touches is not under it.
+      std::size_t n = 0;
+      if (hang && upwardIndex_)
+        upwardIndex_->forEachInBox(column, [&](std::uint32_t) { ++n; });
+      else
+        n = count(column);
+      const bool held = n >= options_.supportPoints;
       v.support += held;
       const std::size_t side = b.x() < 0 ? 0 : 1;
       ++total[side];
@@ -375,16 +424,18 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
                                      double(supported[1]) >= options_.feetShare * double(total[1]) && total[1] > 0
                                : double(v.support) >= options_.supportShare * double(object.base().size());
     // A hung thing stands on nothing: a cap lying on a table is held from above by the table's
-    // top under its crown, but its rim rests on it.
+    // top under its crown, but its rim rests on it; a cap over a shelf board's front edge rests a
+    // part of its rim on the board.
     if (hang) {
-      if (standing) return v.reason = reason::kPropped, v;
+      // (Without the scan's faces a wall's points count too: then only most of the base props it.)
+      const double share = upwardIndex_ ? options_.hangSupportShare : options_.supportShare;
+      if (double(v.support) >= share * double(object.base().size())) return v.reason = reason::kPropped, v;
     } else if (!standing) {
       return v.reason = reason::kNoSupport, v;
     }
   }
   if (category == "Place" || category == "Sit") {
-    const double headroom = std::min(height, options_.maxHeadroom);
-    v.above = count(slab(world, -0.01, world.max.z() + 0.01, world.max.z() + 0.01 + headroom));
+    v.above = count(slab(world, -0.01, world.max.z() + 0.01, world.max.z() + 0.01 + options_.headroom));
     if (v.above >= options_.enclosurePoints) return v.reason = reason::kEnclosed, v;
   } else if (category == "Fill") {
     // The opening: the middle half of the footprint, looking up.
@@ -417,7 +468,7 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
       const Vec3d q = toObject * points_[i].cast<double>();
       if (q.z() >= object.box().min.z()) return;  // seen in the box already
       const double d = object.sdf().distance(q);
-      if (d > 0 && heldFromAbove(object, q, d, up)) ++v.bar;
+      if (d > 0 && heldFromAbove(object, q, d, up) && onBar(points_[i])) ++v.bar;
     });
     if (v.bar == 0) return v.reason = reason::kNoBar, v;
     // Hung, not propped: a wall's top under a cap's crown holds it from above too, but the wall goes

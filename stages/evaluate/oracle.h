@@ -6,7 +6,8 @@
 // the category needs is there (Place and Sit: support under most of the object's base and free space
 // above it; Fill: something above the opening, the tap, and not a broad overhang (a seat, a table
 // top: the scene at that height all around the opening's axis); Hang: a part of the scene with the
-// object's material straight above it, the bar (through a hook, under a crown), and free space under
+// object's material straight above it, the bar (through a hook, under a crown; a strip of upward
+// faces no wider than a rail, not a table's edge), and free space under
 // the object (not a wall's top going on down through it); Ride: both feet on something (pegs, the
 // ground) and a seat touching it), and, where the training relation is known, that the scene comes as near the object
 // where the training scene object did (the near field); it gives the first reason it fails as a short code.
@@ -37,7 +38,7 @@ struct OracleOptions {
   double supportRadius = 0.015;       // metres around a base point (horizontally) they are looked for in
   double supportShare = 0.6;          // the share of the base points that must be supported
   double feetShare = 0.1;             // Ride: the share of each foot's base points that must be supported
-  double maxHeadroom = 0.5;           // free space needed above: the object's height, at most this, metres
+  double headroom = 0.03;             // Place, Sit: free space needed over the object's top, metres
   std::size_t enclosurePoints = 3;    // scene points in that space that make the object enclosed
   double tapReach = 0.5;              // Fill: how far above the opening the tap may be, metres
   double outletRing = 0.25;           // Fill: how far around the opening's axis a broad overhang is looked for, metres
@@ -49,6 +50,8 @@ struct OracleOptions {
   std::size_t freeSpacePoints = 64;   // surface samples of the object tested for free space
   double hangClearance = 0.1;         // Hang: free space needed under the object's lowest point, metres
   double barThickness = 0.05;         // Hang: ... from this far under it (a bar may be there), metres
+  double barWidth = 0.05;             // Hang: how wide across what it hangs from may be (a rail, a hook), metres
+  double hangSupportShare = 0.1;      // Hang: the share of its base resting on upward faces that props it
   double seatGap = 0.03;              // Ride: how near the seat must come to the object, metres
   double sdfVoxel = 0.004;            // resolution of the objects' distance fields, metres
   double contactDistance = 0.02;      // near field: query surface this near the training scene object
@@ -167,10 +170,17 @@ class SceneOracle {
   std::vector<bool> flat_;
   std::unique_ptr<RayCaster> rays_;  // over the scan mesh
   std::vector<Vec3f> faceNormals_;   // its faces' orientation (the caster's normals face the ray)
+  std::vector<Vec3f> upward_;        // the oriented surface's points that face up (the tops things rest on)
+  std::unique_ptr<PointBoxIndex> upwardIndex_;
   /// Whether more of six rays (along the axes, 3 m) from `q` meet the scan's faces from behind than
   /// from the front: behind a one-sided scan of a thin top (a desk seen from above), a stool under
   /// it meets the floor and the walls from the front.
   bool enclosedByBacks(const Vec3f& q) const;
+  /// Whether the scan's upward faces around `p` (within twice barWidth horizontally, from 2 cm
+  /// under it to barWidth over it) lie in a strip at most barWidth across: a rail, a hook's peg or a chair's back rail that
+  /// a hung thing can hook round, not a table's edge or a shelf board, which go on under it. True
+  /// where no surface was given.
+  bool onBar(const Vec3f& p) const;
 };
 
 }  // namespace aff

@@ -1,4 +1,4 @@
-// The oracle against a person's verdicts: 45 hand-made predictions in small scanned rooms (only the
+// The oracle against a person's verdicts: 51 hand-made predictions in small scanned rooms (only the
 // faces a scanner sees: the floor and walls from inside, furniture as closed boxes, bars), each with
 // the verdict a person gives and the oracle's reason, in every category and for every failure
 // reason, including the false "valid"s an earlier oracle gave on unseen furniture: a handbag hung
@@ -113,7 +113,8 @@ void expectVerdict(const Judge& judge, const OracleObject& object, const Mat4d& 
 
 // A living room: floor 4 x 4 m, a wall at x = 4 up to 2.5 m, a table (top 0.75 m over
 // [0.5, 1.5] x [0.5, 1.3]), a sofa body [2, 3.8] x [3, 3.9] up to 0.45 m with a back to 0.85 m,
-// a shelf unit with boards at 0.4 and 0.7 m and a cabinet closed all round.
+// a shelf unit with boards at 0.4 and 0.7 m, a cabinet closed all round, a chair, a coffee table
+// (top 0.4 m) and a low bench (top 0.325 m).
 Scan livingRoom() {
   Scan s;
   s.wallFacingMinusX(4, 0, 4, 2.5);
@@ -127,6 +128,8 @@ Scan livingRoom() {
   for (double x : {2.0, 2.35})
     for (double y : {1.8, 2.15}) s.box(Vec3d(x, y, 0), Vec3d(x + 0.05, y + 0.05, 0.42));
   s.box(Vec3d(2.0, 2.17, 0.5), Vec3d(2.4, 2.2, 0.9));  // ... and its back
+  s.table(0.3, 1.2, 1.8, 2.4, 0.40);                   // a coffee table, its underside at 0.36
+  s.table(0.3, 1.2, 2.5, 2.9, 0.325);                  // a low bench, its underside at 0.285
   s.floor(0, 4, 0, 4);
   return s;
 }
@@ -154,10 +157,16 @@ TEST(OracleCases, PlaceAMug) {
                 {"pressed against the table's underside, in the air", false, "no_support"});
   expectVerdict(judge, mug, at(0.75, 3.17, 0.701), "Place", {"on the upper shelf board", true, "valid"});
   expectVerdict(judge, mug, at(0.75, 3.17, 0.55), "Place", {"in the air between the boards", false, "no_support"});
+  // A handbag (26.8 cm high) on the floor under the coffee table has 9 cm over it: it was put there.
+  const OracleObject& bag = library("handbag");
+  expectVerdict(judge, bag, at(0.75, 2.1, onFloor), "Place", {"a handbag in the open under a coffee table", true, "valid"});
+  expectVerdict(judge, bag, at(0.75, 2.7, onFloor), "Place",
+                {"a handbag under a bench whose underside is 1.5 cm over it", false, "enclosed"});
 }
 
-// A handbag on a rack's bar (2 cm square, along x at 1.2 m), at a wall's foot, in the air and on
-// the floor; a cap on a peg, through a wall's top, on the floor.
+// A handbag on a rack's bar (2 cm square, along x at 1.2 m), at a wall's foot, in the air, on the
+// floor, over a table's edge and over a shelf board's, on a peg against a wall; a cap on a peg,
+// through a wall's top, on the floor, over a shelf board's edge.
 TEST(OracleCases, HangAHandbagAndACap) {
   Scan scan;
   scan.wallFacingMinusX(4, 0, 4, 1.2);
@@ -166,6 +175,8 @@ TEST(OracleCases, HangAHandbagAndACap) {
   scan.box(Vec3d(2.0, 2.99, 1.58), Vec3d(2.02, 3.01, 1.6));    // a peg, 2 cm
   scan.table(2.5, 3.5, 0.5, 1.3, 0.75);
   scan.box(Vec3d(0.5, 2.99, 0.93), Vec3d(1.5, 3.01, 0.95));  // a bar over the table's level
+  scan.box(Vec3d(3.7, 1.5, 1.38), Vec3d(4.0, 2.5, 1.4));     // a shelf board against the wall
+  scan.box(Vec3d(3.8, 2.99, 0.98), Vec3d(4.0, 3.01, 1.0));   // a peg out of the wall, 1 m up
   scan.floor(0, 4, 0, 4);
   const Judge judge(scan);
   const OracleObject& bag = library("handbag");
@@ -184,6 +195,14 @@ TEST(OracleCases, HangAHandbagAndACap) {
   expectVerdict(judge, bag, at(1.0, 3.0, 0.95 - handle + 0.001, 90), "Hang",
                 {"on a bar 95 cm up, hanging clear", true, "valid"});
   expectVerdict(judge, bag, at(3.0, 0.9, 0.6, 90), "Hang", {"its body through the table top", false, "penetration"});
+  // A loop over a broad edge: the far side of the handle (1.6 cm thick, too thin to count as
+  // penetrating) goes down through what it would have to pass round.
+  expectVerdict(judge, bag, at(3.5, 0.9, 0.75 - handle + 0.001, 0), "Hang",
+                {"its handle over the table's edge, its body half under the top", false, "no_bar"});
+  expectVerdict(judge, bag, at(3.7, 2.0, 1.4 - handle + 0.001, 0), "Hang",
+                {"its handle over the front edge of a shelf board fixed to the wall", false, "no_bar"});
+  expectVerdict(judge, bag, at(4.0 - 0.06 - 0.001, 3.0, 1.0 - handle + 0.001, 90), "Hang",
+                {"on a peg out of the wall, its back against the wall", true, "valid"});
   // A coat-hanger's hook (its inner top 22 cm over the hanger's bottom, 2.5 cm off its middle)
   // round the bar: the bar, thinner than a scan is flat across, says nothing of free space.
   const OracleObject& hanger = library("coat-hanger");
@@ -199,6 +218,8 @@ TEST(OracleCases, HangAHandbagAndACap) {
                 {"lying on the table top, its crown over it", false, "propped"});
   expectVerdict(judge, cap, at(4.05, 2.0, 1.2 - 0.08, 0), "Hang",
                 {"on the wall's top, 15 cm through it", false, "behind_surface"});
+  expectVerdict(judge, cap, at(3.7, 2.0375, 1.401, 0), "Hang",
+                {"over a shelf board's front edge, the back of its rim on the board", false, "propped"});
 }
 
 // A sink: a basin (box walls around a floor at 0.65 m) and a tap whose outlet is 25 cm above it.
