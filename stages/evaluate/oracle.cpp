@@ -323,6 +323,19 @@ bool heldFromAbove(const OracleObject& object, Vec3d q, double d, const Vec3d& u
   return false;
 }
 
+// True if the object's material lies within `reach` of `q` (object frame, outside it) along `dir`.
+bool materialWithin(const OracleObject& object, Vec3d q, const Vec3d& dir, double reach) {
+  double travelled = 0;
+  for (int step = 0; step < 256 && travelled <= reach; ++step) {
+    const double d = object.sdf().distance(q);
+    if (d <= 0) return true;
+    const double advance = std::max(d, 0.001);
+    q += advance * dir;
+    travelled += advance;
+  }
+  return false;
+}
+
 bool needsSupport(const std::string& c) { return c == "Place" || c == "Sit" || c == "Fill" || c == "Ride"; }
 
 }  // namespace
@@ -435,7 +448,12 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     }
   }
   if (category == "Place" || category == "Sit") {
-    v.above = count(slab(world, -0.01, world.max.z() + 0.01, world.max.z() + 0.01 + options_.headroom));
+    // Only over the object itself: a ball's bounding box reaches under a chair's seat beside it.
+    const Vec3d down = -up;
+    const double reach = 0.01 + options_.headroom;
+    index_.forEachInBox(slab(world, -0.01, world.max.z() + 0.01, world.max.z() + reach), [&](std::uint32_t i) {
+      if (materialWithin(object, toObject * points_[i].cast<double>(), down, reach)) ++v.above;
+    });
     if (v.above >= options_.enclosurePoints) return v.reason = reason::kEnclosed, v;
   } else if (category == "Fill") {
     // The opening: the middle half of the footprint, looking up.

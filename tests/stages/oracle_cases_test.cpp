@@ -1,4 +1,4 @@
-// The oracle against a person's verdicts: 51 hand-made predictions in small scanned rooms (only the
+// The oracle against a person's verdicts: 52 hand-made predictions in small scanned rooms (only the
 // faces a scanner sees: the floor and walls from inside, furniture as closed boxes, bars), each with
 // the verdict a person gives and the oracle's reason, in every category and for every failure
 // reason, including the false "valid"s an earlier oracle gave on unseen furniture: a handbag hung
@@ -162,6 +162,8 @@ TEST(OracleCases, PlaceAMug) {
   expectVerdict(judge, bag, at(0.75, 2.1, onFloor), "Place", {"a handbag in the open under a coffee table", true, "valid"});
   expectVerdict(judge, bag, at(0.75, 2.7, onFloor), "Place",
                 {"a handbag under a bench whose underside is 1.5 cm over it", false, "enclosed"});
+  expectVerdict(judge, bag, at(0.75, 2.47, onFloor), "Place",
+                {"a handbag beside the bench, the bench's edge over its body's, 9.5 cm higher", true, "valid"});
 }
 
 // A handbag on a rack's bar (2 cm square, along x at 1.2 m), at a wall's foot, in the air, on the
