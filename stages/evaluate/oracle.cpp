@@ -111,11 +111,16 @@ void OracleOptions::declare(OptionTable& o) {
       .atMost(0.5);
   o.bind("hang_support_share", &hangSupportShare,
          "Hang: the share of the object's base points resting on upward faces of the scan (within support_radius "
-         "and support_gap) that makes it propped rather than hung: a cap lying on a table, or with its rim on a "
-         "shelf board's front edge; a wall that a hung bag's back touches faces sideways and does not count "
+         "and support_gap) that makes it propped rather than hung (a hung thing rests on nothing; 0.04 is two of "
+         "the 48 base points): a cap lying on a table, or with its rim on a shelf board's front edge; a wall that a hung bag's back touches faces sideways and does not count "
          "(without a scan mesh any scene points count, and support_share props it).")
       .greaterThan(0)
       .atMost(1);
+  o.bind("bar_points", &barPoints,
+         "Hang: how many scene points on a bar, under the object's material, it must hang from: a hook rests on a "
+         "stretch of a bar's top; a single point is a corner or a stray.")
+      .atLeast(1)
+      .atMost(1000);
   o.bind("seat_gap", &seatGap, "Ride: how near the seat must come to the rider, metres.").greaterThan(0).atMost(0.2);
   o.bind("contact_distance", &contactDistance,
          "Near field: the query's surface within this many metres of the training scene object at the training pose "
@@ -488,7 +493,8 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
       const double d = object.sdf().distance(q);
       if (d > 0 && heldFromAbove(object, q, d, up) && onBar(points_[i])) ++v.bar;
     });
-    if (v.bar == 0) return v.reason = reason::kNoBar, v;
+    // A hook rests on a stretch of a bar's top, several scan points; one is a corner or a stray.
+    if (v.bar < options_.barPoints) return v.reason = reason::kNoBar, v;
     // Hung, not propped: a wall's top under a cap's crown holds it from above too, but the wall goes
     // on down through its opening, deeper than a bar is thick.
     v.under = count(slab(world, -0.01, world.min.z() - options_.hangClearance, world.min.z() - options_.barThickness));
