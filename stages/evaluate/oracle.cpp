@@ -103,16 +103,20 @@ void OracleOptions::declare(OptionTable& o) {
          "scene points deeper than this, to hang_clearance, prop it up.")
       .greaterThan(0)
       .atMost(0.5);
-  o.bind("bar_width", &barWidth,
-         "Hang: how wide across, metres, what it hangs from may be: the scan's upward faces within twice this of a "
-         "point it hangs from, from 2 cm under it to this much over it, must lie in a strip this wide (a rail, a peg, a "
-         "chair's back rail); a table's edge or a shelf board goes on under the hook and fails no_bar.")
+  o.bind(
+       "bar_width", &barWidth,
+       "Hang: how wide across, metres, what it hangs from may be: the scan's upward faces within twice this of a "
+       "point it hangs from, from 2 cm under it to this much over it, must lie in a strip this wide (a rail, a peg, a "
+       "chair's back rail); a table's edge or a shelf board goes on under the hook and fails no_bar.")
       .greaterThan(0)
       .atMost(0.5);
   o.bind("hang_support_share", &hangSupportShare,
-         "Hang: the share of the object's base points resting on upward faces of the scan (within support_radius "
-         "and support_gap) that makes it propped rather than hung (a hung thing rests on nothing; 0.04 is two of "
-         "the 48 base points): a cap lying on a table, or with its rim on a shelf board's front edge; a wall that a hung bag's back touches faces sideways and does not count "
+         "Hang: the share of the object's base points resting on broad upward faces of the scan (within "
+         "support_radius and support_gap; broad: not on a bar, see bar_width) that makes it propped rather than hung "
+         "(a hung thing rests on nothing; 0.04 is two of "
+         "the 48 base points): a cap lying on a table, or with its rim on a shelf board's front edge; a wall that a "
+         "hung bag's back touches faces sideways, and the peg a cap's rim "
+         "comes near is a bar: neither counts "
          "(without a scan mesh any scene points count, and support_share props it).")
       .greaterThan(0)
       .atMost(1);
@@ -425,10 +429,11 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
       Aabb column;
       column.extend(Vec3d(w.x() - r, w.y() - r, w.z() - options_.supportGap));
       column.extend(Vec3d(w.x() + r, w.y() + r, w.z() + 0.5 * options_.supportGap));
-      // What a hung thing rests on faces up: a wall its back touches is not under it.
+      // What props a hung thing up faces up and is broad: a wall its back touches is not under it,
+      // nor is the peg or bar it hangs from where its rim comes near it.
       std::size_t n = 0;
       if (hang && upwardIndex_)
-        upwardIndex_->forEachInBox(column, [&](std::uint32_t) { ++n; });
+        upwardIndex_->forEachInBox(column, [&](std::uint32_t i) { n += !onBar(upward_[i]); });
       else
         n = count(column);
       const bool held = n >= options_.supportPoints;

@@ -178,9 +178,9 @@ class SceneOracle {
   /// it meets the floor and the walls from the front.
   bool enclosedByBacks(const Vec3f& q) const;
   /// Whether the scan's upward faces around `p` (within twice barWidth horizontally, from 2 cm
-  /// under it to barWidth over it) lie in a strip at most barWidth across: a rail, a hook's peg or a chair's back rail that
-  /// a hung thing can hook round, not a table's edge or a shelf board, which go on under it. True
-  /// where no surface was given.
+  /// under it to barWidth over it) lie in a strip at most barWidth across: a rail, a hook's peg or a chair's back rail
+  /// that a hung thing can hook round, not a table's edge or a shelf board, which go on under it. True where no surface
+  /// was given.
   bool onBar(const Vec3f& p) const;
 };
 

@@ -159,7 +159,8 @@ TEST(OracleCases, PlaceAMug) {
   expectVerdict(judge, mug, at(0.75, 3.17, 0.55), "Place", {"in the air between the boards", false, "no_support"});
   // A handbag (26.8 cm high) on the floor under the coffee table has 9 cm over it: it was put there.
   const OracleObject& bag = library("handbag");
-  expectVerdict(judge, bag, at(0.75, 2.1, onFloor), "Place", {"a handbag in the open under a coffee table", true, "valid"});
+  expectVerdict(judge, bag, at(0.75, 2.1, onFloor), "Place",
+                {"a handbag in the open under a coffee table", true, "valid"});
   expectVerdict(judge, bag, at(0.75, 2.7, onFloor), "Place",
                 {"a handbag under a bench whose underside is 1.5 cm over it", false, "enclosed"});
   expectVerdict(judge, bag, at(0.75, 2.47, onFloor), "Place",
