@@ -436,7 +436,9 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
         upwardIndex_->forEachInBox(column, [&](std::uint32_t i) { n += !onBar(upward_[i]); });
       else
         n = count(column);
-      const bool held = n >= options_.supportPoints;
+      // The floor holds what stands on it also where the scan has a hole in it.
+      const bool onFloor = !hang && floor_ && w.z() - *floor_ <= options_.supportGap;
+      const bool held = n >= options_.supportPoints || onFloor;
       v.support += held;
       const std::size_t side = b.x() < 0 ? 0 : 1;
       ++total[side];

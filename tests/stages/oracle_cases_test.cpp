@@ -1,4 +1,4 @@
-// The oracle against a person's verdicts: 52 hand-made predictions in small scanned rooms (only the
+// The oracle against a person's verdicts: 53 hand-made predictions in small scanned rooms (only the
 // faces a scanner sees: the floor and walls from inside, furniture as closed boxes, bars), each with
 // the verdict a person gives and the oracle's reason, in every category and for every failure
 // reason, including the false "valid"s an earlier oracle gave on unseen furniture: a handbag hung
@@ -114,7 +114,7 @@ void expectVerdict(const Judge& judge, const OracleObject& object, const Mat4d& 
 // A living room: floor 4 x 4 m, a wall at x = 4 up to 2.5 m, a table (top 0.75 m over
 // [0.5, 1.5] x [0.5, 1.3]), a sofa body [2, 3.8] x [3, 3.9] up to 0.45 m with a back to 0.85 m,
 // a shelf unit with boards at 0.4 and 0.7 m, a cabinet closed all round, a chair, a coffee table
-// (top 0.4 m) and a low bench (top 0.325 m).
+// (top 0.4 m), a low bench (top 0.325 m) and a 40 cm hole in the scan of the floor.
 Scan livingRoom() {
   Scan s;
   s.wallFacingMinusX(4, 0, 4, 2.5);
@@ -127,9 +127,10 @@ Scan livingRoom() {
   s.box(Vec3d(2.0, 1.8, 0.42), Vec3d(2.4, 2.2, 0.45));  // a chair's seat ...
   for (double x : {2.0, 2.35})
     for (double y : {1.8, 2.15}) s.box(Vec3d(x, y, 0), Vec3d(x + 0.05, y + 0.05, 0.42));
-  s.box(Vec3d(2.0, 2.17, 0.5), Vec3d(2.4, 2.2, 0.9));  // ... and its back
-  s.table(0.3, 1.2, 1.8, 2.4, 0.40);                   // a coffee table, its underside at 0.36
-  s.table(0.3, 1.2, 2.5, 2.9, 0.325);                  // a low bench, its underside at 0.285
+  s.box(Vec3d(2.0, 2.17, 0.5), Vec3d(2.4, 2.2, 0.9));                    // ... and its back
+  s.table(0.3, 1.2, 1.8, 2.4, 0.40);                                     // a coffee table, its underside at 0.36
+  s.table(0.3, 1.2, 2.5, 2.9, 0.325);                                    // a low bench, its underside at 0.285
+  s.footprints.push_back(Aabb{Vec3d(3.0, 1.0, 0), Vec3d(3.4, 1.4, 0)});  // a hole in the floor's scan
   s.floor(0, 4, 0, 4);
   return s;
 }
@@ -141,6 +142,7 @@ TEST(OracleCases, PlaceAMug) {
   expectVerdict(judge, mug, at(1.0, 0.9, onTable), "Place", {"on the table top", true, "valid"});
   expectVerdict(judge, mug, at(1.8, 2.8, onFloor), "Place", {"on the floor in the open", true, "valid"});
   expectVerdict(judge, mug, at(1.0, 0.9, onFloor), "Place", {"on the floor under the table", true, "valid"});
+  expectVerdict(judge, mug, at(3.2, 1.2, onFloor), "Place", {"on the floor where its scan has a hole", true, "valid"});
   expectVerdict(judge, mug, at(2.9, 3.3, 0.451), "Place", {"on the sofa's seat", true, "valid"});
   expectVerdict(judge, mug, at(0.75, 3.17, 0.401), "Place", {"on the lower shelf board", true, "valid"});
   expectVerdict(judge, mug, at(2.2, 2.0, 0.451), "Place", {"on the chair's seat", true, "valid"});
