@@ -51,9 +51,15 @@ void OracleOptions::declare(OptionTable& o) {
          "table's underside this near leaves no room to put it there; in the open under a table it is placeable.")
       .greaterThan(0)
       .atMost(3);
-  o.bind("enclosure_points", &enclosurePoints, "How many scene points in that space make the object enclosed.")
+  o.bind("enclosure_points", &enclosurePoints,
+         "How many scene points in that space, over the object's material, may make the object enclosed.")
       .atLeast(1)
       .atMost(1000);
+  o.bind("enclosure_share", &enclosureShare,
+         "... where they lie over this share of its top (2 cm columns whose material is within the headroom of its "
+         "top): a board over its whole top encloses it; an armchair's arm over a stool's edge does not.")
+      .greaterThan(0)
+      .atMost(1);
   o.bind("tap_reach", &tapReach, "Fill: how far above the container's opening the tap may be, metres.")
       .greaterThan(0)
       .atMost(3);
@@ -463,10 +469,36 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     // Only over the object itself: a ball's bounding box reaches under a chair's seat beside it.
     const Vec3d down = -up;
     const double reach = 0.01 + options_.headroom;
-    index_.forEachInBox(slab(world, -0.01, world.max.z() + 0.01, world.max.z() + reach), [&](std::uint32_t i) {
-      if (materialWithin(object, toObject * points_[i].cast<double>(), down, reach)) ++v.above;
+    const Aabb over = slab(world, -0.01, world.max.z() + 0.01, world.max.z() + reach);
+    // Over a share of its top, not its edge: a stool pushed under an armchair's arm is placeable.
+    constexpr double kCell = 0.02;
+    const int nx = std::max(1, int(std::ceil((over.max.x() - over.min.x()) / kCell)));
+    const int ny = std::max(1, int(std::ceil((over.max.y() - over.min.y()) / kCell)));
+    auto cellOf = [&](double x, double y) {
+      const int i = std::clamp(int((x - over.min.x()) / kCell), 0, nx - 1);
+      const int j = std::clamp(int((y - over.min.y()) / kCell), 0, ny - 1);
+      return std::size_t(j) * std::size_t(nx) + std::size_t(i);
+    };
+    std::vector<char> covered(std::size_t(nx) * std::size_t(ny), 0);
+    index_.forEachInBox(over, [&](std::uint32_t i) {
+      if (!materialWithin(object, toObject * points_[i].cast<double>(), down, reach)) return;
+      ++v.above;
+      covered[cellOf(points_[i].x(), points_[i].y())] = 1;
     });
-    if (v.above >= options_.enclosurePoints) return v.reason = reason::kEnclosed, v;
+    if (v.above >= options_.enclosurePoints) {
+      // Its top: the columns where its material lies within the headroom under its box's top.
+      std::size_t top = 0, under = 0;
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const Vec3d from(over.min.x() + (i + 0.5) * kCell, over.min.y() + (j + 0.5) * kCell, over.max.z());
+          if (!materialWithin(object, toObject * from, down, over.max.z() - world.max.z() + options_.headroom))
+            continue;
+          ++top;
+          under += covered[std::size_t(j) * std::size_t(nx) + std::size_t(i)];
+        }
+      v.covered = top ? double(under) / double(top) : 1.0;
+      if (v.covered >= options_.enclosureShare) return v.reason = reason::kEnclosed, v;
+    }
   } else if (category == "Fill") {
     // The opening: the middle half of the footprint, looking up.
     const Vec3d size = world.max - world.min;

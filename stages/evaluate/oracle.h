@@ -39,7 +39,8 @@ struct OracleOptions {
   double supportShare = 0.6;          // the share of the base points that must be supported
   double feetShare = 0.1;             // Ride: the share of each foot's base points that must be supported
   double headroom = 0.03;             // Place, Sit: free space needed over the object's top, metres
-  std::size_t enclosurePoints = 3;    // scene points in that space that make the object enclosed
+  std::size_t enclosurePoints = 3;    // scene points in that space that may make the object enclosed
+  double enclosureShare = 0.25;       // ... where they lie over this share of its top
   double tapReach = 0.5;              // Fill: how far above the opening the tap may be, metres
   double outletRing = 0.25;           // Fill: how far around the opening's axis a broad overhang is looked for, metres
   int outletSectors = 5;              // Fill: of 8 directions, how many scene points at the outlet's height may fill
@@ -137,6 +138,7 @@ struct Verdict {
   double deepest = 0;       // the deepest scene point's depth inside the object, metres (0: none inside)
   std::size_t support = 0;  // base points with scene points under them (Place, Sit, Fill, Ride)
   std::size_t above = 0;    // scene points in the space above (Place, Sit) or over the opening (Fill)
+  double covered = 0;       // Place, Sit: the share of its top those points lie over (0: not measured)
   int outletSectors = 0;    // Fill: of 8 directions around the opening's axis, those with scene at the outlet's height
   std::size_t bar = 0;      // Hang: scene points the object rests on from above without touching them
   std::size_t under = 0;    // Hang: scene points in the free space under it

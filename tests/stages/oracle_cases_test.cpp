@@ -1,4 +1,4 @@
-// The oracle against a person's verdicts: 53 hand-made predictions in small scanned rooms (only the
+// The oracle against a person's verdicts: 55 hand-made predictions in small scanned rooms (only the
 // faces a scanner sees: the floor and walls from inside, furniture as closed boxes, bars), each with
 // the verdict a person gives and the oracle's reason, in every category and for every failure
 // reason, including the false "valid"s an earlier oracle gave on unseen furniture: a handbag hung
@@ -114,7 +114,8 @@ void expectVerdict(const Judge& judge, const OracleObject& object, const Mat4d& 
 // A living room: floor 4 x 4 m, a wall at x = 4 up to 2.5 m, a table (top 0.75 m over
 // [0.5, 1.5] x [0.5, 1.3]), a sofa body [2, 3.8] x [3, 3.9] up to 0.45 m with a back to 0.85 m,
 // a shelf unit with boards at 0.4 and 0.7 m, a cabinet closed all round, a chair, a coffee table
-// (top 0.4 m), a low bench (top 0.325 m) and a 40 cm hole in the scan of the floor.
+// (top 0.4 m), a low bench (top 0.325 m), an armchair's arm (the rest of the armchair out of the
+// picture) and a 40 cm hole in the scan of the floor.
 Scan livingRoom() {
   Scan s;
   s.wallFacingMinusX(4, 0, 4, 2.5);
@@ -131,6 +132,7 @@ Scan livingRoom() {
   s.table(0.3, 1.2, 1.8, 2.4, 0.40);                                     // a coffee table, its underside at 0.36
   s.table(0.3, 1.2, 2.5, 2.9, 0.325);                                    // a low bench, its underside at 0.285
   s.footprints.push_back(Aabb{Vec3d(3.0, 1.0, 0), Vec3d(3.4, 1.4, 0)});  // a hole in the floor's scan
+  s.box(Vec3d(3.46, 1.9, 0.47), Vec3d(3.8, 2.1, 0.52));                  // an armchair's arm, 47 cm up
   s.floor(0, 4, 0, 4);
   return s;
 }
@@ -165,6 +167,12 @@ TEST(OracleCases, PlaceAMug) {
                 {"a handbag in the open under a coffee table", true, "valid"});
   expectVerdict(judge, bag, at(0.75, 2.7, onFloor), "Place",
                 {"a handbag under a bench whose underside is 1.5 cm over it", false, "enclosed"});
+  // A stool (its seat's top 45 cm up, 18 cm round) with an armchair's arm 2 cm over its seat's edge.
+  const OracleObject& stool = library("stool");
+  expectVerdict(judge, stool, at(3.3, 2.0, onFloor), "Place",
+                {"a stool pushed against an armchair, the arm over its seat's edge", true, "valid"});
+  expectVerdict(judge, stool, at(3.6, 2.0, onFloor), "Place",
+                {"a stool under an armchair's arm, 2 cm over its seat's middle", false, "enclosed"});
   expectVerdict(judge, bag, at(0.75, 2.47, onFloor), "Place",
                 {"a handbag beside the bench, the bench's edge over its body's, 9.5 cm higher", true, "valid"});
 }
