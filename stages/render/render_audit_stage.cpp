@@ -104,7 +104,12 @@ void RenderAuditStage::process(StageContext& ctx) {
       if (!f) continue;
       key.text(f->role).text(f->hash);
       for (auto& row : readVerdictsCsv(ctx.resolve(*f)))
-        if (row.score >= threshold) groups[row.category + "/" + row.reason].push_back({std::move(row), refined});
+        // Those that landed on an afforded place apart: a category's predictions are mostly on
+        // the floor, and a sample of all would show few on the furniture.
+        if (row.score >= threshold) {
+          const std::string group = row.category + "/" + row.reason + (row.landsOn.empty() ? "" : "/landed");
+          groups[group].push_back({std::move(row), refined});
+        }
     }
   }
   for (const auto& item : objects.items)
@@ -167,11 +172,13 @@ void RenderAuditStage::process(StageContext& ctx) {
   const RenderOptions options = settings_.renderOptions();
   std::vector<std::pair<std::string, fs::path>> files;
   json entries = json::array();
-  std::string markdown = "# Oracle audit: " + run + "\n\nA seeded sample of " + std::to_string(perGroup_) +
-                         " judged predictions (score >= " + fixed3(threshold) +
-                         ") per category and verdict. Fill in the last column: does a person agree?\n\n"
-                         "| image | category | oracle | pair | scene | test point | score | lands on | person |\n"
-                         "|---|---|---|---|---|---|---|---|---|\n";
+  std::string markdown =
+      "# Oracle audit: " + run + "\n\nA seeded sample of " + std::to_string(perGroup_) +
+      " judged predictions (score >= " + fixed3(threshold) +
+      ") per category and verdict, those that landed on an afforded place of the ground truth apart. Fill in "
+      "the last column: does a person agree?\n\n"
+      "| image | category | oracle | pair | scene | test point | score | lands on | person |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [group, picks] : sample) {
     for (std::size_t k = 0; k < picks.size(); ++k) {
       const Pick& p = picks[k];

@@ -1,6 +1,8 @@
 // render.audit: close-ups for a person to check the oracle. From an evaluate.affordances stage's
 // verdicts on one prediction run, a seeded random sample of judged predictions (at or above the
-// evaluation's threshold) for every category and verdict (valid, and each reason it fails), each
+// evaluation's threshold) for every category and verdict (valid, and each reason it fails; those
+// that landed on an afforded place of the ground truth apart, as a category's predictions are
+// mostly on the floor), each
 // rendered as a close-up of the scan with the query object at its pose (green where the oracle
 // accepts it, red where it does not; Embree ray casting, OpenImageIO), captioned with the pair,
 // score, verdict, the oracle's measures and the place it landed on. Writes `audit/*.png`,

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/engine/runner.h"
@@ -400,7 +402,10 @@ class EvaluateStageTest : public ::testing::Test {
            "  - tag: single\n    type: predict.affordances\n    inputs: [read, train, objects]\n"
            "    options: {mode: single, test_points: 40, threshold: 0.3}\n"
            "  - tag: evaluate\n    type: evaluate.affordances\n    inputs: " +
-           evaluateInputs + "\n    options: {threshold: 0.3, roc_min_score: 0.1}\n";
+           evaluateInputs +
+           "\n    options: {threshold: 0.3, roc_min_score: 0.1}\n"
+           "  - tag: audit\n    type: render.audit\n    inputs: [evaluate, read, predict, objects]\n"
+           "    options: {per_group: 2, width: 64, height: 48}\n";
   }
   test::TempDir dir_;
   StageRegistry registry_;
@@ -487,6 +492,24 @@ TEST_F(EvaluateStageTest, AnUnmergedDescriptorAgreesWithTheBaselineAndEveryPredi
   EXPECT_EQ(modelValid, validPlace);
   EXPECT_EQ(modelReached, reachedPlace);
   EXPECT_EQ(summary["runs"]["predict"]["surface_recall"]["Place"]["reached"].get<std::size_t>(), reachedPlace);
+  // The audit: per category and verdict, those that landed on a place of the ground truth apart, a
+  // sample of per_group (or all there are), each with its close-up.
+  const auto audit = nlohmann::json::parse(readFile(dir_ / "out/audit/audit.json"));
+  std::map<std::string, std::size_t> sampled;
+  for (const auto& e : audit["images"]) {
+    const std::string landed = e["lands_on"].get<std::string>().empty() ? "" : "/landed";
+    ++sampled[e["category"].get<std::string>() + "/" + e["reason"].get<std::string>() + landed];
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir_ / "out/audit" / e["file"].get<std::string>())) << e.dump();
+    EXPECT_EQ(e["valid"].get<bool>(), e["reason"] == "valid") << e.dump();
+  }
+  ASSERT_FALSE(audit["judged"].empty());
+  bool anyLanded = false;
+  for (const auto& [group, n] : audit["judged"].items()) {
+    EXPECT_EQ(sampled[group], std::min<std::size_t>(2, n.get<std::size_t>())) << group;
+    anyLanded = anyLanded || group.find("/landed") != std::string::npos;
+  }
+  EXPECT_EQ(sampled.size(), audit["judged"].size());
+  EXPECT_EQ(anyLanded, landedPlace > 0);
   // Place-mug's own training pose, judged against the table it was trained on, is valid.
   ASSERT_TRUE(summary.contains("training_poses_rejected"));
   EXPECT_TRUE(summary["training_poses_rejected"].empty()) << summary["training_poses_rejected"].dump();
