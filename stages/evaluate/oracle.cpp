@@ -109,11 +109,11 @@ void OracleOptions::declare(OptionTable& o) {
          "scene points deeper than this, to hang_clearance, prop it up.")
       .greaterThan(0)
       .atMost(0.5);
-  o.bind(
-       "bar_width", &barWidth,
-       "Hang: how wide across, metres, what it hangs from may be: the scan's upward faces within twice this of a "
-       "point it hangs from, from 2 cm under it to this much over it, must lie in a strip this wide (a rail, a peg, a "
-       "chair's back rail); a table's edge or a shelf board goes on under the hook and fails no_bar.")
+  o.bind("bar_width", &barWidth,
+         "Hang: how wide across, metres, what it hangs from may be: the scan's upward faces within twice this of a "
+         "point it hangs from, from 2 cm under it to 10 cm over it, must lie in a strip this wide (a rail, a peg, a "
+         "chair's back rail; a scan fattens a 3 cm rail into a ribbon 8 to 11 cm wide); a table's edge or a shelf "
+         "board goes on under the hook and fails no_bar.")
       .greaterThan(0)
       .atMost(0.5);
   o.bind("hang_support_share", &hangSupportShare,
@@ -128,7 +128,7 @@ void OracleOptions::declare(OptionTable& o) {
       .atMost(1);
   o.bind("bar_points", &barPoints,
          "Hang: how many scene points on a bar, under the object's material, it must hang from: a hook rests on a "
-         "stretch of a bar's top; a single point is a corner or a stray.")
+         "stretch of a bar's top (at 1 cm, two points or more); a single point is a corner or a stray.")
       .atLeast(1)
       .atMost(1000);
   o.bind("seat_gap", &seatGap, "Ride: how near the seat must come to the rider, metres.").greaterThan(0).atMost(0.2);
@@ -284,10 +284,10 @@ bool SceneOracle::onBar(const Vec3f& p) const {
   if (!upwardIndex_) return true;
   const double reach = 2 * options_.barWidth;
   Aabb around;
-  // From under the point to a bar's width over it: the top of what it lies on (the point may be on
-  // a rounded front edge, the table's top 3 cm higher).
+  // From under the point to 10 cm over it: the top of what it lies on (the point may be on a
+  // table's rounded front edge, or its apron, the top some centimetres higher).
   around.extend(Vec3d(p.x() - reach, p.y() - reach, p.z() - 0.02));
-  around.extend(Vec3d(p.x() + reach, p.y() + reach, p.z() + options_.barWidth));
+  around.extend(Vec3d(p.x() + reach, p.y() + reach, p.z() + 0.1));
   // The strip's width from the spread across it: a uniform strip w wide has variance w^2 / 12.
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();

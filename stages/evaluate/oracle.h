@@ -51,9 +51,9 @@ struct OracleOptions {
   std::size_t freeSpacePoints = 64;   // surface samples of the object tested for free space
   double hangClearance = 0.1;         // Hang: free space needed under the object's lowest point, metres
   double barThickness = 0.05;         // Hang: ... from this far under it (a bar may be there), metres
-  double barWidth = 0.05;             // Hang: how wide across what it hangs from may be (a rail, a hook), metres
+  double barWidth = 0.14;             // Hang: how wide across what it hangs from may be (a rail, a hook), metres
   double hangSupportShare = 0.04;     // Hang: the share of its base resting on upward faces that props it
-  std::size_t barPoints = 3;          // Hang: scene points on a bar under its material that it hangs from
+  std::size_t barPoints = 2;          // Hang: scene points on a bar under its material that it hangs from
   double seatGap = 0.03;              // Ride: how near the seat must come to the object, metres
   double sdfVoxel = 0.004;            // resolution of the objects' distance fields, metres
   double contactDistance = 0.02;      // near field: query surface this near the training scene object
@@ -180,7 +180,7 @@ class SceneOracle {
   /// it meets the floor and the walls from the front.
   bool enclosedByBacks(const Vec3f& q) const;
   /// Whether the scan's upward faces around `p` (within twice barWidth horizontally, from 2 cm
-  /// under it to barWidth over it) lie in a strip at most barWidth across: a rail, a hook's peg or a chair's back rail
+  /// under it to 10 cm over it) lie in a strip at most barWidth across: a rail, a hook's peg or a chair's back rail
   /// that a hung thing can hook round, not a table's edge or a shelf board, which go on under it. True where no surface
   /// was given.
   bool onBar(const Vec3f& p) const;
