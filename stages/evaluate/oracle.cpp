@@ -262,6 +262,7 @@ SceneOracle::SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& 
                          const OrientedSurface* surface)
     : points_(points), options_(options), index_(points, 0.05), nearest_(points), floor_(floor) {
   options_.check();
+  for (const auto& q : points) extent_.extend(q.cast<double>());
   if (surface && !surface->points.empty()) {
     surface_ = std::make_unique<NearestNeighbourIndex>(surface->points);
     normals_ = surface->normals;
@@ -406,6 +407,13 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
     // sided in a scan from above, a coat-hanger is beside it, not behind it.
     for (const auto& s : object.samples()) {
       const Vec3f q = (toScene * s).cast<float>();
+      // Beyond the scan's horizontal extent is outside the room, where a wall hidden behind
+      // furniture left a hole in the scan.
+      if (q.x() < extent_.min.x() - options_.behindDepth || q.x() > extent_.max.x() + options_.behindDepth ||
+          q.y() < extent_.min.y() - options_.behindDepth || q.y() > extent_.max.y() + options_.behindDepth) {
+        ++v.behind;
+        continue;
+      }
       const auto hit = surface_->nearest(q);
       if (!hit.found || !flat_[hit.index]) continue;
       const float side = (q - surface_->position(hit.index)).dot(normals_[hit.index]);

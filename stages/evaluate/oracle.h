@@ -168,6 +168,7 @@ class SceneOracle {
   PointBoxIndex index_;
   NearestNeighbourIndex nearest_;
   std::optional<double> floor_;
+  Aabb extent_;                                     // the scene's points' bounds
   std::unique_ptr<NearestNeighbourIndex> surface_;  // over the oriented surface's points
   std::vector<Vec3f> normals_;
   std::vector<bool> flat_;

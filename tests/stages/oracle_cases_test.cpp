@@ -1,4 +1,4 @@
-// The oracle against a person's verdicts: 55 hand-made predictions in small scanned rooms (only the
+// The oracle against a person's verdicts: 57 hand-made predictions in small scanned rooms (only the
 // faces a scanner sees: the floor and walls from inside, furniture as closed boxes, bars), each with
 // the verdict a person gives and the oracle's reason, in every category and for every failure
 // reason, including the false "valid"s an earlier oracle gave on unseen furniture: a handbag hung
@@ -233,6 +233,22 @@ TEST(OracleCases, HangAHandbagAndACap) {
                 {"on the wall's top, 15 cm through it", false, "behind_surface"});
   expectVerdict(judge, cap, at(3.7, 2.0375, 1.401, 0), "Hang",
                 {"over a shelf board's front edge, the back of its rim on the board", false, "propped"});
+}
+
+// A wall scanned only above 1.1 m (furniture hid its foot from the sensor), a peg out of it: a
+// handbag on the peg with half its body beyond the wall, where the scan has nothing, is through it.
+TEST(OracleCases, HangThroughAWallTheScanDidNotSee) {
+  Scan scan;
+  scan.plane(Vec3d(4, 0, 1.1), Vec3d(0, 0, 1.4), Vec3d(0, 4, 0));  // the wall at x = 4, facing -x
+  scan.box(Vec3d(3.8, 2.99, 0.98), Vec3d(4.0, 3.01, 1.0));         // a peg, 1 m up
+  scan.floor(0, 4, 0, 4);
+  const Judge judge(scan);
+  const OracleObject& bag = library("handbag");
+  const double handle = 0.252;
+  expectVerdict(judge, bag, at(3.93, 3.0, 1.0 - handle + 0.001, 90), "Hang",
+                {"on the peg, its back 1 cm off the wall", true, "valid"});
+  expectVerdict(judge, bag, at(4.0, 3.0, 1.0 - handle + 0.001, 90), "Hang",
+                {"on the peg, half its body beyond the wall", false, "behind_surface"});
 }
 
 // A sink: a basin (box walls around a floor at 0.65 m) and a tap whose outlet is 25 cm above it.
