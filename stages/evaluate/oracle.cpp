@@ -128,7 +128,7 @@ void OracleOptions::declare(OptionTable& o) {
       .atMost(1);
   o.bind("bar_points", &barPoints,
          "Hang: how many scene points on a bar, under the object's material, it must hang from: a hook rests on a "
-         "stretch of a bar's top (at 1 cm, two points or more); a single point is a corner or a stray.")
+         "stretch of a bar's top; an umbrella's thin hook meets one scan point of the clothes rack's rail.")
       .atLeast(1)
       .atMost(1000);
   o.bind("seat_gap", &seatGap, "Ride: how near the seat must come to the rider, metres.").greaterThan(0).atMost(0.2);
@@ -540,7 +540,7 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
       const double d = object.sdf().distance(q);
       if (d > 0 && heldFromAbove(object, q, d, up) && onBar(points_[i])) ++v.bar;
     });
-    // A hook rests on a stretch of a bar's top, several scan points; one is a corner or a stray.
+    // What it hangs from: scan points on a bar (a thin hook may meet one of the rail's).
     if (v.bar < options_.barPoints) return v.reason = reason::kNoBar, v;
     // Hung, not propped: a wall's top under a cap's crown holds it from above too, but the wall goes
     // on down through its opening, deeper than a bar is thick.

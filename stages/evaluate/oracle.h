@@ -53,7 +53,7 @@ struct OracleOptions {
   double barThickness = 0.05;         // Hang: ... from this far under it (a bar may be there), metres
   double barWidth = 0.14;             // Hang: how wide across what it hangs from may be (a rail, a hook), metres
   double hangSupportShare = 0.04;     // Hang: the share of its base resting on upward faces that props it
-  std::size_t barPoints = 2;          // Hang: scene points on a bar under its material that it hangs from
+  std::size_t barPoints = 1;          // Hang: scene points on a bar under its material that it hangs from
   double seatGap = 0.03;              // Ride: how near the seat must come to the object, metres
   double sdfVoxel = 0.004;            // resolution of the objects' distance fields, metres
   double contactDistance = 0.02;      // near field: query surface this near the training scene object

@@ -38,7 +38,7 @@ using Placed = RoomPlaced;
 
 Vec3d extentOf(const Mesh& m) { return boundsOf(m).size(); }
 
-// An open shelf (a bookcase) on the footprint lo..hi: a plinth, two sides, a back on the side
+// An open shelf unit on the footprint lo..hi: a plinth, two sides, a back on the side
 // nearer a wall, a top and boards about 40 cm apart between; each board's top and the top are
 // Place surfaces. A solid box would afford only its top, above the scanner's eye, where no scan
 // sees it.
@@ -75,7 +75,7 @@ void addShelf(std::vector<Box>& out, std::vector<Surface>& surfaces, const std::
   const int compartments = std::max(1, int(std::lround((top - plinth) / 0.4)));
   const double spacing = (top - plinth) / compartments;
   // Board k's thickness: the plinth under the lowest, a panel under the others, and a top twice as
-  // thick (as a bookcase's, and so a scan from below its height still finds its front edge).
+  // thick (as a shelf unit's, and so a scan from below its height still finds its front edge).
   auto thickness = [&](int k) { return k == 0 ? plinth : k == compartments ? 2 * panel : panel; };
   for (int k = 0; k <= compartments; ++k) {
     const double z = plinth + k * spacing;
