@@ -315,10 +315,12 @@ def audit_html(audit, inputs):
              "rendered for a person to check: green, the oracle accepts it; red, it does not.</p>" % meta["per_group"]]
     groups = {}
     for image in meta["images"]:
-        groups.setdefault((image["category"], image["reason"]), []).append(image)
-    for (category, reason), images in sorted(groups.items()):
-        parts.append("<h3>%s: %s (%d judged)</h3><div class='gallery'>"
-                     % (html.escape(category), html.escape(reason), images[0]["of"]))
+        landed = bool(image.get("lands_on"))  # sampled apart: most predictions are on the floor
+        groups.setdefault((image["category"], image["reason"], landed), []).append(image)
+    for (category, reason, landed), images in sorted(groups.items()):
+        parts.append("<h3>%s: %s%s (%d judged)</h3><div class='gallery'>"
+                     % (html.escape(category), html.escape(reason), ", landed on a place of the ground truth"
+                        if landed else "", images[0]["of"]))
         for image in images:
             caption = "%s, %s, test point %s, score %.3f; %s" % (image["pair"], image["scene"], image["test_point"],
                                                                 image["score"], image["measures"])
