@@ -335,13 +335,16 @@ Verdict SceneOracle::judge(const OracleObject& object, const Mat4d& pose, const 
       const int j = std::clamp(int((y - over.min.y()) / kCell), 0, ny - 1);
       return std::size_t(j) * std::size_t(nx) + std::size_t(i);
     };
-    std::vector<char> covered(std::size_t(nx) * std::size_t(ny), 0);
+    // Most predictions have nothing over them: the cells are only gathered, the grid built if needed.
+    std::vector<std::size_t> cells;
     index_.forEachInBox(over, [&](std::uint32_t i) {
       if (!materialWithin(object, toObject * points_[i].cast<double>(), down, reach)) return;
       ++v.above;
-      covered[cellOf(points_[i].x(), points_[i].y())] = 1;
+      cells.push_back(cellOf(points_[i].x(), points_[i].y()));
     });
     if (v.above >= options_.enclosurePoints) {
+      std::vector<char> covered(std::size_t(nx) * std::size_t(ny), 0);
+      for (const auto c : cells) covered[c] = 1;
       // Its top: the columns where its material lies within the headroom under its box's top.
       std::size_t top = 0, under = 0;
       for (int j = 0; j < ny; ++j)
