@@ -1,5 +1,5 @@
 # The physical-fidelity check in ten minutes: all 85 pairs trained and agglomerated at 1 cm, the
-# first 4 rooms of the benchmark set (a kitchen with the sink, two garages with the motorbike, a
+# first 4 rooms of the benchmark set (a kitchen with the sink, two garages with the sport bike, a
 # living room with the clothes rack),
 # predictions with the agglomerated descriptor and with the single-pair baseline on the same test
 # points (every score from 0.3 up written, for the ROC), and the evaluation (oracle, Table I).

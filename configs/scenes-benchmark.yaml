@@ -15,7 +15,7 @@ stages:
     options:
       count: 20
       room_size: [3.0, 8.0]
-      room_kinds: [kitchen, office, living_room, bedroom, garage]   # garages: the motorbike (Ride)
+      room_kinds: [kitchen, office, living_room, bedroom, garage]   # garages: the sport bike (Ride)
   - tag: read
     type: readers.scannet
     options:

@@ -1,8 +1,8 @@
-# Ride-human-riding: human-riding astride the motorbike seat.
+# Ride-human-riding: human-riding astride the sport bike seat.
 pair: Ride-human-riding
 category: Ride
 query: human-riding
-scene: motorbike
+scene: sport-bike
 pose:
   anchor: [0, -0.28]
   target: [0, -0.3]

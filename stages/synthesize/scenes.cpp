@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The kinds a config may name; a garage (with the library's motorbike: Ride) only where it is named,
+// The kinds a config may name; a garage (with the library's sport bike: Ride) only where it is named,
 // so that the default rooms of a seed stay what they were.
 const std::vector<std::string> kKinds = {"kitchen", "office", "living_room", "bedroom", "garage"};
 const std::vector<std::string> kDefaultKinds = {"kitchen", "office", "living_room", "bedroom"};
@@ -135,7 +135,7 @@ Room makeWalls(std::mt19937_64& rng, const RoomRecipe& recipe) {
 }
 
 // The project's own furniture: boxes, tables and open shelves, and the library's sink, rack,
-// motorbike and stool.
+// sport bike and stool.
 void furnishWithBoxes(Room& room, std::mt19937_64& rng, const Library& library) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
@@ -170,7 +170,7 @@ void furnishWithBoxes(Room& room, std::mt19937_64& rng, const Library& library) 
               {"nightstand", 0.45, 0.4, 0.55, "Place", false, {120, 80, 50, 255}},
               {"desk", 1.2, 0.6, 0.74, "Place", true, {170, 130, 90, 255}}};
   // With a library: a sink with its tap in kitchens, a coat rack in living rooms and bedrooms, a
-  // motorbike in garages (placed first: it needs the most floor), and the stools are the library's.
+  // sport bike in garages (placed first: it needs the most floor), and the stools are the library's.
   auto libraryPiece = [&](const std::string& object, const std::string& affordance) {
     const Vec3d e = extentOf(library.at(object));
     return Piece{object, e.x(), e.y(), e.z(), affordance, false, {}, true};
@@ -178,8 +178,8 @@ void furnishWithBoxes(Room& room, std::mt19937_64& rng, const Library& library) 
   if (library.count("sink-with-tap") && room.kind == "kitchen") pieces.push_back(libraryPiece("sink-with-tap", "Fill"));
   if (library.count("hanging-rack") && (room.kind == "living_room" || room.kind == "bedroom"))
     pieces.push_back(libraryPiece("hanging-rack", "Hang"));
-  if (library.count("motorbike") && room.kind == "garage")
-    pieces.insert(pieces.begin(), libraryPiece("motorbike", "Ride"));
+  if (library.count("sport-bike") && room.kind == "garage")
+    pieces.insert(pieces.begin(), libraryPiece("sport-bike", "Ride"));
   if (library.count("stool"))
     for (auto& piece : pieces)
       if (piece.name == "stool") piece = libraryPiece("stool", "Sit");
@@ -374,7 +374,7 @@ void SyntheticScenes::declareOptions(OptionTable& o) {
       .atMost(9999)
       .selectsItems();
   o.add("room_kinds", &kinds_, kDefaultKinds,
-        "Room kinds to draw from (garage, with a motorbike for Ride, only when named).")
+        "Room kinds to draw from (garage, with a sport bike for Ride, only when named).")
       .oneOf(kKinds)
       .nonEmpty();
   o.add("room_size", &roomSize_, {3.0, 8.0}, "Smallest and largest room side in metres, [min, max].")
@@ -410,7 +410,7 @@ void SyntheticScenes::declareOptions(OptionTable& o) {
       .atMost(0.1);
   o.add("furniture", &furniture_, "boxes",
         "boxes: the project's own furniture (boxes, tables, open shelves) with the training objects (the sink, "
-        "the clothes rack, the stool, the motorbike); unseen: every seat, bed, sofa, rack, sink, table, desk, counter, "
+        "the clothes rack, the stool, the sport bike); unseen: every seat, bed, sofa, rack, sink, table, desk, counter, "
         "shelf and vehicle a real catalogue model that no pair was trained on, from an assets.objects input of "
         "configs/furniture (the measure of generalisation).")
       .oneOf({"boxes", "unseen"});
@@ -447,7 +447,7 @@ void SyntheticScenes::process(StageContext& ctx) {
   Library library;
   Hasher libraryKey = ctx.keyFor("library");
   std::vector<std::string> wanted = props_;
-  for (const char* fixed : {"sink-with-tap", "hanging-rack", "stool", "motorbike"}) wanted.push_back(fixed);
+  for (const char* fixed : {"sink-with-tap", "hanging-rack", "stool", "sport-bike"}) wanted.push_back(fixed);
   for (const auto& in : ctx.inputs())
     for (const auto& name : wanted) {
       const ItemRecord* item = in.item(name);

@@ -225,12 +225,12 @@ TEST_F(Synthesize, LibraryObjectsAreFurnishedScannedAndListed) {
   EXPECT_TRUE(affordances.count("Fill") || affordances.count("Hang") || affordances.count("Sit"));
 }
 
-TEST_F(Synthesize, GaragesHaveTheMotorbikeAndOnlyWhenNamed) {
+TEST_F(Synthesize, GaragesHaveTheSportBikeAndOnlyWhenNamed) {
   auto config = [&](const std::string& name, const std::string& kinds) {
     return "version: 1\nrun: {output: '" + (dir_ / name).string() +
            "', seed: 5}\nstages:\n  - tag: objects\n    type: assets.objects\n"
            "    options: {library: '" AFF_SOURCE_DIR
-           "/configs/objects', objects: [motorbike, stool, mug], source: procedural}\n"
+           "/configs/objects', objects: [sport-bike, stool, mug], source: procedural}\n"
            "  - tag: scenes\n    type: synthesize.scenes\n    inputs: [objects]\n"
            "    options: {count: 4, room_size: [3, 5], scan: false, resolution: 0.2" +
            kinds + "}\n";
@@ -243,7 +243,7 @@ TEST_F(Synthesize, GaragesHaveTheMotorbikeAndOnlyWhenNamed) {
           nlohmann::json::parse(readFile(dir_ / (name + "/scenes/" + scene + "/" + scene + "_groundtruth.json")));
       int bikes = 0;
       for (const auto& p : truth["library_objects"]) {
-        if (p["object"] != "motorbike") continue;
+        if (p["object"] != "sport-bike") continue;
         ++bikes;
         EXPECT_EQ(p["affordance"], "Ride");
         EXPECT_EQ(p["on"], "floor");

@@ -1,6 +1,6 @@
-name: motorbike
+name: sport-bike
 roles: ["scene"]
-description: "Sport motorbike: two wheels, body, tank, seat, handlebar and footpegs."
+description: "Sport bike (a motorcycle): two wheels, body, tank, seat, handlebar and footpegs."
 dimensions: [0.7, 2.03, 1.15]
 licence: CC0-1.0
 attribution: procedural model, this project
