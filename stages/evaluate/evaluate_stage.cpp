@@ -372,9 +372,13 @@ void EvaluateStage::process(StageContext& ctx) {
     const double floorZ = floorHeight(stored.points.positions);
     std::optional<OrientedSurface> surface;
     if (scene.mesh) surface = orientedSurfaceOf(readPly(*scene.mesh));
-    const SceneOracle oracle(stored.points.positions, oracle_, floorZ, surface ? &*surface : nullptr);
+    SceneOracle oracle(stored.points.positions, oracle_, floorZ, surface ? &*surface : nullptr);
     std::map<std::string, std::vector<Afforded>> afforded;
-    if (scene.truth) afforded = affordedPlaces(readGroundTruth(*scene.truth), surfaceTolerance_);
+    if (scene.truth) {
+      const SceneGroundTruth truth = readGroundTruth(*scene.truth);
+      afforded = affordedPlaces(truth, surfaceTolerance_);
+      oracle.setKnownTops(knownTopsOf(truth));
+    }
     // This scene's rows of every run, scored at or above the lower of the thresholds.
     std::vector<std::optional<std::vector<Prediction>>> sceneRows(runs.size());
     std::vector<std::vector<Prediction>> refinedRows(runs.size());  // every one a match

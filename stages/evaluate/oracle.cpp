@@ -129,7 +129,16 @@ SceneOracle::SceneOracle(const std::vector<Vec3f>& points, const OracleOptions& 
   }
 }
 
+bool SceneOracle::onKnownTop(const Vec3f& p) const {
+  const double m = options_.boardMargin;
+  return std::any_of(tops_.begin(), tops_.end(), [&](const KnownTop& t) {
+    return p.z() >= t.height - 0.05 && p.z() <= t.height + m && p.x() >= t.min.x() - m && p.x() <= t.max.x() + m &&
+           p.y() >= t.min.y() - m && p.y() <= t.max.y() + m;
+  });
+}
+
 bool SceneOracle::onBar(const Vec3f& p) const {
+  if (onKnownTop(p)) return false;
   if (!upwardIndex_) return true;
   const double reach = 2 * options_.barWidth;
   Aabb around;
@@ -140,15 +149,19 @@ bool SceneOracle::onBar(const Vec3f& p) const {
   // The strip's width from the spread across it: a uniform strip w wide has variance w^2 / 12.
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
-  std::size_t n = 0;
+  std::size_t n = 0, near = 0;
   upwardIndex_->forEachInBox(around, [&](std::uint32_t i) {
     const Eigen::Vector2d d((upward_[i] - p).head<2>().cast<double>());
     if (d.squaredNorm() > reach * reach) return;
     sum += d;
     outer += d * d.transpose();
     ++n;
+    near += d.squaredNorm() <= 0.25 * options_.barWidth * options_.barWidth;
   });
-  if (n < 3) return false;  // nothing it rests on faces up there
+  // Nothing it rests on faces up there, or not where the point is: a bar's top is under the hook,
+  // and a few stray upward faces 16 cm away (a board's underside scanned at a slant) are a "strip"
+  // of no width.
+  if (n < 3 || near < 3) return false;
   const Eigen::Vector2d mean = sum / double(n);
   const Eigen::Matrix2d covariance = outer / double(n) - mean * mean.transpose();
   const double across = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(covariance).eigenvalues()[0];

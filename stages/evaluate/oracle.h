@@ -53,6 +53,7 @@ struct OracleOptions {
   double barThickness = 0.05;         // Hang: ... from this far under it (a bar may be there), metres
   double barWidth = 0.14;             // Hang: how wide across what it hangs from may be (a rail, a hook), metres
   double hangSupportShare = 0.04;     // Hang: the share of its base resting on upward faces that props it
+  double boardMargin = 0.03;          // Hang: how near a ground truth's top a point is on that board, not a bar, metres
   std::size_t barPoints = 1;          // Hang: scene points on a bar under its material that it hangs from
   double seatGap = 0.03;              // Ride: how near the seat must come to the object, metres
   double sdfVoxel = 0.004;            // resolution of the objects' distance fields, metres
@@ -130,6 +131,14 @@ struct OrientedSurface {
 /// unit normals over two rings at least `flatness` long). Deterministic.
 OrientedSurface orientedSurfaceOf(const Mesh& mesh, double flatness = 0.9);
 
+/// A broad top that the scene's ground truth names (a table top, a shelf board, a seat), in the
+/// aligned frame. Where the scan lost such a top (a shelf board above the sensor, seen only from
+/// below and in front), the board's front edge is a ribbon of upward faces as narrow as a rail's.
+struct KnownTop {
+  Eigen::Vector2d min = Eigen::Vector2d::Zero(), max = Eigen::Vector2d::Zero();  // its x-y extent
+  double height = 0;                                                             // z of the top
+};
+
 /// What the oracle measured for one prediction.
 struct Verdict {
   const char* reason = reason::kValid;  // the first check that fails, or "valid"
@@ -161,6 +170,9 @@ class SceneOracle {
   /// With `nearField`, the pair's training relation is checked too (after penetration).
   Verdict judge(const OracleObject& object, const Mat4d& pose, const std::string& category,
                 const NearField* nearField = nullptr) const;
+  /// The broad tops the scene's ground truth names: a Hang point within boardMargin of one is on a
+  /// board, not a bar, whatever the scan kept of the board's top.
+  void setKnownTops(std::vector<KnownTop> tops) { tops_ = std::move(tops); }
 
  private:
   const std::vector<Vec3f>& points_;
@@ -176,14 +188,17 @@ class SceneOracle {
   std::vector<Vec3f> faceNormals_;   // its faces' orientation (the caster's normals face the ray)
   std::vector<Vec3f> upward_;        // the oriented surface's points that face up (the tops things rest on)
   std::unique_ptr<PointBoxIndex> upwardIndex_;
+  std::vector<KnownTop> tops_;
+  /// Whether `p` lies on one of tops_ or its edge (within boardMargin; down to 5 cm under the top: its front face).
+  bool onKnownTop(const Vec3f& p) const;
   /// Whether more of six rays (along the axes, 3 m) from `q` meet the scan's faces from behind than
   /// from the front: behind a one-sided scan of a thin top (a desk seen from above), a stool under
   /// it meets the floor and the walls from the front.
   bool enclosedByBacks(const Vec3f& q) const;
   /// Whether the scan's upward faces around `p` (within twice barWidth horizontally, from 2 cm
-  /// under it to 10 cm over it) lie in a strip at most barWidth across: a rail, a hook's peg or a chair's back rail
-  /// that a hung thing can hook round, not a table's edge or a shelf board, which go on under it. True where no surface
-  /// was given.
+  /// under it to 10 cm over it) lie in a strip at most barWidth across, some of them within half barWidth of it: a
+  /// rail, a hook's peg or a chair's back rail that a hung thing can hook round, not a table's edge or a shelf board,
+  /// which go on under it. True where no surface was given; false on a known top (see setKnownTops).
   bool onBar(const Vec3f& p) const;
 };
 

@@ -106,10 +106,17 @@ void OracleOptions::declare(OptionTable& o) {
   o.bind("bar_width", &barWidth,
          "Hang: how wide across, metres, what it hangs from may be: the scan's upward faces within twice this of a "
          "point it hangs from, from 2 cm under it to 10 cm over it, must lie in a strip this wide (a rail, a peg, a "
-         "chair's back rail; a scan fattens a 3 cm rail into a ribbon 8 to 11 cm wide); a table's edge or a shelf "
-         "board goes on under the hook and fails no_bar.")
+         "chair's back rail; a scan fattens a 3 cm rail into a ribbon 8 to 11 cm wide), three of them within half "
+         "this of the point; a table's edge or a shelf board goes on under the hook and fails no_bar.")
       .greaterThan(0)
       .atMost(0.5);
+  o.bind("board_margin", &boardMargin,
+         "Hang: with a ground truth, a point it hangs from within this many metres of a Place or Sit top it names "
+         "(horizontally outside the top's extent, and from 5 cm under the top to this far over it) is on that "
+         "board, not a bar: a 1 cm scan loses a high shelf board's top, seen only from below, and its front edge "
+         "then looks like a rail.")
+      .atLeast(0)
+      .atMost(0.2);
   o.bind("hang_support_share", &hangSupportShare,
          "Hang: the share of the object's base points resting on broad upward faces of the scan (within "
          "support_radius and support_gap; broad: not on a bar, see bar_width) that makes it propped rather than hung "

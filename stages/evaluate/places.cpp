@@ -20,6 +20,14 @@ std::map<std::string, std::vector<AffordedPlace>> affordedPlaces(const SceneGrou
   return out;
 }
 
+std::vector<KnownTop> knownTopsOf(const SceneGroundTruth& truth) {
+  std::vector<KnownTop> out;
+  for (const auto& s : truth.surfaces)
+    if (s.shape == "surface" && (s.affordance == "Place" || s.affordance == "Sit"))
+      out.push_back({s.min, s.max, s.height});
+  return out;
+}
+
 PlaceCounts emptyCounts(const std::map<std::string, std::vector<AffordedPlace>>& places) {
   PlaceCounts out;
   for (const auto& [category, list] : places) out[category].assign(list.size(), PlaceCount{});

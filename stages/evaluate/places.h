@@ -11,6 +11,7 @@
 
 #include "pipeline/core/groundtruth.h"
 #include "pipeline/core/types.h"
+#include "stages/evaluate/oracle.h"
 
 namespace aff {
 
@@ -23,6 +24,9 @@ struct AffordedPlace {
 
 /// The places of `truth` by category.
 std::map<std::string, std::vector<AffordedPlace>> affordedPlaces(const SceneGroundTruth& truth, double tolerance);
+
+/// The broad tops of `truth` the oracle knows (its Place and Sit surfaces): see SceneOracle::setKnownTops.
+std::vector<KnownTop> knownTopsOf(const SceneGroundTruth& truth);
 
 /// What landed on one place: predictions at or above the threshold, and those the oracle accepts.
 struct PlaceCount {

@@ -1,4 +1,4 @@
-// The oracle against a person's verdicts: 57 hand-made predictions in small scanned rooms (only the
+// The oracle against a person's verdicts: 60 hand-made predictions in small scanned rooms (only the
 // faces a scanner sees: the floor and walls from inside, furniture as closed boxes, bars), each with
 // the verdict a person gives and the oracle's reason, in every category and for every failure
 // reason, including the false "valid"s an earlier oracle gave on unseen furniture: a handbag hung
@@ -249,6 +249,42 @@ TEST(OracleCases, HangThroughAWallTheScanDidNotSee) {
                 {"on the peg, its back 1 cm off the wall", true, "valid"});
   expectVerdict(judge, bag, at(4.0, 3.0, 1.0 - handle + 0.001, 90), "Hang",
                 {"on the peg, half its body beyond the wall", false, "behind_surface"});
+}
+
+// A shelf board 1.6 m up against a wall, scanned from below: the scan has its underside, its front
+// face and a 3 cm strip of its top along the front edge, not the rest of its top. The strip is as
+// narrow as a rail; with the ground truth's top a cap over the board's edge is on a board.
+TEST(OracleCases, HangOnABoardWhoseTopTheScanLost) {
+  Scan scan;
+  scan.wallFacingMinusX(4, 0, 4, 2.5);
+  const double top = 1.6;
+  scan.plane(Vec3d(3.7, 1.5, top - 0.02), Vec3d(0, 1, 0), Vec3d(0.3, 0, 0));   // its underside
+  scan.plane(Vec3d(3.7, 1.5, top - 0.02), Vec3d(0, 0, 0.02), Vec3d(0, 1, 0));  // its front face
+  scan.plane(Vec3d(3.7, 1.5, top), Vec3d(0.03, 0, 0), Vec3d(0, 1, 0));         // the strip of its top
+  scan.floor(0, 4, 0, 4);
+  Judge judge(scan);
+  const OracleObject& cap = library("cap");
+  const Mat4d overTheEdge = at(3.7, 2.0375, top + 0.001, 0);
+  const Verdict unknown = judge.oracle.judge(cap, overTheEdge, "Hang");
+  EXPECT_TRUE(unknown.valid()) << "the strip alone looks like a rail: " << unknown.reason;
+  judge.oracle.setKnownTops({KnownTop{Eigen::Vector2d(3.7, 1.5), Eigen::Vector2d(4.0, 2.5), top}});
+  expectVerdict(judge, cap, overTheEdge, "Hang",
+                {"over the front edge of a board the ground truth names, its top lost", false, "propped"});
+  expectVerdict(judge, cap, at(3.7, 2.0375, 1.2, 0), "Hang", {"40 cm under the board, in the air", false, "no_bar"});
+}
+
+// A cap in the air with its visor's tip 5 mm into a wall: the wall's points under the visor are
+// under its material, and a scrap of upward faces (a 2 cm patch 16 cm beside them, as a board's
+// underside scanned at a slant leaves) is no bar for them: a bar's top is where the hook is.
+TEST(OracleCases, HangFromNothingButAScrapOfUpwardFaces) {
+  Scan scan;
+  scan.wallFacingMinusX(4, 0, 4, 2.5);
+  scan.plane(Vec3d(3.88, 2.15, 1.18), Vec3d(0.02, 0, 0), Vec3d(0, 0.02, 0));  // the scrap, facing up
+  scan.floor(0, 4, 0, 4);
+  const Judge judge(scan);
+  // Turned a quarter to the right, the visor (its tip 13.75 cm in front of the origin) points at the wall.
+  expectVerdict(judge, library("cap"), at(4.005 - 0.1375, 2.0, 1.2, -90), "Hang",
+                {"in the air, its visor's tip in the wall, a scrap of upward faces beside it", false, "no_bar"});
 }
 
 // A sink: a basin (box walls around a floor at 0.65 m) and a tap whose outlet is 25 cm above it.
