@@ -60,3 +60,7 @@ stages:
     type: render.audit
     inputs: [evaluate, read, predict_1, objects]
     options: {per_group: 4, width: 480, height: 360}
+  - tag: audit_single
+    type: render.audit              # the baseline's verdicts, sampled the same way
+    inputs: [evaluate, read, single, objects]
+    options: {run: single, per_group: 4, width: 480, height: 360}

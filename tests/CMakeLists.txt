@@ -81,6 +81,11 @@ set_tests_properties(demo PROPERTIES FIXTURES_SETUP demo_output)
 add_test(NAME report_html COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/report_test.sh ${CMAKE_BINARY_DIR}/test-demo-out)
 set_tests_properties(report_html PROPERTIES FIXTURES_REQUIRED demo_output SKIP_RETURN_CODE 77)
 
+# configs/scannet.yaml on a ScanNet-layout root of the demo's scenes without ground truth, the root given by --set.
+add_test(NAME scannet_config COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/scannet_config_test.sh $<TARGET_FILE:run_pipeline>
+                                     ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-demo-out)
+set_tests_properties(scannet_config PROPERTIES FIXTURES_REQUIRED demo_output)
+
 # The demo as 3 local shards and the merge equals the one-process run (scripts/run-shards.sh).
 add_test(NAME shards_local COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/shards_test.sh $<TARGET_FILE:run_pipeline>
                                    ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-demo-out)

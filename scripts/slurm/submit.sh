@@ -51,7 +51,7 @@ echo "array job $array ($n tasks: run_pipeline $config --shard i/$n)"
 echo "merge job $merge (--merge $n, starts when every task has succeeded)"
 echo "logs: $logs/$name-${array}_<i>.out, $logs/$name-merge-$merge.out"
 cat <<TEXT
-What the jobs need (measured on a 2-core machine; README, "Cluster runs"): a task about 5 min per
+What the jobs need (measured on a 2-core machine; docs/cluster.md): a task about 5 min per
 scene with 2 threads for configs/evaluate.yaml's 8 prediction stages (ScanNet-sized scenes, 85 pairs),
 plus about 5 min in the first task for the shared stages; so --time >= 1.5 x 5 min x (scenes / $n) x
 (2 / cores) + 5 min. The merge judges every scene: about 4 min per scene with 2 threads when every

@@ -75,7 +75,8 @@ void ScanNetReader::declareOptions(OptionTable& o) {
 void ScanNetReader::checkOptions(StageCheck& check) {
   const bool hasInput = !check.inputTypes().empty();
   if (!hasInput && root_.empty())
-    check.error("root", "required when the stage has no input (allowed: a folder holding ScanNet scene folders)");
+    check.error("root", "required when the stage has no input (allowed: a folder holding ScanNet scene folders; "
+                        "on the command line: --set stages." + tag() + ".options.root=FOLDER)");
   if (hasInput && !root_.empty())
     check.error("root",
                 "'" + root_ + "' is given but the stage also reads its input stage's scenes; give one or the other");

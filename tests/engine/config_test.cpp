@@ -105,7 +105,8 @@ TEST(Config, OutOfRangeAndNotAllowedValues) {
 TEST(Config, StageChecksNameBothValues) {
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scannet\n"),
             "c.yaml:3:5: error: stage 'read' (readers.scannet): options.root: required when the stage has no input "
-            "(allowed: a folder holding ScanNet scene folders)");
+            "(allowed: a folder holding ScanNet scene folders; on the command line: --set "
+            "stages.read.options.root=FOLDER)");
   EXPECT_EQ(
       errorsOf("version: 1\nstages:\n  - tag: s\n    type: synthesize.scenes\n    options:\n      first_id: 9990\n"
                "      count: 20\n"),
