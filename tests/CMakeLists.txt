@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(unit_tests
   core/furniture_test.cpp
   core/hash_test.cpp
+  core/regular_file_test.cpp
   io/atomic_file_test.cpp
   io/descriptor_io_test.cpp
   io/furniture_json_test.cpp

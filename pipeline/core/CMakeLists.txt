@@ -6,6 +6,7 @@ add_library(aff_core
   mesh_measures.cpp
   names.cpp
   prediction.cpp
+  regular_file.cpp
   types.cpp)
 target_include_directories(aff_core PUBLIC ${CMAKE_SOURCE_DIR})
 # TBB: parallel.h, header-only here.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/regular_file.h"
 
 namespace aff {
 
@@ -32,6 +33,7 @@ Hasher& Hasher::text(std::string_view s) { return bytes(s.data(), s.size()); }
 Hasher& Hasher::u64(std::uint64_t v) { return bytes(&v, sizeof v); }
 
 Hasher& Hasher::file(const std::filesystem::path& path) {
+  regularFileSize(path);  // names a folder, a FIFO or a device instead of blocking on it or hashing forever
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": cannot open file for hashing");
   std::vector<char> buffer(1 << 20);

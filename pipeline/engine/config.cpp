@@ -7,11 +7,25 @@
 #include <functional>
 #include <map>
 #include <optional>
-#include <regex>
 
 #include "pipeline/io/atomic_file.h"
 
 namespace aff {
+
+namespace {
+
+// Tags name folders (and files such as .run-shard-I-of-N.lock beside them) and are addressed as
+// stages.TAG.options.KEY: no dots or slashes, and short enough for any file system's names.
+constexpr std::size_t kMaxTagLength = 100;
+
+bool isStageTag(const std::string& tag) {
+  if (tag.empty() || tag.size() > kMaxTagLength || tag[0] == '-') return false;
+  return std::all_of(tag.begin(), tag.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+
+}  // namespace
 namespace {
 
 SourceLoc locOf(const YAML::Mark& mark, const std::string& file) {
@@ -214,17 +228,15 @@ void parseStage(const ConfigNode& node, std::size_t index, StageEntry& s, Diagno
                              ", not a map (allowed: a map with tag, type, inputs, options)");
     return;
   }
-  // Tags name folders and are addressed as stages.TAG.options.KEY, so no dots or slashes.
-  static const std::regex tagPattern("[A-Za-z0-9_][A-Za-z0-9_-]*");
   const ConfigEntry* tag = node.find("tag");
   if (!tag) {
     diag.error(node.loc, fallback + ": tag: required key is missing (allowed: a name of letters, digits, '_' and '-')");
   } else {
     s.tagLoc = tag->node.loc;
-    if (!tag->node.isScalar() || !std::regex_match(tag->node.scalar, tagPattern))
-      diag.error(tag->node.loc,
-                 fallback + ": tag: " + tag->node.describe() +
-                     " is not allowed (allowed: a name of letters, digits, '_' and '-', used as a folder name)");
+    if (!tag->node.isScalar() || !isStageTag(tag->node.scalar))
+      diag.error(tag->node.loc, fallback + ": tag: " + tag->node.describe() +
+                                    " is not allowed (allowed: a name of letters, digits, '_' and '-', at most " +
+                                    std::to_string(kMaxTagLength) + " characters, used as a folder name)");
     else
       s.tag = tag->node.scalar;
   }
@@ -386,7 +398,8 @@ PipelineConfig parseConfig(const std::string& text, const std::string& file,
 namespace {
 std::string readYamlText(const std::filesystem::path& file, const std::string& what) {
   try {
-    return readFile(file);
+    // A config of more than 16 MB is not one (a path to /dev/zero, a scan given by mistake).
+    return readFile(file, 16000000);
   } catch (const Error& e) {
     const std::string reason = e.what();
     const auto colon = reason.rfind(": ");

@@ -35,6 +35,14 @@ ConfigNode& ConfigNode::set(const std::string& key, ConfigNode value, SourceLoc 
 }
 
 std::string ConfigNode::describe() const {
+  // Messages quote values: a 30,000-character one is shown by its start and its length.
+  constexpr std::size_t kShown = 60, kLong = 100;
+  std::string full = describeFully();
+  if (full.size() <= kLong) return full;
+  return full.substr(0, kShown) + "... (" + std::to_string(full.size()) + " characters)";
+}
+
+std::string ConfigNode::describeFully() const {
   switch (kind) {
     case Kind::Null:
       return "null";
@@ -42,12 +50,12 @@ std::string ConfigNode::describe() const {
       return quoted ? "'" + scalar + "'" : scalar;
     case Kind::Sequence: {
       std::vector<std::string> parts;
-      for (const auto& i : items) parts.push_back(i.describe());
+      for (const auto& i : items) parts.push_back(i.describeFully());
       return "[" + joinList(parts) + "]";
     }
     case Kind::Map: {
       std::vector<std::string> parts;
-      for (const auto& e : entries) parts.push_back(e.key + ": " + e.node.describe());
+      for (const auto& e : entries) parts.push_back(e.key + ": " + e.node.describeFully());
       return "{" + joinList(parts) + "}";
     }
   }

@@ -41,8 +41,11 @@ struct ConfigNode {
   ConfigEntry* find(const std::string& key);
   /// Sets (or adds) a map entry; the node must be a map.
   ConfigNode& set(const std::string& key, ConfigNode value, SourceLoc keyLoc);
-  /// The value written compactly for messages: `-1`, `[a, b]`, `{k: v}`, `null`.
+  /// The value written compactly for messages: `-1`, `[a, b]`, `{k: v}`, `null`; beyond 100
+  /// characters its first 60 and its length.
   std::string describe() const;
+  /// The same, whatever its length.
+  std::string describeFully() const;
   /// "a scalar", "a list", "a map" or "null".
   std::string kindName() const;
   /// The value of a scalar that is a finite number; nothing otherwise.

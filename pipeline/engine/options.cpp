@@ -272,7 +272,7 @@ std::optional<std::string> OptionSpec::validate() const {
 std::string OptionSpec::valueJson() const {
   return std::visit(
       Overloaded{
-          [](ConfigNode* t) { return nlohmann::json(t->describe()).dump(); },
+          [](ConfigNode* t) { return nlohmann::json(t->describeFully()).dump(); },
           [](auto* t) { return nlohmann::json(*t).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }},
       target_);
 }

@@ -8,10 +8,13 @@
 #include <atomic>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/regular_file.h"
 
 namespace aff {
 namespace fs = std::filesystem;
@@ -152,7 +155,14 @@ std::vector<fs::path> listFiles(const fs::path& folder, const std::string& exten
   return files;
 }
 
-std::string readFile(const fs::path& path) {
+std::string readFile(const fs::path& path, std::uintmax_t maxBytes) {
+  const std::uintmax_t size = regularFileSize(path);
+  if (size > maxBytes) {
+    char message[160];
+    std::snprintf(message, sizeof message, ": is %.1f MB, more than the %.1f MB such a file may be", double(size) / 1e6,
+                  double(maxBytes) / 1e6);
+    throw Error(path.string() + message);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string() + ": cannot open file: " + std::strerror(errno));
   std::ostringstream s;

@@ -3,6 +3,7 @@
 // half-written file under a final name.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -73,7 +74,9 @@ int removeStaleTemporaries(const std::filesystem::path& folder);
 std::vector<std::filesystem::path> listFiles(const std::filesystem::path& folder, const std::string& extension,
                                              const std::string& what);
 
-/// Reads a whole file. Throws aff::Error naming the file if it cannot be read.
-std::string readFile(const std::filesystem::path& path);
+/// Reads a whole regular file (symlinks followed) of at most `maxBytes`. Throws aff::Error naming
+/// the file if it is not a regular file (a folder, a FIFO, a device: see regularFileSize), is
+/// larger, or cannot be read.
+std::string readFile(const std::filesystem::path& path, std::uintmax_t maxBytes = UINTMAX_MAX);
 
 }  // namespace aff

@@ -75,8 +75,10 @@ void ScanNetReader::declareOptions(OptionTable& o) {
 void ScanNetReader::checkOptions(StageCheck& check) {
   const bool hasInput = !check.inputTypes().empty();
   if (!hasInput && root_.empty())
-    check.error("root", "required when the stage has no input (allowed: a folder holding ScanNet scene folders; "
-                        "on the command line: --set stages." + tag() + ".options.root=FOLDER)");
+    check.error("root",
+                "required when the stage has no input (allowed: a folder holding ScanNet scene folders; "
+                "on the command line: --set stages." +
+                    tag() + ".options.root=FOLDER)");
   if (hasInput && !root_.empty())
     check.error("root",
                 "'" + root_ + "' is given but the stage also reads its input stage's scenes; give one or the other");
@@ -94,8 +96,11 @@ void ScanNetReader::process(StageContext& ctx) {
       s.scene = scene;
       const fs::path folder = fs::path(root_) / scene;
       s.mesh = scanNetMeshPath(folder, scene, which);
-      if (fs::exists(folder / (scene + ".txt"))) s.meta = folder / (scene + ".txt");
-      if (fs::exists(folder / groundTruthFileName(scene))) s.truth = folder / groundTruthFileName(scene);
+      // Never throwing here: a folder that cannot be followed (a symlink loop, a name too long, one
+      // that cannot be searched) fails as its scene, in readScene, and the others are read.
+      std::error_code ec;
+      if (fs::exists(folder / (scene + ".txt"), ec)) s.meta = folder / (scene + ".txt");
+      if (fs::exists(folder / groundTruthFileName(scene), ec)) s.truth = folder / groundTruthFileName(scene);
       sources.push_back(std::move(s));
     }
   } else {
@@ -164,7 +169,9 @@ std::string ScanNetReader::passOnGroundTruth(const Source& source, const SceneGr
 void ScanNetReader::readScene(StageContext& ctx, const Source& source) {
   std::string key = source.key;
   if (key.empty()) {
-    if (!fs::exists(source.mesh)) throw Error(source.mesh.string() + ": mesh file does not exist");
+    std::error_code ec;
+    if (!fs::exists(source.mesh, ec) && !ec) throw Error(source.mesh.string() + ": mesh file does not exist");
+    // Hashing asks first whether each is a regular file: a loop, a FIFO or /dev/zero is named.
     Hasher h = ctx.keyFor(source.scene);
     h.file(source.mesh);
     if (source.meta) h.file(*source.meta);

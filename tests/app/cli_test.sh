@@ -43,6 +43,14 @@ check bad-threads 1 "--threads" -- "$bin" --threads -3 x.yaml
 check help 0 "Usage" -- "$bin" --help
 mkdir -p a-folder
 check config-folder 1 "a-folder: error: is a folder, not a config file" -- "$bin" a-folder
+# Not regular files: a device never ends, a FIFO blocks a read until someone writes; a huge file is
+# not a config. Each is named at once (timeout: a hang fails the check).
+check config-device 1 "/dev/zero: error: cannot read the config file: is a device, not a regular file" -- timeout 20 "$bin" /dev/zero
+mkfifo a-fifo.yaml
+check config-fifo 1 "a-fifo.yaml: error: cannot read the config file: is a FIFO (named pipe), not a regular file" -- timeout 20 "$bin" a-fifo.yaml
+head -c 20000000 /dev/zero >huge.yaml
+check config-huge 1 "huge.yaml: error: cannot read the config file: is 20.0 MB, more than the 16.0 MB such a file may be" -- timeout 20 "$bin" huge.yaml
+rm -f huge.yaml
 
 cat >good.yaml <<'YAML'
 version: 1

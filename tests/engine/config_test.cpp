@@ -114,6 +114,17 @@ TEST(Config, StageChecksNameBothValues) {
       "scene9999 (allowed: first_id + count - 1 <= 9999)");
 }
 
+// A 30,000-character tag once crashed the check (a regular expression's recursion); it is named by
+// its start and its length, as every long value in a message is.
+TEST(Config, LongValuesAreNamedByTheirStartAndLength) {
+  const std::string tag(30000, 'a');
+  EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: " + tag + "\n    type: synthesize.scenes\n"),
+            "c.yaml:3:10: error: stages[0]: tag: " + std::string(60, 'a') +
+                "... (30000 characters) is not allowed (allowed: a name of letters, digits, '_' and '-', at most 100 "
+                "characters, used as a folder name)");
+  EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: " + std::string(100, 'b') + "\n    type: synthesize.scenes\n"), "");
+}
+
 TEST(Config, UnknownStageType) {
   // The allowed types are the registry's, so adding a stage type changes no test here.
   StageRegistry registry;
@@ -121,7 +132,8 @@ TEST(Config, UnknownStageType) {
   EXPECT_EQ(errorsOf("version: 1\nstages:\n  - tag: read\n    type: readers.scanet\n    options: {root: r}\n"),
             "c.yaml:4:11: error: stage 'read': type: 'readers.scanet' is not a stage type (allowed: " +
                 joinList(registry.names()) + "); did you mean 'readers.scannet'?");
-  EXPECT_NE(joinList(registry.names()).find("readers.scannet, render.audit, render.pairs"), std::string::npos);  // sorted
+  EXPECT_NE(joinList(registry.names()).find("readers.scannet, render.audit, render.pairs"),
+            std::string::npos);  // sorted
 }
 
 TEST(Config, DuplicateAndUndefinedTagsAndCycles) {

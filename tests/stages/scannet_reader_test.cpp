@@ -1,7 +1,9 @@
 // readers.scannet end to end on hand-made ScanNet folders: binary and ASCII meshes, with and without
 // <scene>.txt, alignment applied, the high-resolution mesh on request, and a malformed scene reported
-// and skipped while the others complete.
+// and skipped while the others complete, as are entries that are not regular files.
 #include <gtest/gtest.h>
+
+#include <sys/stat.h>
 
 #include <nlohmann/json.hpp>
 
@@ -127,6 +129,39 @@ TEST_F(Reader, MissingNamedSceneFailsOnlyThatScene) {
   EXPECT_EQ(run({{"stages.read.options.scenes", "[scene0000_00, scene0042_00]"}}), kExitItemsFailed);
   EXPECT_NE(capture.text().find("scene0042_00_vh_clean_2.ply: mesh file does not exist"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "out/read/scene0000_00.vdb"));
+}
+
+// Entries a hostile or careless user leaves under the root fail as their scenes, each named with
+// what it is, and never block: a symlink loop named like a scene, a mesh that is a FIFO (reading it
+// would wait for a writer forever), one that is /dev/zero (it never ends), a folder named like the
+// mesh, a scene name longer than any file name may be, a .txt that is a FIFO.
+TEST_F(Reader, HostileEntriesFailAsTheirScenesAndNeverBlock) {
+  const fs::path root = dir_ / "scans";
+  fs::create_symlink("scene0003_00", root / "scene0003_00");
+  fs::create_directories(root / "scene0004_00");
+  ASSERT_EQ(mkfifo((root / "scene0004_00/scene0004_00_vh_clean_2.ply").c_str(), 0644), 0);
+  fs::create_directories(root / "scene0005_00");
+  fs::create_symlink("/dev/zero", root / "scene0005_00/scene0005_00_vh_clean_2.ply");
+  fs::create_directories(root / "scene0006_00/scene0006_00_vh_clean_2.ply");
+  writePly(root / "scene0007_00/scene0007_00_vh_clean_2.ply", floorPatch());
+  ASSERT_EQ(mkfifo((root / "scene0007_00/scene0007_00.txt").c_str(), 0644), 0);
+  const std::string longName = "scene" + std::string(300, 'x');
+  log::Capture capture;
+  EXPECT_EQ(run({{"stages.read.options.scenes", "[scene000*, " + longName + "]"}}), kExitItemsFailed);
+  const std::string log = capture.text();
+  const auto failed = [&](const std::string& scene, const std::string& file, const std::string& why) {
+    EXPECT_NE(log.find("[read] " + scene + ": " + (root / scene / file).string() + ": " + why), std::string::npos)
+        << scene << " should fail with: " << why << "\n"
+        << log;
+  };
+  failed("scene0003_00", "scene0003_00_vh_clean_2.ply", "cannot be read: Too many levels of symbolic links");
+  failed("scene0004_00", "scene0004_00_vh_clean_2.ply", "is a FIFO (named pipe), not a regular file");
+  failed("scene0005_00", "scene0005_00_vh_clean_2.ply", "is a device, not a regular file");
+  failed("scene0006_00", "scene0006_00_vh_clean_2.ply", "is a folder, not a file");
+  failed("scene0007_00", "scene0007_00.txt", "is a FIFO (named pipe), not a regular file");
+  failed(longName, longName + "_vh_clean_2.ply", "cannot be read: File name too long");
+  EXPECT_TRUE(fs::exists(dir_ / "out/read/scene0000_00.vdb"));
+  EXPECT_TRUE(fs::exists(dir_ / "out/read/scene0001_00.vdb"));
 }
 
 TEST_F(Reader, SceneBeyondMaxExtentFailsAloneWithTheBound) {
