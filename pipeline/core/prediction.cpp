@@ -1,11 +1,23 @@
 #include "pipeline/core/prediction.h"
 
+#include <algorithm>
+
 namespace aff {
 
 std::string queryObjectOf(const std::string& pair, const std::string& category) {
   return pair.size() > category.size() + 1 && pair.compare(0, category.size() + 1, category + "-") == 0
              ? pair.substr(category.size() + 1)
              : pair;
+}
+
+const std::vector<std::string>& affordanceCategories() {
+  static const std::vector<std::string> names = {"Fill", "Hang", "Place", "Ride", "Sit"};
+  return names;
+}
+
+bool isAffordanceCategory(const std::string& name) {
+  const auto& names = affordanceCategories();
+  return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 Rgba8 categoryColour(const std::string& category) {

@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "pipeline/core/types.h"
 
@@ -51,6 +52,12 @@ struct PredictionSummary {
 
 /// The query object of a pair: pair names are <category>-<query object> (assets.pairs checks it).
 std::string queryObjectOf(const std::string& pair, const std::string& category);
+
+/// The affordance categories, as the pairs, the ground truth and the furniture name them: Fill,
+/// Hang, Place, Ride, Sit.
+const std::vector<std::string>& affordanceCategories();
+/// Whether `name` is one of them (case matters: `hang` is not).
+bool isAffordanceCategory(const std::string& name);
 
 /// The colour every output shows a category in: Place green (the paper's Fig. 6), Hang orange, Fill
 /// blue, Sit red, Ride purple; yellow for any other.

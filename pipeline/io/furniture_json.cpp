@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "pipeline/core/prediction.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/json_fields.h"
 
@@ -11,7 +12,6 @@ using nlohmann::json;
 
 json vec(const Vec3d& v) { return {v.x(), v.y(), v.z()}; }
 
-const std::vector<std::string> kCategories = {"Fill", "Hang", "Place", "Ride", "Sit"};
 const std::vector<std::string> kShapes = {"surface", "bar", "basin"};
 
 bool oneOf(const std::string& s, const std::vector<std::string>& allowed) {
@@ -62,7 +62,7 @@ FurnitureModel parseFurniture(const std::string& text, const std::string& name) 
     const JsonField j = regions.at(i);
     AffordedRegion r;
     r.category = j.at("category").text();
-    if (!oneOf(r.category, kCategories)) j.at("category").fail("unknown category '" + r.category + "'");
+    if (!isAffordanceCategory(r.category)) j.at("category").fail("unknown category '" + r.category + "'");
     r.shape = j.at("shape").text();
     if (!oneOf(r.shape, kShapes)) j.at("shape").fail("unknown shape '" + r.shape + "' (allowed: surface, bar, basin)");
     r.min = j.at("min").vector<3>();

@@ -1,9 +1,11 @@
 #include "pipeline/io/groundtruth_json.h"
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/prediction.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/json_fields.h"
 
@@ -54,6 +56,14 @@ void writeGroundTruth(const std::filesystem::path& path, const SceneGroundTruth&
   writeFileAtomic(path, formatGroundTruth(truth));
 }
 
+namespace {
+std::string unknownCategory(const std::string& name) {
+  std::string allowed;
+  for (const auto& c : affordanceCategories()) allowed += (allowed.empty() ? "" : ", ") + c;
+  return "'" + name + "' is not an affordance category (allowed: " + allowed + ")";
+}
+}  // namespace
+
 SceneGroundTruth parseGroundTruth(const std::string& text, const std::string& name) {
   const json doc = parseJson(text, name);
   const JsonField top{doc, "", name};
@@ -82,6 +92,8 @@ SceneGroundTruth parseGroundTruth(const std::string& text, const std::string& na
     p.object = o.at("object").text();
     p.on = o.at("on").text();
     p.affordance = o.at("affordance").text();
+    if (!p.affordance.empty() && !isAffordanceCategory(p.affordance))
+      o.at("affordance").fail(unknownCategory(p.affordance));
     if (o.has("model")) p.model = o.at("model").text();
     const JsonField pose = o.at("pose");
     if (pose.size() != 16)
@@ -96,6 +108,15 @@ SceneGroundTruth parseGroundTruth(const std::string& text, const std::string& na
     const JsonField s = surfaces.at(i);
     SceneGroundTruth::Surface out{s.at("object").text(), s.at("affordance").text(), s.at("height").number(),
                                   s.at("min").vector<2>(), s.at("max").vector<2>()};
+    if (!isAffordanceCategory(out.affordance)) s.at("affordance").fail(unknownCategory(out.affordance));
+    // The aligned frame has its floor at z = 0: a surface far under it or over the ceiling is not in
+    // this room (a height in millimetres, a wrong frame), and would be counted as never reached.
+    if (!(out.height >= -0.5 && out.height <= t.height + 0.5)) {
+      char why[160];
+      std::snprintf(why, sizeof why, "%g m lies outside the room (its floor at 0 m, its ceiling at %g m)", out.height,
+                    t.height);
+      s.at("height").fail(why);
+    }
     if (s.has("shape")) out.shape = s.at("shape").text();
     if (out.shape != "surface" && out.shape != "bar" && out.shape != "basin")
       s.at("shape").fail("expected surface, bar or basin, got '" + out.shape + "'");

@@ -1,9 +1,13 @@
 #include "pipeline/io/scannet.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+
+#include <cstdio>
 #include <regex>
 #include <sstream>
+#include <string_view>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/names.h"
@@ -70,8 +74,11 @@ std::string trim(const std::string& s) {
 }
 }  // namespace
 
-SceneMeta parseSceneMeta(const std::string& text, const std::string& name) {
+SceneMeta parseSceneMeta(const std::string& raw, const std::string& name) {
   SceneMeta meta;
+  // A UTF-8 byte-order mark (an editor's) would make the first key "\xEF\xBB\xBFaxisAlignment".
+  const std::string_view bom = "\xEF\xBB\xBF";
+  const std::string text = raw.compare(0, bom.size(), bom) == 0 ? raw.substr(bom.size()) : raw;
   std::istringstream in(text);
   std::string line;
   int lineNo = 0, alignmentLine = 0;
@@ -108,6 +115,17 @@ SceneMeta parseSceneMeta(const std::string& text, const std::string& name) {
     if (std::abs(a(3, 0)) > 1e-9 || std::abs(a(3, 1)) > 1e-9 || std::abs(a(3, 2)) > 1e-9 ||
         std::abs(a(3, 3) - 1) > 1e-9)
       throw Error(where + "the last row must be 0 0 0 1");
+    // ScanNet's alignments turn and move a scene; a scale, a shear, a mirror or a singular matrix
+    // would change its size or shape (a singular one collapses it to a plane or a point).
+    const Eigen::Matrix3d r = a.topLeftCorner<3, 3>();
+    const double det = r.determinant(), off = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    if (off > 1e-3 || det < 0) {
+      char detail[160];
+      std::snprintf(detail, sizeof detail, "determinant %.4g, columns %.4g, %.4g and %.4g long", det, r.col(0).norm(),
+                    r.col(1).norm(), r.col(2).norm());
+      throw Error(where + "its 3x3 part is not a rotation (" + detail +
+                  "): a scale, a shear, a mirror or a singular matrix would change the scene's shape");
+    }
     meta.axisAlignment = a;
   }
   return meta;

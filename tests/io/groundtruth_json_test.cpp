@@ -160,6 +160,16 @@ TEST(GroundTruthJson, BadFilesNameTheKey) {
   std::string noAxis = unseen;
   noAxis.replace(noAxis.find("\"from\""), 6, "\"frum\"");
   EXPECT_EQ(errorOf(noAxis), "gt.json: surfaces[1].from: missing");
+  // Values that would change the evaluation silently: an affordance it does not know (counted
+  // under a category no prediction has), a surface 5 m under the floor (never reached).
+  EXPECT_EQ(errorOf(with("\"affordance\": \"Place\"", "\"affordance\": \"place\"")),
+            "gt.json: surfaces[0].affordance: 'place' is not an affordance category (allowed: Fill, Hang, Place, "
+            "Ride, Sit)");
+  EXPECT_EQ(errorOf(with("\"affordance\": \"Fill\"", "\"affordance\": \"hang\"")),
+            "gt.json: library_objects[0].affordance: 'hang' is not an affordance category (allowed: Fill, Hang, "
+            "Place, Ride, Sit)");
+  EXPECT_EQ(errorOf(with("\"height\": 0.75", "\"height\": -5")),
+            "gt.json: surfaces[0].height: -5 m lies outside the room (its floor at 0 m, its ceiling at 2.75 m)");
 }
 
 }  // namespace

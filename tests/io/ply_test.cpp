@@ -160,7 +160,18 @@ TEST(Ply, RejectsFaceIndexOutOfRange) {
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
   EXPECT_EQ(errorOf(ascii + "3 0 1 555555555555555555555555555555555555555555\n"),
-            "scene.ply: face 0 refers to vertex 5.55555555555556e+41 but the file has 3 vertices");
+            "scene.ply: face 0 refers to vertex 5.55555555555556e+41 but the file has 3 vertices (the first face: does "
+            "the header's vertex count, 3, match the vertex data?)");
+}
+
+// A header whose vertex count is one more than the data holds: the 5th "vertex" takes the first
+// face's bytes, and the first face read is garbage. The message says where to look.
+TEST(Ply, AVertexCountOffByOneIsNamed) {
+  std::string header = kScanNetHeader;
+  header.replace(header.find("element vertex 4"), 16, "element vertex 5");
+  EXPECT_EQ(errorOf(header + scanNetBody()),
+            "scene.ply: face 0 has 0 vertex indices (at least 3 needed) (the first face: does the header's vertex "
+            "count, 5, match the vertex data?)");
 }
 
 TEST(Ply, RejectsUnsupportedFormatAndMalformedHeaders) {
@@ -186,7 +197,9 @@ TEST(Ply, RejectsBadAsciiValues) {
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
   EXPECT_EQ(errorOf(head + "0 0 0\n1 abc 0\n3 0 1 1\n"),
             "scene.ply: line 11: expected a number for property 'y' of vertex 1, found 'abc'");
-  EXPECT_EQ(errorOf(head + "0 0 0\n1 1 0\n2 0 1\n"), "scene.ply: face 0 has 2 vertex indices (at least 3 needed)");
+  EXPECT_EQ(errorOf(head + "0 0 0\n1 1 0\n2 0 1\n"),
+            "scene.ply: face 0 has 2 vertex indices (at least 3 needed) (the first face: does the header's vertex "
+            "count, 2, match the vertex data?)");
   EXPECT_EQ(errorOf(head + "0 0 0\n1 1 0\n3 0 1\n"), "scene.ply: truncated: the file ends inside face 0 of 1");
   EXPECT_EQ(errorOf(head + "0 0 0\n1 1 0\n3 0 1 1\n7\n"),
             "scene.ply: unexpected data after the last element at line 13 (element counts do not match the file)");

@@ -47,6 +47,37 @@ TEST(ScanNetMeta, RejectsMalformedAxisAlignment) {
             "scene0000_00.txt:3: axisAlignment: given a second time (first on line 1); a scene has one alignment");
 }
 
+// Only rigid alignments: a singular matrix (it once read a scene as "1 stored points"), a scale, a
+// shear or a mirror is named; ScanNet's own, printed to six decimals, pass.
+TEST(ScanNetMeta, RejectsAlignmentsThatAreNotRigid) {
+  EXPECT_EQ(errorOf("axisAlignment = 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 1\n"),
+            "scene0000_00.txt:1: axisAlignment: its 3x3 part is not a rotation (determinant 0, columns 0, 0 and 0 "
+            "long): a scale, a shear, a mirror or a singular matrix would change the scene's shape");
+  EXPECT_EQ(errorOf("axisAlignment = 1.5 0 0 0 0 1.5 0 0 0 0 1.5 0 0 0 0 1\n"),
+            "scene0000_00.txt:1: axisAlignment: its 3x3 part is not a rotation (determinant 3.375, columns 1.5, 1.5 "
+            "and 1.5 long): a scale, a shear, a mirror or a singular matrix would change the scene's shape");
+  EXPECT_NE(errorOf("axisAlignment = 1 0.5 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n").find("is not a rotation (determinant 1,"),
+            std::string::npos);
+  EXPECT_NE(errorOf("axisAlignment = -1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n").find("is not a rotation (determinant -1,"),
+            std::string::npos);
+  // scene0000_00's alignment in ScanNet v2.
+  EXPECT_TRUE(parseSceneMeta("axisAlignment = 0.945519 0.325568 0.000000 -5.384390 -0.325568 0.945519 0.000000 "
+                             "-2.871780 0.000000 0.000000 1.000000 -0.064350 0.000000 0.000000 0.000000 1.000000\n",
+                             "s.txt")
+                  .axisAlignment);
+}
+
+// A byte-order mark before the first key (an editor saved it as "UTF-8 with BOM") is skipped: the
+// alignment on the first line is read, not lost with a false "no axisAlignment" warning.
+TEST(ScanNetMeta, AByteOrderMarkIsSkipped) {
+  const SceneMeta m = parseSceneMeta(
+      "\xEF\xBB\xBF"
+      "axisAlignment = 1 0 0 2 0 1 0 0 0 0 1 0 0 0 0 1\nsceneType = Kitchen\n",
+      "s.txt");
+  ASSERT_TRUE(m.axisAlignment);
+  EXPECT_EQ((*m.axisAlignment)(0, 3), 2.0);
+}
+
 TEST(ScanNetMeta, FormatRoundTrips) {
   SceneMeta m;
   Mat4d a = Mat4d::Identity();
