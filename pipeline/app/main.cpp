@@ -2,6 +2,7 @@
 // (every error at once, before anything runs), then plans and runs the stages.
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 
@@ -51,6 +52,10 @@ aff::Shard parseShard(const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) sends SIGXFSZ, whose default action kills the process with no
+  // message; ignored, the write fails with EFBIG and the scene fails with "disk full or a file-size
+  // limit?" like any failed write, its temporaries removed.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"run_pipeline: one-shot multiple-affordance detection over ScanNet scenes"};
   std::string configPath;
   bool dryRun = false, listStages = false, showVersion = false;

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/hash.h"
 #include "pipeline/engine/log.h"
 #include "pipeline/io/atomic_file.h"
 
@@ -135,6 +136,26 @@ void Manifest::save() const {
   }
   const json j = {{"format", kFormat}, {"stages", stages}};
   writeFileAtomic(path_, j.dump(1, ' ', false, json::error_handler_t::replace) + "\n");
+}
+
+Intactness checkIntact(const ItemRecord& item, const fs::path& runDir) {
+  Intactness out;
+  for (const auto& f : item.files) {
+    std::error_code ec;
+    const fs::path path = runDir / f.path;
+    const auto size = fs::file_size(path, ec);
+    if (ec) return {false, false, f.path + " is missing or unreadable (" + ec.message() + ")"};
+    if (size != f.bytes)
+      return {false, false, f.path + " is " + std::to_string(size) + " bytes, recorded " + std::to_string(f.bytes)};
+    std::string hash;
+    try {
+      hash = hashFile(path);
+    } catch (const Error& e) {
+      return {false, false, e.what()};
+    }
+    if (hash != f.hash) return {false, true, f.path + " changed since it was written (content hash)"};
+  }
+  return out;
 }
 
 }  // namespace aff

@@ -43,6 +43,16 @@ struct StageResult {
   const ItemRecord* item(const std::string& name) const;
 };
 
+/// Whether an item's recorded files are still the bytes that were written.
+struct Intactness {
+  bool intact = true;
+  bool contentChanged = false;  // the size is the recorded one but the content hash is not
+  std::string what;  // "<path> is missing", "<path> is N bytes, recorded M", "<path> changed since it was written
+                     // (content hash)"
+};
+/// Checks every file of `item` (paths relative to `runDir`): its size first, then its content hash.
+Intactness checkIntact(const ItemRecord& item, const std::filesystem::path& runDir);
+
 /// The manifest file, loaded at the start of a run and rewritten (atomically) after every item.
 class Manifest {
  public:

@@ -184,14 +184,27 @@ struct RunState {
   int exitStatus = kExitOk;
 };
 
-// --only: every input outside the selection must already have results. An error message, or empty.
-std::string missingOnlyInputs(const Plan& plan, const RunOptions& options,
+// --only: every input outside the selection must already have results, and they must still be the
+// bytes that were recorded (a normal run would redo an input that changed; --only would build on
+// the change and record it under the input's old hash). An error message, or empty.
+std::string onlyInputsProblem(const Plan& plan, const RunOptions& options,
                               const std::function<const Manifest&(const std::string& tag)>& manifestOf) {
   for (const auto& tag : options.only)
-    for (const auto& input : plan.find(tag)->inputs)
-      if (!options.only.count(input) && !manifestOf(input).stage(input))
-        return "--only " + tag + ": its input '" + input + "' has no results in " + manifestOf(input).path().string() +
+    for (const auto& input : plan.find(tag)->inputs) {
+      if (options.only.count(input)) continue;
+      const Manifest& manifest = manifestOf(input);
+      const auto recorded = manifest.stage(input);
+      if (!recorded)
+        return "--only " + tag + ": its input '" + input + "' has no results in " + manifest.path().string() +
                "; run the pipeline without --only first";
+      for (const auto& item : recorded->items) {
+        if (!item.ok()) continue;
+        const Intactness intact = checkIntact(item, manifest.path().parent_path());
+        if (!intact.intact)
+          return "--only " + tag + ": its input '" + input + "' is not what was recorded: " + intact.what +
+                 "; run without --only (or with --only " + input + ") to redo it";
+      }
+    }
   return {};
 }
 
@@ -402,7 +415,7 @@ int runPlan(Plan& plan, const RunOptions& options) {
   auto manifestOf = [&](const std::string& tag) -> Manifest& {
     return sharded && roles.at(tag) == StageRole::Shared ? *shared : manifest;
   };
-  if (const std::string problem = missingOnlyInputs(plan, options, manifestOf); !problem.empty()) {
+  if (const std::string problem = onlyInputsProblem(plan, options, manifestOf); !problem.empty()) {
     log::error(problem);
     log::closeFile();
     return kExitConfigError;

@@ -54,21 +54,10 @@ bool StageContext::reuse(const std::string& item, const std::string& key) {
   // Intact means the same bytes: the size first (cheap), then the content hash recorded when it was
   // written (xxHash reads ~5 GB/s here, little next to the work it saves), so a file changed in place,
   // even to the same size, is redone rather than built upon.
-  for (const auto& f : old->files) {
-    std::error_code ec;
-    const fs::path path = s_.runDir / f.path;
-    const auto size = fs::file_size(path, ec);
-    if (ec || size != f.bytes) return false;
-    std::string hash;
-    try {
-      hash = hashFile(path);
-    } catch (const Error&) {
-      return false;
-    }
-    if (hash != f.hash) {
-      log::warn("[" + s_.tag + "] " + item + ": " + f.path + " changed since it was written (content hash); redoing");
-      return false;
-    }
+  const Intactness intact = checkIntact(*old, s_.runDir);
+  if (!intact.intact) {
+    if (intact.contentChanged) log::warn("[" + s_.tag + "] " + item + ": " + intact.what + "; redoing");
+    return false;
   }
   ItemRecord r = *old;
   r.status = ItemStatus::Reused;

@@ -121,7 +121,9 @@ ScenePoints readScenePoints(const fs::path& path) {
   openvdb::GridBase::Ptr base;
   try {
     openvdb::io::File file(path.string());
-    file.open();
+    // No delayed loading: it would copy the file into $TMPDIR (openvdb_temp_*) first, a copy a
+    // failed read leaves behind, and nothing here reads a grid lazily.
+    file.open(false);
     if (!file.hasGrid("points")) throw Error(path.string() + ": no grid named 'points' in the file");
     base = file.readGrid("points");
     file.close();

@@ -109,6 +109,12 @@ check lock-released 0 "[read] scene9001_00: unchanged, skipped" -- "$bin" good.y
 printf 'X' | dd of=run1/read/scene9000_00_mesh.ply bs=1 seek=400 conv=notrunc status=none
 check same-size-change 0 "[read] scene9000_00: read/scene9000_00_mesh.ply changed since it was written (content hash); redoing" -- "$bin" good.yaml
 grep -q "\[read\] finished in .*1 done, 1 unchanged" out.txt || { echo "FAIL the changed scene was not redone alone"; cat out.txt; failures=$((failures + 1)); }
+# --only builds on its inputs' recorded results only while they are the recorded bytes: an input
+# edited in place (to the same size) is refused, named, before anything runs; a normal run heals it.
+printf 'X' | dd of=run1/scenes/scene9000_00/scene9000_00_vh_clean_2.ply bs=1 seek=400 conv=notrunc status=none
+check only-changed-input 1 "--only read: its input 'scenes' is not what was recorded: scenes/scene9000_00/scene9000_00_vh_clean_2.ply changed since it was written (content hash); run without --only (or with --only scenes) to redo it" -- "$bin" good.yaml --only read --force read
+check only-changed-input-healed 0 "[scenes] scene9000_00: scenes/scene9000_00/scene9000_00_vh_clean_2.ply changed since it was written (content hash); redoing" -- "$bin" good.yaml
+check only-after-heal 0 "[read] finished in" -- "$bin" good.yaml --only read
 # A full disk (here a file-size limit, its signal ignored so writes fail as on a full disk) fails the
 # scenes with a clear message and leaves no file under a final name that is cut short, and no temporary.
 cp run1/read/scene9000_00.vdb vdb-before
@@ -118,6 +124,16 @@ status=$?
 grep -q "disk full" out.txt || { echo "FAIL disk-full: no message says so"; cat out.txt; failures=$((failures + 1)); }
 cmp -s run1/read/scene9000_00.vdb vdb-before || { echo "FAIL disk-full: the .vdb under its final name changed"; failures=$((failures + 1)); }
 ls -a run1/read | grep -q partial && { echo "FAIL disk-full left temporaries"; ls -a run1/read; failures=$((failures + 1)); }
+# The same limit with its signal not ignored: the program ignores SIGXFSZ itself (the shell's default
+# action kills it with no message), and OpenVDB leaves no temporary copy in $TMPDIR.
+export TMPDIR="$work/tmp"
+mkdir -p "$TMPDIR"
+( ulimit -f 40; "$bin" good.yaml --force --only read ) >out.txt 2>&1
+status=$?
+[ "$status" -eq 2 ] || { echo "FAIL file-size limit: exit $status, expected 2 (153: killed by SIGXFSZ)"; cat out.txt; failures=$((failures + 1)); }
+grep -q "disk full" out.txt || { echo "FAIL file-size limit: no message says so"; cat out.txt; failures=$((failures + 1)); }
+[ -z "$(ls -A "$TMPDIR")" ] || { echo "FAIL file-size limit: temporaries left in TMPDIR: $(ls "$TMPDIR")"; failures=$((failures + 1)); }
+unset TMPDIR
 check disk-full-resume 0 "[read] finished in" -- "$bin" good.yaml
 grep -q "\[read\] finished in .*2 done" out.txt || { echo "FAIL the failed scenes were not redone"; cat out.txt; failures=$((failures + 1)); }
 # Stale temporaries anywhere below a stage's folder (a killed run's) are removed on the next run.
