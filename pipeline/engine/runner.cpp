@@ -390,6 +390,12 @@ int runPlan(Plan& plan, const RunOptions& options) {
     log::error(e.what());
     return kExitStageFailed;
   }
+  // The run folder's own temporaries (a manifest or run.json being written when a run was killed);
+  // the stages' folders are cleaned as each stage starts.
+  if (const int stale = removeStaleTemporaries(
+          state.runDir, [&](const TemporaryOwner& owner) { return writerAlive(state, owner); }, false))
+    log::info("removed " + std::to_string(stale) + (stale == 1 ? " temporary file" : " temporary files") + " left in " +
+              state.runDir.string() + " by an interrupted run");
   auto tookOver = [](const fs::path& path, const RunLock& taken) {
     if (!taken.previousHolder().empty())
       log::warn(path.string() + ": took the lock over from a run that ended without releasing it (" +

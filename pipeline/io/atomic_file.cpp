@@ -122,7 +122,8 @@ bool writerProcessRuns(const TemporaryOwner& owner) {
 
 int removeStaleTemporaries(const fs::path& folder) { return removeStaleTemporaries(folder, writerProcessRuns); }
 
-int removeStaleTemporaries(const fs::path& folder, const std::function<bool(const TemporaryOwner&)>& writerAlive) {
+int removeStaleTemporaries(const fs::path& folder, const std::function<bool(const TemporaryOwner&)>& writerAlive,
+                           bool below) {
   int removed = 0;
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return 0;
@@ -130,6 +131,7 @@ int removeStaleTemporaries(const fs::path& folder, const std::function<bool(cons
   std::vector<fs::path> stale;
   for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec);
        !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (!below) it.disable_recursion_pending();
     const std::string name = it->path().filename().string();
     std::error_code entry;  // one unreadable entry must not end the walk
     if (it->is_symlink(entry) || !isAtomicTempName(name)) continue;

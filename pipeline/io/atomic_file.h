@@ -58,11 +58,11 @@ std::string temporaryName(const std::string& base);
 bool isAtomicTempName(const std::string& filename);
 /// The writer named in a temporary's name; nullopt for other names.
 std::optional<TemporaryOwner> temporaryOwnerOf(const std::string& filename);
-/// Removes temporaries in `folder` and every folder below it (files, and scratch folders named like
-/// them, whole) whose writer `writerAlive` says is gone (a live one, such as a parallel shard, may
-/// still commit its own); returns how many were removed.
+/// Removes temporaries in `folder` and, when `below`, every folder below it (files, and scratch
+/// folders named like them, whole) whose writer `writerAlive` says is gone (a live one, such as a
+/// parallel shard, may still commit its own); returns how many were removed.
 int removeStaleTemporaries(const std::filesystem::path& folder,
-                           const std::function<bool(const TemporaryOwner&)>& writerAlive);
+                           const std::function<bool(const TemporaryOwner&)>& writerAlive, bool below = true);
 /// Whether the pid of `owner` is this process or another that runs on this host: all a name without
 /// a run token tells.
 bool writerProcessRuns(const TemporaryOwner& owner);

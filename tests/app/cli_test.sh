@@ -141,6 +141,10 @@ echo partial > run1/scenes/scene9000_00/.scene9000_00_vh_clean_2.ply.partial-999
 check stale-removed 0 "[scenes] removed 1 temporary file left by an interrupted run" -- "$bin" good.yaml
 [ -e run1/scenes/scene9000_00/.scene9000_00_vh_clean_2.ply.partial-999999999-0 ] &&
   { echo "FAIL a stale temporary in a scene folder survived"; failures=$((failures + 1)); }
+# ... and in the run folder itself (a manifest being written when a run was killed).
+echo partial > run1/.manifest.json.partial-999999999-0
+check stale-manifest-removed 0 "removed 1 temporary file left in run1 by an interrupted run" -- "$bin" good.yaml
+[ -e run1/.manifest.json.partial-999999999-0 ] && { echo "FAIL a stale manifest temporary survived"; failures=$((failures + 1)); }
 
 # Flags before the config path.
 check only-before-config 0 "[read] finished in" -- "$bin" --only read good.yaml
