@@ -38,20 +38,22 @@ stages:
       cell_sizes: [0.01]
   # Threshold 0.5 (the authors' code's; the paper's is 0.7): the demo's five pairs are few and its
   # scenes small, and at 0.7 the single baseline matches nothing here, leaving nothing to compare.
+  # Named once (the YAML anchor &threshold; *threshold repeats it); the evaluation, the assignment
+  # and the report take it from what the prediction stages recorded.
   # No refinement of near misses (refine: []): it is made for 0.7, and from 0.3 (0.2 under 0.5) up
   # it takes the Fill pairs' noise on bare floors for near misses and finds floor spots at 0.53.
   - tag: predict
     type: predict.affordances     # every pair and orientation at 1 % of each scene's points
     inputs: [read, agglomerate, objects]   # objects: the query meshes of the collision test
-    options: {threshold: 0.5, write_scores_from: 0.3, refine: []}
+    options: {threshold: &threshold 0.5, write_scores_from: 0.3, refine: []}   # &threshold: named once
   - tag: predict_trained
     type: predict.affordances     # the same, normalised by every trained keypoint (the paper's N^k)
     inputs: [read, agglomerate, objects]
-    options: {threshold: 0.5, normaliser: trained, write_scores_from: 0.3, refine: []}
+    options: {threshold: *threshold, normaliser: trained, write_scores_from: 0.3, refine: []}
   - tag: predict_single
     type: predict.affordances     # the baseline on the same test points: one pair after another
     inputs: [read, train, objects]
-    options: {mode: single, threshold: 0.5, refine: []}
+    options: {mode: single, threshold: *threshold, refine: []}
   # Fig. 8: the agglomerated descriptor of 1 and 3 of the pairs, timed on the same test points.
   - tag: agglomerate_1
     type: agglomerate.descriptors
@@ -64,15 +66,14 @@ stages:
   - tag: predict_1_pair
     type: predict.affordances
     inputs: [read, agglomerate_1, objects]
-    options: {threshold: 0.5, refine: []}
+    options: {threshold: *threshold, refine: []}
   - tag: predict_3_pairs
     type: predict.affordances
     inputs: [read, agglomerate_3, objects]
-    options: {threshold: 0.5, refine: []}
+    options: {threshold: *threshold, refine: []}
   - tag: evaluate
     type: evaluate.affordances    # oracle verdicts, ground-truth surfaces, agglomerated against the baseline
-    inputs: [read, predict, predict_trained, predict_single, objects, pairs]
-    options: {threshold: 0.5}
+    inputs: [read, predict, predict_trained, predict_single, objects, pairs]   # judged at their threshold
   - tag: assign
     type: scene.assign            # the predictions that can all happen at once, objects placed
     inputs: [read, predict, objects]

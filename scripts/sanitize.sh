@@ -53,6 +53,6 @@ if $bounded; then
   # the demo's stages are each tested on their own, and cli runs every stage on small configs.
   # report_html and scannet_config read the demo's output (the demo_output fixture), so they go with the demo: ctest
   # does not run a fixture's set-up that -E leaves out, and the test would find no report.
-  select+=(-E '^(slurm_array|shards_local|kill_resume|demo|report_html|scannet_config|PairPoses\..*|PredictStageTest\.(SameBytes|AllScores|MoreTestPoints|MissingCellSize|RefinedNearMisses).*|ObjectLibrary\.EveryObject.*|RealModels\..*|EvaluateStageTest\.AnUnmerged.*|Synthesize\.(LibraryObjects|Shards|SameSeed|ScansHave).*)$')
+  select+=(-E '^(slurm_array|shards_local|kill_resume|demo|report_html|scannet_config|PairPoses\..*|PredictStageTest\.(SameBytes|AllScores|MoreTestPoints|MissingCellSize|RefinedNearMisses).*|ObjectLibrary\.EveryObject.*|RealModels\..*|EvaluateStageTest\.(AnUnmerged|JudgesAt).*|Synthesize\.(LibraryObjects|Shards|SameSeed|ScansHave).*)$')
 fi
 ctest --output-on-failure -j "${JOBS:-$(nproc)}" "${select[@]}" "$@"

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -237,8 +238,10 @@ StageInfo EvaluateStage::registration() {
 }
 
 void EvaluateStage::declareOptions(OptionTable& o) {
-  o.add("threshold", &threshold_, 0.7,
-        "A prediction is a (test point, pair, orientation) scored at or above this, in every run compared.")
+  o.add("threshold", &threshold_, 0.0,
+        "A prediction is a (test point, pair, orientation) scored at or above this, in every run compared. 0: the "
+        "threshold the prediction stages recorded (they must agree); a number: every run judged at it, and the log "
+        "says where that is not a run's own.")
       .atLeast(0)
       .atMost(1);
   o.add("roc_min_score", &rocMinScore_, 0.3,
@@ -313,9 +316,43 @@ std::vector<EvaluateStage::Run> EvaluateStage::loadRuns(StageContext& ctx, Hashe
   return runs;
 }
 
+double EvaluateStage::judgingThreshold(const std::vector<Run>& runs) const {
+  std::map<double, std::vector<std::string>> recorded;  // threshold -> the runs that used it
+  for (const auto& run : runs)
+    for (const auto& [scene, table] : run.tables) {
+      auto& tags = recorded[table.threshold];
+      if (tags.empty() || tags.back() != run.tag) tags.push_back(run.tag);
+    }
+  auto fmt = [](double t) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", t);
+    return std::string(text);
+  };
+  if (threshold_ <= 0) {
+    if (recorded.empty()) return 0.7;  // nothing to judge: the prediction stages' default
+    if (recorded.size() == 1) return recorded.begin()->first;
+    std::string list;
+    for (const auto& [t, tags] : recorded) list += (list.empty() ? "" : ", ") + joinList(tags) + " at " + fmt(t);
+    throw Error("the prediction stages were run at different thresholds (" + list +
+                "): give options.threshold to judge them all at one, or run them at one");
+  }
+  for (const auto& run : runs) {
+    if (run.tables.empty()) continue;
+    const double own = run.tables.begin()->second.threshold;
+    if (std::abs(own - threshold_) < 1e-12) continue;
+    info("'" + run.tag + "' was predicted at threshold " + fmt(own) + "; judged at " + fmt(threshold_) +
+         " (options.threshold)");
+    if (threshold_ < own && run.scoresFrom >= own && !run.allScores)
+      warn("'" + run.tag + "' wrote no scores below its threshold " + fmt(own) + ": judged at " + fmt(threshold_) +
+           " it has only the rows from " + fmt(own) + " up (write_scores_from in its options would give the rest)");
+  }
+  return threshold_;
+}
+
 void EvaluateStage::process(StageContext& ctx) {
   Hasher key = ctx.keyFor("evaluation");
   std::vector<Run> runs = loadRuns(ctx, key);
+  const double threshold = judgingThreshold(runs);
   const StageResult* sceneStage = nullptr;
   const StageResult* objectStage = nullptr;
   const StageResult* pairStage = nullptr;
@@ -359,7 +396,7 @@ void EvaluateStage::process(StageContext& ctx) {
   // Against the baseline, per agglomerated run: the pairs' counts, added up scene by scene.
   std::vector<std::map<std::string, PairComparison>> against(runs.size());
   std::vector<BaselineCalibration> calibration(runs.size());
-  const double keepFrom = std::min(threshold_, rocMinScore_);
+  const double keepFrom = std::min(threshold, rocMinScore_);
 
   std::vector<RunTally> tallies(runs.size());
   std::size_t judged = 0;  // predictions, and the seconds judging them took (objects and fields included)
@@ -392,7 +429,7 @@ void EvaluateStage::process(StageContext& ctx) {
       });
       if (table->second.refined)
         forEachPrediction(*table->second.refined, [&](const Prediction& p) {
-          if (p.score >= threshold_) refinedRows[r].push_back(p);
+          if (p.score >= threshold) refinedRows[r].push_back(p);
         });
     }
     const std::size_t baselineIndex = single ? std::size_t(single - runs.data()) : runs.size();
@@ -400,18 +437,18 @@ void EvaluateStage::process(StageContext& ctx) {
       if (!sceneRows[r]) continue;
       const std::vector<Prediction>& rows = *sceneRows[r];
       if (single && runs[r].mode == "agglomerated" && sceneRows[baselineIndex])
-        for (auto& c : compareWithBaseline(rows, *sceneRows[baselineIndex], threshold_)) {
+        for (auto& c : compareWithBaseline(rows, *sceneRows[baselineIndex], threshold)) {
           auto [it, fresh] = against[r].emplace(c.pair, c);
           if (!fresh) it->second.byPair += c.byPair, it->second.byOrientation += c.byOrientation;
         }
       if (single && runs[r].mode == "agglomerated" && sceneRows[baselineIndex])
-        calibration[r].add(rows, *sceneRows[baselineIndex], threshold_);
+        calibration[r].add(rows, *sceneRows[baselineIndex], threshold);
       const auto started = std::chrono::steady_clock::now();
       PlaceCounts reached = emptyCounts(afforded);
       const std::string csv =
-          judgeRun(oracle, library, rows, afforded, floorZ, threshold_, runs[r].allScores, false, tallies[r], reached);
+          judgeRun(oracle, library, rows, afforded, floorZ, threshold, runs[r].allScores, false, tallies[r], reached);
       const bool refines = bool(runs[r].tables.at(scene.name).refined);
-      const std::string refinedCsv = refines ? judgeRun(oracle, library, refinedRows[r], afforded, floorZ, threshold_,
+      const std::string refinedCsv = refines ? judgeRun(oracle, library, refinedRows[r], afforded, floorZ, threshold,
                                                         false, true, tallies[r], reached)
                                              : std::string();
       for (const auto& [cat, counts] : reached) {
@@ -443,7 +480,7 @@ void EvaluateStage::process(StageContext& ctx) {
                           {},
                           std::move(calibration[r]),
                           std::max(runs[r].scoresFrom, keepFrom),
-                          threshold_};
+                          threshold};
     for (auto& [pair, c] : against[r]) result.pairs.push_back(std::move(c));
     baseline.push_back(std::move(result));
   }
@@ -451,10 +488,10 @@ void EvaluateStage::process(StageContext& ctx) {
             [](const BaselineResult& x, const BaselineResult& y) { return x.cellSize < y.cellSize; });
 
   std::vector<RocResult> rocs;
-  json summary = {{"threshold", threshold_}, {"scenes", scenes.size()}, {"runs", json::object()}};
+  json summary = {{"threshold", threshold}, {"scenes", scenes.size()}, {"runs", json::object()}};
   for (std::size_t r = 0; r < runs.size(); ++r)
     summary["runs"][runs[r].tag] =
-        runSummary(runs[r].tag, runs[r].mode, runs[r].cellSize, runs[r].allScores, tallies[r], threshold_,
+        runSummary(runs[r].tag, runs[r].mode, runs[r].cellSize, runs[r].allScores, tallies[r], threshold,
                    std::max(runs[r].scoresFrom, keepFrom), runs[r].collisionTest, runs[r].rejected, rocs);
   for (const auto& b : baseline) {
     const CategoryTable t = categoryTable(b.pairs, false);

@@ -29,9 +29,12 @@ class EvaluateStage : public Stage {
   struct Scene;
   /// Every prediction run among the inputs, with its tables and summaries.
   std::vector<Run> loadRuns(StageContext& ctx, Hasher& key) const;
+  /// The threshold the runs are judged at: the one their prediction stages recorded (they must
+  /// agree), or threshold_ where it is given (the log says where it differs from a run's own).
+  double judgingThreshold(const std::vector<Run>& runs) const;
 
   OracleOptions oracle_;             // the oracle's tolerances
-  double threshold_ = 0.7;           // a prediction is one scored at or above this
+  double threshold_ = 0;             // a prediction is one scored at or above this; 0: the runs' own
   double rocMinScore_ = 0.3;         // the ROC judges rows scored at or above this
   double surfaceTolerance_ = 0.03;   // how near a test point must be to an afforded surface's top
   std::vector<std::string> scenes_;  // names or globs

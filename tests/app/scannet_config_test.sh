@@ -2,7 +2,8 @@
 # configs/scannet.yaml as a user with ScanNet on disk runs it: the demo's two synthetic scenes copied
 # into a root laid out as ScanNet's (scene folders with the _vh_clean_2 mesh and the .txt, no ground
 # truth), the root given on the command line, five of the pairs (the demo's, to keep it short) at the
-# demo's threshold (0.5: at 0.7 these two small rooms give one match). It
+# demo's threshold (0.5: at 0.7 these two small rooms give one match), which the evaluation takes
+# from the predictions. It
 # must refuse to start without a root, saying how to give one, then run every stage: predictions of
 # both runs for both scenes, the oracle's verdicts with no ground truth, the assignment, renders,
 # the audit and a report whose every referenced file exists.
@@ -41,8 +42,8 @@ done
 out="$work/out"
 "$bin" "$src/configs/scannet.yaml" --set run.output="$out" --set stages.read.options.root="$root" \
   --set 'stages.pairs.options.pairs=[Place-mug, Fill-glass, Hang-coat-hanger, Sit-human-sitting, Ride-human-riding]' \
-  --set stages.predict.options.threshold=0.5 --set stages.single.options.threshold=0.5 \
-  --set stages.evaluate.options.threshold=0.5 >"$work/run.txt" 2>&1 || { tail -30 "$work/run.txt"; fail "the run failed"; }
+  --set stages.predict.options.threshold=0.5 --set stages.single.options.threshold=0.5 >"$work/run.txt" 2>&1 ||
+  { tail -30 "$work/run.txt"; fail "the run failed"; }
 for name in "${scenes[@]}"; do
   grep -q "$name.*ground truth: none" "$out/run.log" || fail "$name: the log does not say it has no ground truth"
   for run in predict single; do

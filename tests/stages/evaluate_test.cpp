@@ -11,6 +11,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "pipeline/engine/log.h"
 #include "pipeline/engine/runner.h"
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/predictions_csv.h"
@@ -381,7 +382,8 @@ class EvaluateStageTest : public ::testing::Test {
     registerBuiltinStages(registry_);
     initializeVdb();
   }
-  std::string config(const std::string& evaluateInputs = "[read, predict, single, objects, pairs]") {
+  std::string config(const std::string& evaluateInputs = "[read, predict, single, objects, pairs]",
+                     const std::string& evaluateOptions = "{threshold: 0.3, roc_min_score: 0.1}") {
     return "version: 1\nrun: {output: '" + (dir_ / "out").string() +
            "', seed: 5}\nstages:\n"
            "  - tag: objects\n    type: assets.objects\n    options: {library: '" AFF_SOURCE_DIR
@@ -402,8 +404,8 @@ class EvaluateStageTest : public ::testing::Test {
            "  - tag: single\n    type: predict.affordances\n    inputs: [read, train, objects]\n"
            "    options: {mode: single, test_points: 40, threshold: 0.3}\n"
            "  - tag: evaluate\n    type: evaluate.affordances\n    inputs: " +
-           evaluateInputs +
-           "\n    options: {threshold: 0.3, roc_min_score: 0.1}\n"
+           evaluateInputs + "\n    options: " + evaluateOptions +
+           "\n"
            "  - tag: audit\n    type: render.audit\n    inputs: [evaluate, read, predict, objects]\n"
            "    options: {per_group: 2, width: 64, height: 48}\n";
   }
@@ -513,6 +515,40 @@ TEST_F(EvaluateStageTest, AnUnmergedDescriptorAgreesWithTheBaselineAndEveryPredi
   // Place-mug's own training pose, judged against the table it was trained on, is valid.
   ASSERT_TRUE(summary.contains("training_poses_rejected"));
   EXPECT_TRUE(summary["training_poses_rejected"].empty()) << summary["training_poses_rejected"].dump();
+}
+
+// One threshold: without options.threshold the evaluation judges at the threshold the prediction
+// stages recorded; stages that disagree are an error naming each; a threshold given is used and the
+// log says where it is not a run's own.
+TEST_F(EvaluateStageTest, JudgesAtThePredictionsThresholdUnlessGivenOne) {
+  const std::string inputs = "[read, predict, single, objects, pairs]";
+  {
+    Plan plan = makePlan(parseConfig(config(inputs, "{roc_min_score: 0.1}"), "t.yaml"), registry_);
+    ASSERT_EQ(runPlan(plan, RunOptions{}), kExitOk);
+    EXPECT_EQ(nlohmann::json::parse(readFile(dir_ / "out/evaluate/summary.json"))["threshold"], 0.3);
+  }
+  {
+    log::Capture capture;
+    Plan plan = makePlan(
+        parseConfig(config(inputs, "{roc_min_score: 0.1}"), "t.yaml", {{"stages.single.options.threshold", "0.4"}}),
+        registry_);
+    EXPECT_EQ(runPlan(plan, RunOptions{}), kExitStageFailed);
+    EXPECT_NE(capture.text().find("the prediction stages were run at different thresholds (predict at 0.3, single "
+                                  "at 0.4): give options.threshold to judge them all at one, or run them at one"),
+              std::string::npos)
+        << capture.text();
+  }
+  {
+    log::Capture capture;
+    Plan plan = makePlan(parseConfig(config(inputs, "{threshold: 0.4, roc_min_score: 0.1}"), "t.yaml",
+                                     {{"stages.single.options.threshold", "0.4"}}),
+                         registry_);
+    EXPECT_EQ(runPlan(plan, RunOptions{}), kExitOk);
+    EXPECT_NE(capture.text().find("'predict' was predicted at threshold 0.3; judged at 0.4 (options.threshold)"),
+              std::string::npos)
+        << capture.text();
+    EXPECT_EQ(nlohmann::json::parse(readFile(dir_ / "out/evaluate/summary.json"))["threshold"], 0.4);
+  }
 }
 
 TEST_F(EvaluateStageTest, InputsItCannotUseAreConfigErrors) {
