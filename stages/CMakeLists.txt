@@ -31,7 +31,7 @@ add_library(aff_stage_predict predict/collision_filter.cpp predict/predict_stage
                               predict/refine.cpp predict/test_vectors.cpp)
 target_link_libraries(aff_stage_predict ${aff_stage_deps})
 
-add_library(aff_stage_evaluate evaluate/evaluate_stage.cpp evaluate/metrics.cpp evaluate/oracle.cpp evaluate/oracle_options.cpp evaluate/oracle_library.cpp evaluate/places.cpp
+add_library(aff_stage_evaluate evaluate/evaluate_stage.cpp evaluate/metrics.cpp evaluate/oracle.cpp evaluate/oracle_options.cpp evaluate/oracle_library.cpp evaluate/places.cpp evaluate/judging.cpp
                                evaluate/report.cpp)
 target_link_libraries(aff_stage_evaluate ${aff_stage_deps})
 

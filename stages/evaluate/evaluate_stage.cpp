@@ -22,6 +22,7 @@
 #include "pipeline/io/prediction_summary_json.h"
 #include "pipeline/io/predictions_csv.h"
 #include "pipeline/io/vdb_store.h"
+#include "stages/evaluate/judging.h"
 #include "stages/evaluate/metrics.h"
 #include "stages/evaluate/oracle_library.h"
 #include "stages/evaluate/places.h"
@@ -37,42 +38,13 @@ const char* kSceneStage = "readers.scannet";
 const char* kPredictStage = "predict.affordances";
 const char* kObjectStage = "assets.objects";
 const char* kPairStage = "assets.pairs";
-const std::vector<std::string> kCategories = {"Fill", "Hang", "Place", "Ride", "Sit"};
 
-using Afforded = AffordedPlace;
-
-bool inside(const Aabb& box, const Vec3d& p) {
-  return (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
+json tallyJson(const Tally& t) {
+  return {{"predictions", t.judged},
+          {"valid", t.valid},
+          {"precision", t.judged ? json(double(t.valid) / double(t.judged)) : json()},
+          {"reasons", t.reasons}};
 }
-
-// The height the floor is at: the lowest percent of the scene's points (robust to stray points
-// below it).
-double floorHeight(const std::vector<Vec3f>& points) {
-  if (points.empty()) return 0;
-  std::vector<float> z;
-  z.reserve(points.size());
-  for (const auto& p : points) z.push_back(p.z());
-  const std::size_t k = z.size() / 100;
-  std::nth_element(z.begin(), z.begin() + std::ptrdiff_t(k), z.end());
-  return z[k];
-}
-
-// Counts of the oracle's verdicts in one group of predictions.
-struct Tally {
-  std::size_t judged = 0, valid = 0;
-  std::map<std::string, std::size_t> reasons;
-  void add(const Verdict& v) {
-    ++judged;
-    valid += v.valid();
-    ++reasons[v.reason];
-  }
-  json toJson() const {
-    return {{"predictions", judged},
-            {"valid", valid},
-            {"precision", judged ? json(double(valid) / double(judged)) : json()},
-            {"reasons", reasons}};
-  }
-};
 
 }  // namespace
 
@@ -95,71 +67,6 @@ struct EvaluateStage::Run {
 
 namespace {
 
-// Per run: the verdicts' tallies by category, Place above the floor, the afforded places that
-// received a valid prediction, and the ROC's (score, valid) pairs by category.
-struct RunTally {
-  std::map<std::string, Tally> byCategory;  // every match: the test points' and the refined ones
-  std::map<std::string, Tally> refined;     // the refined matches alone
-  Tally placeAboveFloor;
-  std::map<std::string, std::pair<std::size_t, std::size_t>> surfaces;  // category -> (reached, total)
-  std::map<std::string, std::map<std::string, ModelTally>> byModel;     // model -> category -> places' totals
-  std::map<std::string, std::pair<std::vector<double>, std::vector<bool>>> roc;
-};
-
-// Judges one run's rows of one scene (its test points' table, or its refined matches: no ROC
-// then, as they were chosen for their scores): adds to the run's tallies, marks the afforded places
-// a valid match landed on in `reached`, and returns the oracle table.
-std::string judgeRun(const SceneOracle& oracle, OracleLibrary& library, const std::vector<Prediction>& rows,
-                     const std::map<std::string, std::vector<Afforded>>& afforded, double floorZ, double threshold,
-                     bool allScores, bool refined, RunTally& t, PlaceCounts& reached) {
-  library.prepare(rows);
-  std::vector<Verdict> verdicts(rows.size());
-  std::vector<int> landed(rows.size(), -1);  // index into afforded[category], or -1
-  // Grain 16: a verdict costs tens of microseconds.
-  parallelFor(tbb::blocked_range<std::size_t>(0, rows.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      verdicts[i] = library.judge(oracle, rows[i]);
-      const auto places = afforded.find(rows[i].category);
-      if (places == afforded.end()) continue;
-      for (std::size_t k = 0; k < places->second.size(); ++k)
-        if (inside(places->second[k].region, rows[i].position)) landed[i] = int(k);
-    }
-  });
-  std::string csv =
-      "scene,test_point,pair,category,orientation,score,valid,reason,inside,deepest,near_field,support,above,bar,"
-      "under,seat,outlet_sectors,lands_on\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Prediction& p = rows[i];
-    const Verdict& v = verdicts[i];
-    const std::string lands = landed[i] >= 0 ? afforded.at(p.category)[std::size_t(landed[i])].name : "";
-    char line[160];
-    std::snprintf(line, sizeof line, ",%llu,", (unsigned long long)p.testPoint);
-    csv += p.scene + line + p.pair + "," + p.category + "," + std::to_string(p.orientation) + ",";
-    std::snprintf(line, sizeof line, "%.6f,%d,%s,%zu,%.4f,%.3f,%zu,%zu,%zu,%zu,%zu,%d,", p.score, int(v.valid()),
-                  v.reason, v.inside, v.deepest, v.nearField, v.support, v.above, v.bar, v.under, v.seat,
-                  v.outletSectors);
-    csv += line + lands + "\n";
-    if (allScores && !refined) {
-      for (const std::string& c : {p.category, std::string("all")}) {
-        t.roc[c].first.push_back(p.score);
-        t.roc[c].second.push_back(v.valid());
-      }
-    }
-    if (p.score < threshold) continue;
-    for (const std::string& c : {p.category, std::string("all")}) {
-      t.byCategory[c].add(v);
-      if (refined) t.refined[c].add(v);
-    }
-    if (p.category == "Place" && p.position.z() > floorZ + 0.1) t.placeAboveFloor.add(v);
-    if (landed[i] >= 0) {
-      PlaceCount& c = reached[p.category][std::size_t(landed[i])];
-      ++c.predictions;
-      c.valid += v.valid();
-    }
-  }
-  return csv;
-}
-
 // Per furniture model (or library object) and category: its places, those reached (a valid
 // prediction landed), the predictions that landed and the valid ones, with recall and precision.
 json byModelJson(const std::map<std::string, std::map<std::string, ModelTally>>& byModel) {
@@ -180,8 +87,8 @@ json runSummary(const std::string& tag, const std::string& mode, const std::opti
                 const RunTally& t, double threshold, double rocFrom, bool collisionTest,
                 const std::map<std::string, std::size_t>& rejected, std::vector<RocResult>& rocs) {
   json oracleJson = json::object(), refinedJson = json::object(), surfaces = json::object(), rocJson = json::object();
-  for (const auto& [cat, tally] : t.byCategory) oracleJson[cat] = tally.toJson();
-  for (const auto& [cat, tally] : t.refined) refinedJson[cat] = tally.toJson();
+  for (const auto& [cat, tally] : t.byCategory) oracleJson[cat] = tallyJson(tally);
+  for (const auto& [cat, tally] : t.refined) refinedJson[cat] = tallyJson(tally);
   for (const auto& [cat, counts] : t.surfaces)
     surfaces[cat] = {{"reached", counts.first},
                      {"afforded", counts.second},
@@ -203,7 +110,7 @@ json runSummary(const std::string& tag, const std::string& mode, const std::opti
           {"all_scores", allScores},
           {"oracle", oracleJson},
           {"refined", refinedJson},
-          {"place_above_floor", t.placeAboveFloor.toJson()},
+          {"place_above_floor", tallyJson(t.placeAboveFloor)},
           {"surface_recall", surfaces},
           {"by_model", byModelJson(t.byModel)},
           {"roc", rocJson},
@@ -349,28 +256,34 @@ double EvaluateStage::judgingThreshold(const std::vector<Run>& runs) const {
   return threshold_;
 }
 
-void EvaluateStage::process(StageContext& ctx) {
-  Hasher key = ctx.keyFor("evaluation");
-  std::vector<Run> runs = loadRuns(ctx, key);
-  const double threshold = judgingThreshold(runs);
+// A scene of the scene stage that the evaluation covers.
+struct EvaluateStage::Scene {
+  std::string name;
+  fs::path points;
+  std::optional<fs::path> truth;
+  std::optional<fs::path> mesh;  // the aligned scan mesh: its oriented faces tell free space
+};
+
+// What judging the scenes adds up, per run (in the order of the runs).
+struct EvaluateStage::Totals {
+  explicit Totals(std::size_t runs) : against(runs), calibration(runs), tallies(runs) {}
+  std::vector<std::map<std::string, PairComparison>> against;  // agglomerated runs: the pairs against the baseline
+  std::vector<BaselineCalibration> calibration;
+  std::vector<RunTally> tallies;
+  std::size_t judged = 0;  // predictions, and the seconds judging them took (objects and fields included)
+  double judging = 0;
+  std::vector<std::pair<std::string, fs::path>> files;
+  std::string placesCsv = placesCsvHeader();  // every afforded place of every scene, per run
+};
+
+std::vector<EvaluateStage::Scene> EvaluateStage::gatherScenes(StageContext& ctx, Hasher& key) const {
   const StageResult* sceneStage = nullptr;
-  const StageResult* objectStage = nullptr;
-  const StageResult* pairStage = nullptr;
-  for (const auto& in : ctx.inputs()) {
+  for (const auto& in : ctx.inputs())
     if (in.type == kSceneStage) sceneStage = &in;
-    if (in.type == kObjectStage) objectStage = &in;
-    if (in.type == kPairStage) pairStage = &in;
-  }
-  struct SceneFiles {
-    std::string name;
-    fs::path points;
-    std::optional<fs::path> truth;
-    std::optional<fs::path> mesh;  // the aligned scan mesh: its oriented faces tell free space
-  };
-  std::vector<SceneFiles> scenes;
+  std::vector<Scene> scenes;
   for (const auto& item : sceneStage->items) {
     if (!item.ok() || !matchesAny(item.name, scenes_) || !item.file("points")) continue;
-    SceneFiles s{item.name, ctx.resolve(*item.file("points")), std::nullopt};
+    Scene s{item.name, ctx.resolve(*item.file("points")), std::nullopt, std::nullopt};
     key.text(item.name).text(item.file("points")->hash);
     if (const FileRecord* t = item.file("groundtruth")) {
       s.truth = ctx.resolve(*t);
@@ -382,10 +295,10 @@ void EvaluateStage::process(StageContext& ctx) {
     }
     scenes.push_back(std::move(s));
   }
-  OracleLibrary library(ctx, *objectStage, pairStage, oracle_);
-  library.hash(key);
-  const std::string itemKey = key.hex();
-  if (ctx.reuse("evaluation", itemKey)) return;
+  return scenes;
+}
+
+const EvaluateStage::Run* EvaluateStage::baselineOf(const std::vector<Run>& runs) const {
   const Run* single = nullptr;
   for (const auto& run : runs)
     if (run.mode == "single") {
@@ -393,128 +306,166 @@ void EvaluateStage::process(StageContext& ctx) {
       if (!single) single = &run;
     }
   if (!single) warn("no single-mode prediction input: no comparison with the baseline (Table I, Fig. 9)");
-  // Against the baseline, per agglomerated run: the pairs' counts, added up scene by scene.
-  std::vector<std::map<std::string, PairComparison>> against(runs.size());
-  std::vector<BaselineCalibration> calibration(runs.size());
-  const double keepFrom = std::min(threshold, rocMinScore_);
+  return single;
+}
 
-  std::vector<RunTally> tallies(runs.size());
-  std::size_t judged = 0;  // predictions, and the seconds judging them took (objects and fields included)
-  double judging = 0;
-  std::vector<std::pair<std::string, fs::path>> files;
-  std::string placesCsv = placesCsvHeader();  // every afforded place of every scene, per run
+void EvaluateStage::process(StageContext& ctx) {
+  Hasher key = ctx.keyFor("evaluation");
+  std::vector<Run> runs = loadRuns(ctx, key);
+  const double threshold = judgingThreshold(runs);
+  const std::vector<Scene> scenes = gatherScenes(ctx, key);
+  const StageResult* objectStage = nullptr;
+  const StageResult* pairStage = nullptr;
+  for (const auto& in : ctx.inputs()) {
+    if (in.type == kObjectStage) objectStage = &in;
+    if (in.type == kPairStage) pairStage = &in;
+  }
+  OracleLibrary library(ctx, *objectStage, pairStage, oracle_);
+  library.hash(key);
+  const std::string itemKey = key.hex();
+  if (ctx.reuse("evaluation", itemKey)) return;
+  const Run* single = baselineOf(runs);
+  const double keepFrom = std::min(threshold, rocMinScore_);
+  Totals totals(runs.size());
   Progress progress("[" + tag() + "] scenes", scenes.size());
   for (const auto& scene : scenes) {
-    const ScenePoints stored = readScenePoints(scene.points);
-    const double floorZ = floorHeight(stored.points.positions);
-    std::optional<OrientedSurface> surface;
-    if (scene.mesh) surface = orientedSurfaceOf(readPly(*scene.mesh));
-    SceneOracle oracle(stored.points.positions, oracle_, floorZ, surface ? &*surface : nullptr);
-    std::map<std::string, std::vector<Afforded>> afforded;
-    if (scene.truth) {
-      const SceneGroundTruth truth = readGroundTruth(*scene.truth);
-      afforded = affordedPlaces(truth, surfaceTolerance_);
-      oracle.setKnownTops(knownTopsOf(truth));
-    }
-    // This scene's rows of every run, scored at or above the lower of the thresholds.
-    std::vector<std::optional<std::vector<Prediction>>> sceneRows(runs.size());
-    std::vector<std::vector<Prediction>> refinedRows(runs.size());  // every one a match
-    for (std::size_t r = 0; r < runs.size(); ++r) {
-      const auto table = runs[r].tables.find(scene.name);
-      if (table == runs[r].tables.end()) continue;
-      std::vector<Prediction>& rows = sceneRows[r].emplace();
-      forEachPrediction(table->second.path, [&](const Prediction& p) {
-        runs[r].allScores |= p.score < table->second.threshold;
-        if (p.score >= keepFrom) rows.push_back(p);
-      });
-      if (table->second.refined)
-        forEachPrediction(*table->second.refined, [&](const Prediction& p) {
-          if (p.score >= threshold) refinedRows[r].push_back(p);
-        });
-    }
-    const std::size_t baselineIndex = single ? std::size_t(single - runs.data()) : runs.size();
-    for (std::size_t r = 0; r < runs.size(); ++r) {
-      if (!sceneRows[r]) continue;
-      const std::vector<Prediction>& rows = *sceneRows[r];
-      if (single && runs[r].mode == "agglomerated" && sceneRows[baselineIndex])
-        for (auto& c : compareWithBaseline(rows, *sceneRows[baselineIndex], threshold)) {
-          auto [it, fresh] = against[r].emplace(c.pair, c);
-          if (!fresh) it->second.byPair += c.byPair, it->second.byOrientation += c.byOrientation;
-        }
-      if (single && runs[r].mode == "agglomerated" && sceneRows[baselineIndex])
-        calibration[r].add(rows, *sceneRows[baselineIndex], threshold);
-      const auto started = std::chrono::steady_clock::now();
-      PlaceCounts reached = emptyCounts(afforded);
-      const std::string csv =
-          judgeRun(oracle, library, rows, afforded, floorZ, threshold, runs[r].allScores, false, tallies[r], reached);
-      const bool refines = bool(runs[r].tables.at(scene.name).refined);
-      const std::string refinedCsv = refines ? judgeRun(oracle, library, refinedRows[r], afforded, floorZ, threshold,
-                                                        false, true, tallies[r], reached)
-                                             : std::string();
-      for (const auto& [cat, counts] : reached) {
-        tallies[r].surfaces[cat].first +=
-            std::size_t(std::count_if(counts.begin(), counts.end(), [](const PlaceCount& c) { return c.valid > 0; }));
-        tallies[r].surfaces[cat].second += counts.size();
-      }
-      addPlaceCounts(runs[r].tag, scene.name, afforded, reached, tallies[r].byModel, placesCsv);
-      judged += rows.size() + refinedRows[r].size();
-      judging += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      const fs::path out = ctx.dir() / "oracle" / runs[r].tag / (scene.name + ".csv");
-      fs::create_directories(out.parent_path());
-      writeFileAtomic(out, csv);
-      files.emplace_back("oracle_" + runs[r].tag + "_" + scene.name, out);
-      if (refines) {
-        const fs::path refinedOut = ctx.dir() / "oracle" / runs[r].tag / (scene.name + "_refined.csv");
-        writeFileAtomic(refinedOut, refinedCsv);
-        files.emplace_back("oracle_" + runs[r].tag + "_" + scene.name + "_refined", refinedOut);
-      }
-    }
+    judgeScene(ctx, scene, runs, single, threshold, keepFrom, library, totals);
     progress.advance();
   }
+  writeResults(ctx, runs, single, threshold, keepFrom, scenes.size(), library, totals);
+  ctx.done("evaluation", itemKey, totals.files);
+  logTallies(runs, totals);
+}
 
+void EvaluateStage::readSceneRows(const std::string& scene, std::vector<Run>& runs, double threshold, double keepFrom,
+                                  std::vector<std::optional<std::vector<Prediction>>>& rows,
+                                  std::vector<std::vector<Prediction>>& refined) const {
+  rows.assign(runs.size(), std::nullopt);
+  refined.assign(runs.size(), {});
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const auto table = runs[r].tables.find(scene);
+    if (table == runs[r].tables.end()) continue;
+    std::vector<Prediction>& kept = rows[r].emplace();
+    forEachPrediction(table->second.path, [&](const Prediction& p) {
+      runs[r].allScores |= p.score < table->second.threshold;
+      if (p.score >= keepFrom) kept.push_back(p);
+    });
+    if (table->second.refined)
+      forEachPrediction(*table->second.refined, [&](const Prediction& p) {
+        if (p.score >= threshold) refined[r].push_back(p);
+      });
+  }
+}
+
+void EvaluateStage::judgeScene(StageContext& ctx, const Scene& scene, std::vector<Run>& runs, const Run* single,
+                               double threshold, double keepFrom, OracleLibrary& library, Totals& totals) const {
+  const ScenePoints stored = readScenePoints(scene.points);
+  const double floorZ = floorHeight(stored.points.positions);
+  std::optional<OrientedSurface> surface;
+  if (scene.mesh) surface = orientedSurfaceOf(readPly(*scene.mesh));
+  SceneOracle oracle(stored.points.positions, oracle_, floorZ, surface ? &*surface : nullptr);
+  std::map<std::string, std::vector<AffordedPlace>> afforded;
+  if (scene.truth) {
+    const SceneGroundTruth truth = readGroundTruth(*scene.truth);
+    afforded = affordedPlaces(truth, surfaceTolerance_);
+    oracle.setKnownTops(knownTopsOf(truth));
+  }
+  // This scene's rows of every run, scored at or above the lower of the thresholds.
+  std::vector<std::optional<std::vector<Prediction>>> sceneRows;
+  std::vector<std::vector<Prediction>> refinedRows;  // every one a match
+  readSceneRows(scene.name, runs, threshold, keepFrom, sceneRows, refinedRows);
+  const std::size_t baselineIndex = single ? std::size_t(single - runs.data()) : runs.size();
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    if (!sceneRows[r]) continue;
+    const std::vector<Prediction>& rows = *sceneRows[r];
+    if (single && runs[r].mode == "agglomerated" && sceneRows[baselineIndex]) {
+      for (auto& c : compareWithBaseline(rows, *sceneRows[baselineIndex], threshold)) {
+        auto [it, fresh] = totals.against[r].emplace(c.pair, c);
+        if (!fresh) it->second.byPair += c.byPair, it->second.byOrientation += c.byOrientation;
+      }
+      totals.calibration[r].add(rows, *sceneRows[baselineIndex], threshold);
+    }
+    const auto started = std::chrono::steady_clock::now();
+    RunTally& tally = totals.tallies[r];
+    PlaceCounts reached = emptyCounts(afforded);
+    const std::string csv =
+        judgeRun(oracle, library, rows, afforded, floorZ, threshold, runs[r].allScores, false, tally, reached);
+    const bool refines = bool(runs[r].tables.at(scene.name).refined);
+    const std::string refinedCsv =
+        refines ? judgeRun(oracle, library, refinedRows[r], afforded, floorZ, threshold, false, true, tally, reached)
+                : std::string();
+    for (const auto& [cat, counts] : reached) {
+      tally.surfaces[cat].first +=
+          std::size_t(std::count_if(counts.begin(), counts.end(), [](const PlaceCount& c) { return c.valid > 0; }));
+      tally.surfaces[cat].second += counts.size();
+    }
+    addPlaceCounts(runs[r].tag, scene.name, afforded, reached, tally.byModel, totals.placesCsv);
+    totals.judged += rows.size() + refinedRows[r].size();
+    totals.judging += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const fs::path out = ctx.dir() / "oracle" / runs[r].tag / (scene.name + ".csv");
+    fs::create_directories(out.parent_path());
+    writeFileAtomic(out, csv);
+    totals.files.emplace_back("oracle_" + runs[r].tag + "_" + scene.name, out);
+    if (refines) {
+      const fs::path refinedOut = ctx.dir() / "oracle" / runs[r].tag / (scene.name + "_refined.csv");
+      writeFileAtomic(refinedOut, refinedCsv);
+      totals.files.emplace_back("oracle_" + runs[r].tag + "_" + scene.name + "_refined", refinedOut);
+    }
+  }
+}
+
+namespace {
+
+// The against_baseline part of an agglomerated run's summary.
+json againstBaselineJson(const BaselineResult& b, const std::string& baseline) {
+  const CategoryTable t = categoryTable(b.pairs, false);
+  json cats = json::object();
+  for (const auto& [cat, s] : t.categories)
+    cats[cat] = {{"tp", s.pooled.tp},
+                 {"fp", s.pooled.fp},
+                 {"fn", s.pooled.fn},
+                 {"precision", formatMeasure(s.pooled.precision())},
+                 {"recall", formatMeasure(s.pooled.recall())},
+                 {"f1", formatMeasure(s.pooled.f1())}};
+  return {{"baseline", baseline},
+          {"categories", cats},
+          {"pooled",
+           {{"precision", formatMeasure(t.overall.pooled.precision())},
+            {"recall", formatMeasure(t.overall.pooled.recall())},
+            {"f1", formatMeasure(t.overall.pooled.f1())}}},
+          {"mean_of_categories",
+           {{"precision", formatMeasure(t.categoryMeanPrecision)},
+            {"recall", formatMeasure(t.categoryMeanRecall)},
+            {"f1", formatMeasure(t.categoryMeanF1)}}},
+          {"calibrated", calibratedJson(b)}};
+}
+
+}  // namespace
+
+void EvaluateStage::writeResults(StageContext& ctx, std::vector<Run>& runs, const Run* single, double threshold,
+                                 double keepFrom, std::size_t sceneCount, const OracleLibrary& library,
+                                 Totals& totals) const {
   std::vector<BaselineResult> baseline;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     if (!single || runs[r].mode != "agglomerated") continue;
     BaselineResult result{runs[r].tag,
                           runs[r].cellSize.value_or(0),
                           {},
-                          std::move(calibration[r]),
+                          std::move(totals.calibration[r]),
                           std::max(runs[r].scoresFrom, keepFrom),
                           threshold};
-    for (auto& [pair, c] : against[r]) result.pairs.push_back(std::move(c));
+    for (auto& [pair, c] : totals.against[r]) result.pairs.push_back(std::move(c));
     baseline.push_back(std::move(result));
   }
   std::sort(baseline.begin(), baseline.end(),
             [](const BaselineResult& x, const BaselineResult& y) { return x.cellSize < y.cellSize; });
-
   std::vector<RocResult> rocs;
-  json summary = {{"threshold", threshold}, {"scenes", scenes.size()}, {"runs", json::object()}};
+  json summary = {{"threshold", threshold}, {"scenes", sceneCount}, {"runs", json::object()}};
   for (std::size_t r = 0; r < runs.size(); ++r)
     summary["runs"][runs[r].tag] =
-        runSummary(runs[r].tag, runs[r].mode, runs[r].cellSize, runs[r].allScores, tallies[r], threshold,
+        runSummary(runs[r].tag, runs[r].mode, runs[r].cellSize, runs[r].allScores, totals.tallies[r], threshold,
                    std::max(runs[r].scoresFrom, keepFrom), runs[r].collisionTest, runs[r].rejected, rocs);
-  for (const auto& b : baseline) {
-    const CategoryTable t = categoryTable(b.pairs, false);
-    json cats = json::object();
-    for (const auto& [cat, s] : t.categories)
-      cats[cat] = {{"tp", s.pooled.tp},
-                   {"fp", s.pooled.fp},
-                   {"fn", s.pooled.fn},
-                   {"precision", formatMeasure(s.pooled.precision())},
-                   {"recall", formatMeasure(s.pooled.recall())},
-                   {"f1", formatMeasure(s.pooled.f1())}};
-    summary["runs"][b.run]["against_baseline"] = {{"baseline", single->tag},
-                                                  {"categories", cats},
-                                                  {"pooled",
-                                                   {{"precision", formatMeasure(t.overall.pooled.precision())},
-                                                    {"recall", formatMeasure(t.overall.pooled.recall())},
-                                                    {"f1", formatMeasure(t.overall.pooled.f1())}}},
-                                                  {"mean_of_categories",
-                                                   {{"precision", formatMeasure(t.categoryMeanPrecision)},
-                                                    {"recall", formatMeasure(t.categoryMeanRecall)},
-                                                    {"f1", formatMeasure(t.categoryMeanF1)}}},
-                                                  {"calibrated", calibratedJson(b)}};
-  }
+  for (const auto& b : baseline) summary["runs"][b.run]["against_baseline"] = againstBaselineJson(b, single->tag);
   // Pairs whose own training pose the oracle rejects: none of their predictions can be judged valid.
   summary["training_poses_rejected"] = json::object();
   for (const auto& [pair, why] : library.rejectedTrainingPoses()) {
@@ -525,31 +476,32 @@ void EvaluateStage::process(StageContext& ctx) {
   const std::vector<std::pair<std::string, std::string>> tables = {
       {"metrics.csv", metricsCsv(baseline)},         {"fig9.csv", fig9Csv(baseline)},
       {"table_1.md", table1Markdown(baseline)},      {"roc.csv", rocCsv(rocs)},
-      {"calibration.csv", calibrationCsv(baseline)}, {"places.csv", placesCsv}};
+      {"calibration.csv", calibrationCsv(baseline)}, {"places.csv", totals.placesCsv}};
   for (const auto& [name, text] : tables) {
     writeFileAtomic(ctx.dir() / name, text);
-    files.emplace_back(name, ctx.dir() / name);
+    totals.files.emplace_back(name, ctx.dir() / name);
   }
   writeFileAtomic(ctx.dir() / "summary.json", summary.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
-  files.emplace_back("summary", ctx.dir() / "summary.json");
-  ctx.done("evaluation", itemKey, files);
+  totals.files.emplace_back("summary", ctx.dir() / "summary.json");
+}
+
+void EvaluateStage::logTallies(const std::vector<Run>& runs, const Totals& totals) const {
   char rate[160];
-  std::snprintf(rate, sizeof rate, "judged %zu predictions in %.1f s (%.0f per second)", judged, judging,
-                judging > 0 ? double(judged) / judging : 0.0);
+  std::snprintf(rate, sizeof rate, "judged %zu predictions in %.1f s (%.0f per second)", totals.judged, totals.judging,
+                totals.judging > 0 ? double(totals.judged) / totals.judging : 0.0);
   info(rate);
   for (std::size_t r = 0; r < runs.size(); ++r) {
-    const auto all = tallies[r].byCategory.find("all");
+    const RunTally& tally = totals.tallies[r];
+    const auto all = tally.byCategory.find("all");
     std::string line = runs[r].tag + ": ";
-    for (const auto& [cat, tally] : tallies[r].byCategory)
+    for (const auto& [cat, t] : tally.byCategory)
+      if (cat != "all") line += cat + " " + std::to_string(t.valid) + "/" + std::to_string(t.judged) + " valid, ";
+    for (const auto& [cat, t] : tally.refined)
       if (cat != "all")
-        line += cat + " " + std::to_string(tally.valid) + "/" + std::to_string(tally.judged) + " valid, ";
-    for (const auto& [cat, tally] : tallies[r].refined)
-      if (cat != "all")
-        line +=
-            "of them refined " + cat + " " + std::to_string(tally.valid) + "/" + std::to_string(tally.judged) + ", ";
+        line += "of them refined " + cat + " " + std::to_string(t.valid) + "/" + std::to_string(t.judged) + ", ";
     const auto rejected = runs[r].rejected.find("all");
     info(line +
-         (all == tallies[r].byCategory.end()
+         (all == tally.byCategory.end()
               ? std::string("no predictions")
               : std::to_string(all->second.valid) + "/" + std::to_string(all->second.judged) + " in all") +
          (runs[r].collisionTest ? "; " + std::to_string(rejected == runs[r].rejected.end() ? 0 : rejected->second) +

@@ -8,13 +8,17 @@
 // summary.json.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "pipeline/core/prediction.h"
 #include "pipeline/engine/stage.h"
 #include "stages/evaluate/oracle.h"
 
 namespace aff {
+
+class OracleLibrary;
 
 class EvaluateStage : public Stage {
  public:
@@ -25,10 +29,29 @@ class EvaluateStage : public Stage {
   void checkOptions(StageCheck& check) override;
   void process(StageContext& ctx) override;
 
-  struct Run;
-  struct Scene;
+  struct Run;     // one prediction stage among the inputs
+  struct Scene;   // one scene of the scene stage
+  struct Totals;  // what judging the scenes adds up, per run
   /// Every prediction run among the inputs, with its tables and summaries.
   std::vector<Run> loadRuns(StageContext& ctx, Hasher& key) const;
+  /// The scenes judged, their files' hashes added to `key`.
+  std::vector<Scene> gatherScenes(StageContext& ctx, Hasher& key) const;
+  /// The single-mode run the agglomerated ones are compared with (the first), or null, with a warning.
+  const Run* baselineOf(const std::vector<Run>& runs) const;
+  /// One scene's rows of every run, scored at or above keepFrom, and its refined matches at or above
+  /// the threshold; notes in each run whether it holds scores below its threshold.
+  void readSceneRows(const std::string& scene, std::vector<Run>& runs, double threshold, double keepFrom,
+                     std::vector<std::optional<std::vector<Prediction>>>& rows,
+                     std::vector<std::vector<Prediction>>& refined) const;
+  /// Judges one scene's predictions of every run and compares them with the baseline's; writes the
+  /// scene's oracle tables.
+  void judgeScene(StageContext& ctx, const Scene& scene, std::vector<Run>& runs, const Run* single, double threshold,
+                  double keepFrom, OracleLibrary& library, Totals& totals) const;
+  /// The tables (metrics, Fig. 9, Table I, ROC, calibration, places) and summary.json.
+  void writeResults(StageContext& ctx, std::vector<Run>& runs, const Run* single, double threshold, double keepFrom,
+                    std::size_t sceneCount, const OracleLibrary& library, Totals& totals) const;
+  /// The log's account of every run's verdicts.
+  void logTallies(const std::vector<Run>& runs, const Totals& totals) const;
   /// The threshold the runs are judged at: the one their prediction stages recorded (they must
   /// agree), or threshold_ where it is given (the log says where it differs from a run's own).
   double judgingThreshold(const std::vector<Run>& runs) const;

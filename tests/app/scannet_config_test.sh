@@ -9,9 +9,9 @@
 # the audit and a report whose every referenced file exists.
 #   tests/app/scannet_config_test.sh BUILD/bin/run_pipeline SOURCE_DIR DEMO_RUN_FOLDER
 set -euo pipefail
-bin=$1
-src=$2
-demo=$3
+bin=$(realpath "$1")
+src=$(realpath "$2")
+demo=$(realpath "$3")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "scannet_config_test: $*" >&2; exit 1; }
@@ -40,6 +40,7 @@ done
 [ "${#scenes[@]}" -ge 2 ] || fail "the demo run $demo has fewer than two scenes"
 
 out="$work/out"
+cd "$src"  # the config's relative paths (configs/objects, configs/affordances) start there, as for a user
 "$bin" "$src/configs/scannet.yaml" --set run.output="$out" --set stages.read.options.root="$root" \
   --set 'stages.pairs.options.pairs=[Place-mug, Fill-glass, Hang-coat-hanger, Sit-human-sitting, Ride-human-riding]' \
   --set stages.predict.options.threshold=0.5 --set stages.single.options.threshold=0.5 >"$work/run.txt" 2>&1 ||

@@ -93,7 +93,7 @@ TEST(AtomicFile, ReportsUnwritableDestinations) {
     readFile(dir / "missing.txt");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "missing.txt").string() + ": cannot open file: No such file or directory");
+    EXPECT_EQ(std::string(e.what()), (dir / "missing.txt").string() + ": does not exist");
   }
 }
 
