@@ -118,71 +118,159 @@ void ReportStage::checkOptions(StageCheck& check) {
       {kEvaluateStage, kAgglomerateStage, kPredictStage, kRenderScenesStage, kRenderPairsStage, kRenderAuditStage});
 }
 
+namespace {
+
+// What the figures script is given of the run's stages, each input's files hashed into the key.
+struct ReportInputs {
+  json evaluations = json::array(), agglomerations = json::array(), predictions = json::array(),
+       sceneRenders = json::array(), pairRenders = json::array(), audits = json::array();
+};
+
+void addEvaluation(const StageContext& ctx, const StageResult& in, Hasher& key, ReportInputs& out) {
+  for (const auto& item : in.items) {
+    const FileRecord* fig9 = item.ok() ? item.file("fig9.csv") : nullptr;
+    if (!fig9 || !item.file("summary")) continue;
+    for (const auto& f : item.files) key.text(f.role).text(f.hash);
+    const json summary = readJson(ctx.resolve(*item.file("summary")));
+    out.evaluations.push_back({{"tag", in.tag},
+                               {"dir", ctx.resolve(*fig9).parent_path().string()},
+                               {"threshold", summary.value("threshold", 0.7)}});
+  }
+}
+
+void addAgglomeration(const StageContext& ctx, const StageResult& in, Hasher& key, ReportInputs& out) {
+  json summaries = json::array();
+  for (const auto& item : in.items)
+    if (const FileRecord* s = item.ok() ? item.file("summary") : nullptr) {
+      key.text(s->hash);
+      summaries.push_back({{"name", item.name}, {"file", ctx.resolve(*s).string()}});
+    }
+  out.agglomerations.push_back({{"tag", in.tag}, {"summaries", summaries}});
+}
+
+void addSceneRenders(const StageContext& ctx, const StageResult& in, Hasher& key, ReportInputs& out) {
+  for (const auto& item : in.items) {
+    const FileRecord* s = item.ok() ? item.file("summary") : nullptr;
+    if (!s) continue;
+    for (const auto& f : item.files) key.text(f.hash);
+    const json meta = readJson(ctx.resolve(*s));
+    json images = json::array();
+    for (const auto& image : meta.at("images"))
+      images.push_back({{"file", (ctx.resolve(*s).parent_path() / image.at("file").get<std::string>()).string()},
+                        {"caption", image.value("caption", "")},
+                        {"view", image.value("view", "")}});
+    out.sceneRenders.push_back({{"tag", in.tag}, {"scene", item.name}, {"images", images}});
+  }
+}
+
+void addAudit(const StageContext& ctx, const StageResult& in, Hasher& key, ReportInputs& out) {
+  const ItemRecord* item = in.item("audit");
+  const FileRecord* s = item && item->ok() ? item->file("summary") : nullptr;
+  if (!s) return;
+  for (const auto& f : item->files) key.text(f.hash);
+  json meta = readJson(ctx.resolve(*s));
+  for (auto& image : meta["images"])
+    image["file"] = (ctx.resolve(*s).parent_path() / image.at("file").get<std::string>()).string();
+  out.audits.push_back({{"tag", in.tag}, {"audit", meta}});
+}
+
+void addPairRenders(const StageContext& ctx, const StageResult& in, Hasher& key, ReportInputs& out) {
+  json entry = {{"tag", in.tag}, {"montage", nullptr}};
+  if (const ItemRecord* m = in.item("montage"); m && m->ok() && m->file("image")) {
+    key.text(m->file("image")->hash);
+    entry["montage"] = ctx.resolve(*m->file("image")).string();
+  }
+  out.pairRenders.push_back(entry);
+}
+
+ReportInputs gatherInputs(const StageContext& ctx, Hasher& key) {
+  ReportInputs out;
+  for (const auto& in : ctx.inputs()) {
+    if (in.type == kEvaluateStage) addEvaluation(ctx, in, key, out);
+    if (in.type == kAgglomerateStage) addAgglomeration(ctx, in, key, out);
+    if (in.type == kPredictStage) out.predictions.push_back(predictionEntry(ctx, in, key));
+    if (in.type == kRenderScenesStage) addSceneRenders(ctx, in, key, out);
+    if (in.type == kRenderAuditStage) addAudit(ctx, in, key, out);
+    if (in.type == kRenderPairsStage) addPairRenders(ctx, in, key, out);
+  }
+  return out;
+}
+
+// The provenance the page shows, less what changes every run (times): a new revision or config
+// makes a new page.
+void hashProvenance(const StageContext& ctx, Hasher& key) {
+  const fs::path runJson = ctx.runDir() / "run.json";
+  if (!fs::exists(runJson)) return;
+  const json run = readJson(runJson);
+  for (const char* field : {"git_revision", "resolved_config", "libraries", "config_file"})
+    if (run.contains(field)) key.text(run[field].dump());
+}
+
+// Every file the page refers to exists and is not empty: its own files in the scratch folder
+// (`own`), the renders where they are (below `dir`). Throws naming the first that is not.
+void checkReferences(const std::string& page, const std::vector<std::string>& own, const fs::path& scratch,
+                     const fs::path& dir) {
+  for (const std::string& ref : referencedFiles(page)) {
+    const std::string name = unescapeHtml(ref);
+    const fs::path target = std::find(own.begin(), own.end(), name) != own.end() ? scratch / name : dir / name;
+    std::error_code ec;
+    if (!fs::is_regular_file(target, ec) || fs::file_size(target, ec) == 0)
+      throw Error("report.html refers to " + ref + ", which is missing or empty");
+  }
+}
+
+// Runs the figures script in `scratch` and checks what it made; returns how many figures.
+std::size_t drawFigures(const std::string& python, const json& input, const fs::path& scratch, const fs::path& dir) {
+  writeFileAtomic(scratch / "figures.py", kFiguresScript);
+  writeFileAtomic(scratch / "figures_input.json", input.dump(2) + "\n");
+  const fs::path log = dir / "figures.log";
+  fs::remove(log);
+  int status;
+  try {
+    status = runProcess({python, (scratch / "figures.py").string(), (scratch / "figures_input.json").string()}, log);
+  } catch (const Error& e) {
+    throw Error(std::string(e.what()) + " (options.python; install python3-matplotlib, scripts/setup.sh does)");
+  }
+  if (status != 0)
+    throw Error("the plotting script failed (exit status " + std::to_string(status) + "; " + log.string() + "):\n" +
+                tailOf(log, 12));
+  // What it made, checked before anything moves.
+  const json figures = readJson(scratch / "figures.json");
+  std::vector<std::string> own;
+  for (const auto& f : figures) own.push_back(f.at("file").get<std::string>());
+  checkReferences(readFile(scratch / "report.html"), own, scratch, dir);
+  return figures.size();
+}
+
+// Moves the checked figures and the page from `scratch` into `dir`; returns them with their roles.
+std::vector<std::pair<std::string, fs::path>> moveIntoPlace(json input, const fs::path& scratch, const fs::path& dir) {
+  const json figures = readJson(scratch / "figures.json");
+  std::vector<std::pair<std::string, fs::path>> files;
+  for (const auto& f : figures) {
+    const std::string name = f.at("file").get<std::string>();
+    fs::create_directories((dir / name).parent_path());
+    fs::rename(scratch / name, dir / name);
+    files.push_back({name, dir / name});
+  }
+  input["report_dir"] = dir.string();
+  writeFileAtomic(dir / "figures_input.json", input.dump(2) + "\n");
+  writeFileAtomic(dir / "figures.py", kFiguresScript);
+  fs::rename(scratch / "figures.json", dir / "figures.json");
+  fs::rename(scratch / "report.html", dir / "report.html");
+  fs::remove_all(scratch);
+  files.push_back({"figures", dir / "figures.json"});
+  files.push_back({"report", dir / "report.html"});
+  files.push_back({"script", dir / "figures.py"});
+  return files;
+}
+
+}  // namespace
+
 void ReportStage::process(StageContext& ctx) {
   Hasher key = ctx.keyFor("report");
   key.text(kFiguresScript).text(python_);
-  json evaluations = json::array(), agglomerations = json::array(), predictions = json::array(),
-       sceneRenders = json::array(), pairRenders = json::array(), audits = json::array();
-  for (const auto& in : ctx.inputs()) {
-    if (in.type == kEvaluateStage) {
-      for (const auto& item : in.items) {
-        const FileRecord* fig9 = item.ok() ? item.file("fig9.csv") : nullptr;
-        if (!fig9 || !item.file("summary")) continue;
-        for (const auto& f : item.files) key.text(f.role).text(f.hash);
-        const json summary = readJson(ctx.resolve(*item.file("summary")));
-        evaluations.push_back({{"tag", in.tag},
-                               {"dir", ctx.resolve(*fig9).parent_path().string()},
-                               {"threshold", summary.value("threshold", 0.7)}});
-      }
-    } else if (in.type == kAgglomerateStage) {
-      json summaries = json::array();
-      for (const auto& item : in.items)
-        if (const FileRecord* s = item.ok() ? item.file("summary") : nullptr) {
-          key.text(s->hash);
-          summaries.push_back({{"name", item.name}, {"file", ctx.resolve(*s).string()}});
-        }
-      agglomerations.push_back({{"tag", in.tag}, {"summaries", summaries}});
-    } else if (in.type == kPredictStage) {
-      predictions.push_back(predictionEntry(ctx, in, key));
-    } else if (in.type == kRenderScenesStage) {
-      for (const auto& item : in.items) {
-        const FileRecord* s = item.ok() ? item.file("summary") : nullptr;
-        if (!s) continue;
-        for (const auto& f : item.files) key.text(f.hash);
-        const json meta = readJson(ctx.resolve(*s));
-        json images = json::array();
-        for (const auto& image : meta.at("images"))
-          images.push_back({{"file", (ctx.resolve(*s).parent_path() / image.at("file").get<std::string>()).string()},
-                            {"caption", image.value("caption", "")},
-                            {"view", image.value("view", "")}});
-        sceneRenders.push_back({{"tag", in.tag}, {"scene", item.name}, {"images", images}});
-      }
-    } else if (in.type == kRenderAuditStage) {
-      const ItemRecord* item = in.item("audit");
-      const FileRecord* s = item && item->ok() ? item->file("summary") : nullptr;
-      if (!s) continue;
-      for (const auto& f : item->files) key.text(f.hash);
-      json meta = readJson(ctx.resolve(*s));
-      for (auto& image : meta["images"])
-        image["file"] = (ctx.resolve(*s).parent_path() / image.at("file").get<std::string>()).string();
-      audits.push_back({{"tag", in.tag}, {"audit", meta}});
-    } else if (in.type == kRenderPairsStage) {
-      json entry = {{"tag", in.tag}, {"montage", nullptr}};
-      if (const ItemRecord* m = in.item("montage"); m && m->ok() && m->file("image")) {
-        key.text(m->file("image")->hash);
-        entry["montage"] = ctx.resolve(*m->file("image")).string();
-      }
-      pairRenders.push_back(entry);
-    }
-  }
-  // The provenance the page shows, less what changes every run (times): a new revision or config
-  // makes a new page.
-  const fs::path runJson = ctx.runDir() / "run.json";
-  if (fs::exists(runJson)) {
-    const json run = readJson(runJson);
-    for (const char* field : {"git_revision", "resolved_config", "libraries", "config_file"})
-      if (run.contains(field)) key.text(run[field].dump());
-  }
+  const ReportInputs inputs = gatherInputs(ctx, key);
+  hashProvenance(ctx, key);
   const std::string itemKey = key.hex();
   if (ctx.reuse("report", itemKey)) return;
   ctx.guard("report", [&] {
@@ -192,60 +280,20 @@ void ReportStage::process(StageContext& ctx) {
     const fs::path scratch = dir / temporaryName("report");
     fs::remove_all(scratch);
     fs::create_directories(scratch);
-    json input = {{"run_dir", ctx.runDir().string()}, {"report_dir", scratch.string()},
-                  {"link_dir", dir.string()},         {"run", (ctx.runDir() / "run.json").string()},
-                  {"evaluations", evaluations},       {"agglomerations", agglomerations},
-                  {"predictions", predictions},       {"scene_renders", sceneRenders},
-                  {"pair_renders", pairRenders},      {"audits", audits}};
-    writeFileAtomic(scratch / "figures.py", kFiguresScript);
-    writeFileAtomic(scratch / "figures_input.json", input.dump(2) + "\n");
-    const fs::path log = dir / "figures.log";
-    fs::remove(log);
-    int status;
+    json input = {{"run_dir", ctx.runDir().string()},   {"report_dir", scratch.string()},
+                  {"link_dir", dir.string()},           {"run", (ctx.runDir() / "run.json").string()},
+                  {"evaluations", inputs.evaluations},  {"agglomerations", inputs.agglomerations},
+                  {"predictions", inputs.predictions},  {"scene_renders", inputs.sceneRenders},
+                  {"pair_renders", inputs.pairRenders}, {"audits", inputs.audits}};
     try {
-      status = runProcess({python_, (scratch / "figures.py").string(), (scratch / "figures_input.json").string()}, log);
-    } catch (const Error& e) {
+      const std::size_t figures = drawFigures(python_, input, scratch, dir);
+      std::vector<std::pair<std::string, fs::path>> files = moveIntoPlace(input, scratch, dir);
+      ctx.done("report", itemKey, files);
+      info("report.html with " + std::to_string(figures) + " figures");
+    } catch (...) {
       fs::remove_all(scratch);
-      throw Error(std::string(e.what()) + " (options.python; install python3-matplotlib, scripts/setup.sh does)");
+      throw;
     }
-    if (status != 0) {
-      const std::string tail = tailOf(log, 12);
-      fs::remove_all(scratch);
-      throw Error("the plotting script failed (exit status " + std::to_string(status) + "; " + log.string() + "):\n" +
-                  tail);
-    }
-    // What it made, checked before anything moves: every file the page refers to exists and is not
-    // empty (its own files in the scratch folder, the renders where they are).
-    const json figures = readJson(scratch / "figures.json");
-    const std::string page = readFile(scratch / "report.html");
-    std::vector<std::string> own;
-    for (const auto& f : figures) own.push_back(f.at("file").get<std::string>());
-    for (const std::string& ref : referencedFiles(page)) {
-      const std::string name = unescapeHtml(ref);
-      const fs::path target = std::find(own.begin(), own.end(), name) != own.end() ? scratch / name : dir / name;
-      std::error_code ec;
-      if (!fs::is_regular_file(target, ec) || fs::file_size(target, ec) == 0) {
-        fs::remove_all(scratch);
-        throw Error("report.html refers to " + ref + ", which is missing or empty");
-      }
-    }
-    std::vector<std::pair<std::string, fs::path>> files;
-    for (const std::string& name : own) {
-      fs::create_directories((dir / name).parent_path());
-      fs::rename(scratch / name, dir / name);
-      files.push_back({name, dir / name});
-    }
-    input["report_dir"] = dir.string();
-    writeFileAtomic(dir / "figures_input.json", input.dump(2) + "\n");
-    writeFileAtomic(dir / "figures.py", kFiguresScript);
-    fs::rename(scratch / "figures.json", dir / "figures.json");
-    fs::rename(scratch / "report.html", dir / "report.html");
-    fs::remove_all(scratch);
-    files.push_back({"figures", dir / "figures.json"});
-    files.push_back({"report", dir / "report.html"});
-    files.push_back({"script", dir / "figures.py"});
-    ctx.done("report", itemKey, files);
-    info("report.html with " + std::to_string(figures.size()) + " figures");
   });
 }
 
