@@ -12,6 +12,7 @@ add_executable(unit_tests
   io/groundtruth_json_test.cpp
   io/image_test.cpp
   io/pair_pose_json_test.cpp
+  io/render_summary_json_test.cpp
   io/predictions_csv_test.cpp
   io/process_test.cpp
   io/ply_test.cpp

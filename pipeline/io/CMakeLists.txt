@@ -10,6 +10,7 @@ add_library(aff_io
   pair_pose_json.cpp
   ply.cpp
   prediction_summary_json.cpp
+  render_summary_json.cpp
   predictions_csv.cpp
   process.cpp
   scannet.cpp

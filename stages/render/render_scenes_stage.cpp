@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <map>
-#include <nlohmann/json.hpp>
 
 #include "pipeline/core/error.h"
 #include "pipeline/core/names.h"
@@ -10,10 +9,10 @@
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/ply.h"
 #include "pipeline/io/predictions_csv.h"
+#include "pipeline/io/render_summary_json.h"
 
 namespace aff {
 namespace fs = std::filesystem;
-using nlohmann::json;
 
 namespace {
 
@@ -112,14 +111,18 @@ void RenderScenesStage::process(StageContext& ctx) {
       const Aabb box = robustBox(sceneMesh.positions, 0.002);
       const RenderOptions options = settings_.renderOptions();
       std::vector<std::pair<std::string, fs::path>> files;
-      json images = json::array();
+      RenderSummary summary;
+      summary.scene = scene;
       auto shoot = [&](const std::string& name, const Camera& camera, const std::vector<CaptionLine>& caption,
                        const std::string& what) {
         const fs::path path = ctx.dir() / (scene + "_" + name + ext);
         writeImage(path, withCaption(render(layers, camera, options), caption));
         files.push_back({name, path});
-        images.push_back(
-            {{"file", path.filename().string()}, {"view", name}, {"caption", what}, {"camera", cameraJson(camera)}});
+        summary.images.push_back(
+            {path.filename().string(),
+             name,
+             what,
+             {camera.eye, camera.target, camera.up, camera.fovDegrees, camera.width, camera.height}});
       };
       shoot(
           "overview",
@@ -161,10 +164,10 @@ void RenderScenesStage::process(StageContext& ctx) {
         }
       }
       const fs::path meta = ctx.dir() / (scene + ".json");
-      writeFileAtomic(meta, json({{"scene", scene}, {"images", images}}).dump(2) + "\n");
+      writeRenderSummary(meta, summary);
       files.push_back({"summary", meta});
       ctx.done(scene, itemKey, files);
-      info(scene + ": " + std::to_string(images.size()) + " images");
+      info(scene + ": " + std::to_string(summary.images.size()) + " images");
     });
   }
 }

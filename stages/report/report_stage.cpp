@@ -11,6 +11,7 @@
 #include "pipeline/io/atomic_file.h"
 #include "pipeline/io/prediction_summary_json.h"
 #include "pipeline/io/process.h"
+#include "pipeline/io/render_summary_json.h"
 #include "stages/report/figures_script.h"
 
 namespace aff {
@@ -153,12 +154,12 @@ void addSceneRenders(const StageContext& ctx, const StageResult& in, Hasher& key
     const FileRecord* s = item.ok() ? item.file("summary") : nullptr;
     if (!s) continue;
     for (const auto& f : item.files) key.text(f.hash);
-    const json meta = readJson(ctx.resolve(*s));
+    const RenderSummary meta = readRenderSummary(ctx.resolve(*s));
     json images = json::array();
-    for (const auto& image : meta.at("images"))
-      images.push_back({{"file", (ctx.resolve(*s).parent_path() / image.at("file").get<std::string>()).string()},
-                        {"caption", image.value("caption", "")},
-                        {"view", image.value("view", "")}});
+    for (const auto& image : meta.images)
+      images.push_back({{"file", (ctx.resolve(*s).parent_path() / image.file).string()},
+                        {"caption", image.caption},
+                        {"view", image.view}});
     out.sceneRenders.push_back({{"tag", in.tag}, {"scene", item.name}, {"images", images}});
   }
 }
