@@ -21,6 +21,7 @@ add_library(fuzz_readers STATIC
   ${SOURCE_ROOT}/pipeline/core/error.cpp
   ${SOURCE_ROOT}/pipeline/core/hash.cpp
   ${SOURCE_ROOT}/pipeline/core/names.cpp
+  ${SOURCE_ROOT}/pipeline/core/regular_file.cpp
   ${SOURCE_ROOT}/pipeline/core/types.cpp
   ${SOURCE_ROOT}/pipeline/io/atomic_file.cpp
   ${SOURCE_ROOT}/pipeline/io/descriptor_io.cpp
