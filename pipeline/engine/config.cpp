@@ -25,9 +25,6 @@ bool isStageTag(const std::string& tag) {
   });
 }
 
-}  // namespace
-namespace {
-
 SourceLoc locOf(const YAML::Mark& mark, const std::string& file) {
   if (mark.is_null()) return {file, 0, 0};
   return {file, mark.line + 1, mark.column + 1};

@@ -469,13 +469,15 @@ void readFaces(const Element& e, BodyReader& in, Mesh& mesh, std::uint64_t verte
         continue;
       }
       // The first face wrong usually means the data before it is not what the header says (a
-      // vertex count off by one shifts every byte after the vertices).
-      const std::string hint = f == 0 ? " (the first face: does the header's vertex count, " +
-                                            std::to_string(vertexCount) + ", match the vertex data?)"
-                                      : "";
+      // vertex count off by one shifts every byte after the vertices). Built only for a message.
+      const auto hint = [&] {
+        return f == 0 ? " (the first face: does the header's vertex count, " + std::to_string(vertexCount) +
+                            ", match the vertex data?)"
+                      : std::string();
+      };
       if (n < 3)
         throw Error(name + ": face " + std::to_string(f) + " has " + std::to_string(n) +
-                    " vertex indices (at least 3 needed)" + hint);
+                    " vertex indices (at least 3 needed)" + hint());
       corners.clear();
       for (std::uint64_t j = 0; j < n; ++j) {
         const double idx = in.read(p.type, what);
@@ -484,7 +486,7 @@ void readFaces(const Element& e, BodyReader& in, Mesh& mesh, std::uint64_t verte
           char text[32];
           std::snprintf(text, sizeof text, "%.15g", idx);
           throw Error(name + ": face " + std::to_string(f) + " refers to vertex " + text + " but the file has " +
-                      std::to_string(vertexCount) + " vertices" + hint);
+                      std::to_string(vertexCount) + " vertices" + hint());
         }
         corners.push_back(static_cast<std::int64_t>(idx));
       }

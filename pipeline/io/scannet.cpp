@@ -1,9 +1,9 @@
 #include "pipeline/io/scannet.h"
 
 #include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
-
 #include <cstdio>
 #include <regex>
 #include <sstream>

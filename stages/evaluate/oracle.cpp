@@ -150,13 +150,14 @@ bool SceneOracle::onBar(const Vec3f& p) const {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
   std::size_t n = 0, near = 0;
+  const double nearSquared = 0.25 * options_.barWidth * options_.barWidth;  // within half barWidth
   upwardIndex_->forEachInBox(around, [&](std::uint32_t i) {
     const Eigen::Vector2d d((upward_[i] - p).head<2>().cast<double>());
     if (d.squaredNorm() > reach * reach) return;
     sum += d;
     outer += d * d.transpose();
     ++n;
-    near += d.squaredNorm() <= 0.25 * options_.barWidth * options_.barWidth;
+    near += d.squaredNorm() <= nearSquared;
   });
   // Nothing it rests on faces up there, or not where the point is: a bar's top is under the hook,
   // and a few stray upward faces 16 cm away (a board's underside scanned at a slant) are a "strip"

@@ -220,8 +220,10 @@ void checkReferences(const std::string& page, const std::vector<std::string>& ow
   }
 }
 
-// Runs the figures script in `scratch` and checks what it made; returns how many figures.
-std::size_t drawFigures(const std::string& python, const json& input, const fs::path& scratch, const fs::path& dir) {
+// Runs the figures script in `scratch` and checks what it made; returns the figures' files (relative
+// to the report's folder).
+std::vector<std::string> drawFigures(const std::string& python, const json& input, const fs::path& scratch,
+                                     const fs::path& dir) {
   writeFileAtomic(scratch / "figures.py", kFiguresScript);
   writeFileAtomic(scratch / "figures_input.json", input.dump(2) + "\n");
   const fs::path log = dir / "figures.log";
@@ -240,15 +242,14 @@ std::size_t drawFigures(const std::string& python, const json& input, const fs::
   std::vector<std::string> own;
   for (const auto& f : figures) own.push_back(f.at("file").get<std::string>());
   checkReferences(readFile(scratch / "report.html"), own, scratch, dir);
-  return figures.size();
+  return own;
 }
 
 // Moves the checked figures and the page from `scratch` into `dir`; returns them with their roles.
-std::vector<std::pair<std::string, fs::path>> moveIntoPlace(json input, const fs::path& scratch, const fs::path& dir) {
-  const json figures = readJson(scratch / "figures.json");
+std::vector<std::pair<std::string, fs::path>> moveIntoPlace(json input, const std::vector<std::string>& figures,
+                                                            const fs::path& scratch, const fs::path& dir) {
   std::vector<std::pair<std::string, fs::path>> files;
-  for (const auto& f : figures) {
-    const std::string name = f.at("file").get<std::string>();
+  for (const std::string& name : figures) {
     fs::create_directories((dir / name).parent_path());
     fs::rename(scratch / name, dir / name);
     files.push_back({name, dir / name});
@@ -287,10 +288,9 @@ void ReportStage::process(StageContext& ctx) {
                   {"predictions", inputs.predictions},  {"scene_renders", inputs.sceneRenders},
                   {"pair_renders", inputs.pairRenders}, {"audits", inputs.audits}};
     try {
-      const std::size_t figures = drawFigures(python_, input, scratch, dir);
-      std::vector<std::pair<std::string, fs::path>> files = moveIntoPlace(input, scratch, dir);
-      ctx.done("report", itemKey, files);
-      info("report.html with " + std::to_string(figures) + " figures");
+      const std::vector<std::string> figures = drawFigures(python_, input, scratch, dir);
+      ctx.done("report", itemKey, moveIntoPlace(input, figures, scratch, dir));
+      info("report.html with " + std::to_string(figures.size()) + " figures");
     } catch (...) {
       fs::remove_all(scratch);
       throw;
